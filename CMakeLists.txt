@@ -30,6 +30,14 @@ find_package(SQLite3 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math (quantiles)
 find_package(Threads REQUIRED)
 find_package(MPI REQUIRED COMPONENTS C)  # Open MPI: studies split across ranks
+find_package(pugixml REQUIRED)          # OpenSim .osim / setup XML, VTK .vtp meshes
+find_package(muparser REQUIRED)         # OpenSim ExpressionBasedCoordinateForce expressions
+find_package(Ceres REQUIRED)            # bounded least squares (parameter identification)
+find_package(nanoflann REQUIRED)        # k-d tree nearest neighbours (ICP)
+find_package(tinyobjloader REQUIRED)    # Wavefront .obj meshes
+find_package(ZLIB REQUIRED)             # compressed appended data of .vtp meshes
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)  # amplitude spectra of IMU channels
 # SUNDIALS CVODE for the chain engine: headers at build time; the library is loaded at run
 # time with dlopen (see src/ahtsim/engine/chain/cvode_solver.cpp for why), so check it exists.
 find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
@@ -60,7 +68,9 @@ set_target_properties(ahtsim_lib PROPERTIES OUTPUT_NAME ahtsim)
 target_include_directories(ahtsim_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ahtsim_lib PUBLIC SimTKsimbody SimTKmath SimTKcommon Eigen3::Eigen
                       tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt
-                      SQLite::SQLite3 Boost::headers Threads::Threads MPI::MPI_C ${CMAKE_DL_LIBS})
+                      SQLite::SQLite3 Boost::headers Threads::Threads MPI::MPI_C ${CMAKE_DL_LIBS}
+                      pugixml::pugixml muparser::muparser Ceres::ceres nanoflann::nanoflann
+                      tinyobjloader::tinyobjloader_double ZLIB::ZLIB PkgConfig::FFTW3)
 
 file(GLOB AHTSIM_CLI_SOURCES CONFIGURE_DEPENDS src/ahtsim/cli/*.cpp)
 add_executable(ahtsim ${AHTSIM_CLI_SOURCES})

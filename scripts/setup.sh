@@ -19,6 +19,13 @@ AHTSIM_PACKAGES=(
   libboost-dev            # Boost.Math quantiles (sampling, confidence intervals)
   libjs-chart.js          # charts of the HTML reports (inlined into each page)
   libopenmpi-dev openmpi-bin  # studies split across MPI ranks
+  libpugixml-dev          # OpenSim .osim / setup XML, VTK .vtp meshes
+  libmuparser-dev         # OpenSim expressions
+  libceres-dev            # bounded least squares (identification)
+  libnanoflann-dev        # k-d tree (ICP registration)
+  libtinyobjloader-dev    # Wavefront .obj meshes
+  zlib1g-dev              # compressed .vtp data
+  libfftw3-dev            # spectra of IMU recordings
 )
 
 # Callers may ask for more (scripts/test.sh: chromium, for the report test).
