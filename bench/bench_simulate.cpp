@@ -16,12 +16,14 @@ namespace {
 using namespace ahtsim;
 
 void run_shake(benchmark::State& state, const char* engine_name, bool linear, bool include_settling,
-               double accuracy = 1e-6) {
+               double accuracy = 1e-6, bool peaks_only = false) {
   const Model model = io::load_model("infant-4.5mo");
   const shaker::ShakerArm arm = io::load_shaker("adult-male-50th");
   const shaker::ShakerArmMotion motion(arm, linear ? arm.linear_shake : arm.arc_shake);
   Protocol protocol = Protocol::for_model(model);
   if (!include_settling) protocol.settle_duration_s = 0.0;
+  // A study trial keeps peaks only (study/trial.cpp): no output grid inside the shake.
+  if (peaks_only) protocol.output_step_s = protocol.duration_s;
   SolverOptions solver;  // implicit BDF (CPodes / CVODE)
   solver.accuracy = accuracy;  // 1e-6 is the default; peaks are converged from 1e-4 on (README)
   const auto engine = make_engine(engine_name);
@@ -51,6 +53,13 @@ void BM_SimbodyArcShakeAccuracy1e4(benchmark::State& s) { run_shake(s, "simbody"
 void BM_SimbodyLinearShakeAccuracy1e4(benchmark::State& s) { run_shake(s, "simbody", true, true, 1e-4); }
 void BM_ChainArcShakeAccuracy1e4(benchmark::State& s) { run_shake(s, "chain", false, true, 1e-4); }
 void BM_ChainLinearShakeAccuracy1e4(benchmark::State& s) { run_shake(s, "chain", true, true, 1e-4); }
+// What a study trial costs (peaks only, accuracy 1e-4 as the shipped studies use).
+void BM_SimbodyArcShakePeaksOnly1e4(benchmark::State& s) { run_shake(s, "simbody", false, true, 1e-4, true); }
+void BM_ChainArcShakePeaksOnly1e4(benchmark::State& s) { run_shake(s, "chain", false, true, 1e-4, true); }
+void BM_ChainLinearShakePeaksOnly1e4(benchmark::State& s) { run_shake(s, "chain", true, true, 1e-4, true); }
+BENCHMARK(BM_SimbodyArcShakePeaksOnly1e4)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_ChainArcShakePeaksOnly1e4)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_ChainLinearShakePeaksOnly1e4)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_SimbodyArcShakeAccuracy1e4)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_SimbodyLinearShakeAccuracy1e4)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_ChainArcShakeAccuracy1e4)->Unit(benchmark::kMillisecond)->MinTime(1.0);
