@@ -60,13 +60,13 @@ std::vector<TimeSeries::Column> parse_header(std::string_view line, const std::s
 }
 
 size_t find_time(const std::vector<TimeSeries::Column>& columns, const std::string& time_column,
-                 const std::string& origin, size_t line) {
+                 const std::string& time_unit, const std::string& origin, size_t line) {
   for (size_t i = 0; i < columns.size(); ++i) {
     if (columns[i].name != time_column) continue;
-    if (!columns[i].unit.empty() && columns[i].unit != "s")
-      fail_at(
-          origin, line,
-          fmt::format("column '{}': time unit must be s, not '{}'", time_column, columns[i].unit));
+    if (!columns[i].unit.empty() && columns[i].unit != time_unit)
+      fail_at(origin, line,
+              fmt::format("column '{}': time unit must be {}, not '{}'", time_column, time_unit,
+                          columns[i].unit));
     return i;
   }
   fail_at(origin, line, fmt::format("column '{}': no such column in the header", time_column));
@@ -104,7 +104,10 @@ void add_row(std::string_view line, size_t number, const std::vector<TimeSeries:
 }
 
 Table parse_table(const std::string& text, const std::string& origin,
-                  const std::string& time_column) {
+                  const std::string& time_column, const std::string& time_unit = "s") {
+  if (time_unit != "s" && time_unit != "ms")
+    throw Error(fmt::format("{}: column '{}': time unit '{}' is not s or ms", origin, time_column,
+                            time_unit));
   Table table;
   table.origin = origin;
   const auto lines = split_lines(text);
@@ -115,7 +118,7 @@ Table parse_table(const std::string& text, const std::string& origin,
     if (header.empty()) {
       table.header_line = k + 1;
       header = parse_header(lines[k], origin, k + 1);
-      time_index = find_time(header, time_column, origin, k + 1);
+      time_index = find_time(header, time_column, time_unit, origin, k + 1);
       for (size_t i = 0; i < header.size(); ++i)
         if (i != time_index) table.series.columns.push_back(header[i]);
       continue;
@@ -126,6 +129,8 @@ Table parse_table(const std::string& text, const std::string& origin,
   if (table.series.rows() == 0)
     fail_at(origin, table.header_line,
             fmt::format("column '{}': the file has a header but no data rows", time_column));
+  if (time_unit == "ms")
+    for (double& t : table.series.time_s) t *= 1e-3;
   return table;
 }
 
@@ -188,12 +193,13 @@ void append_number(std::string& out, double value, const std::string& column, si
 }  // namespace
 
 TimeSeries parse_csv_time_series(const std::string& text, const std::string& origin,
-                                 const std::string& time_column) {
-  return parse_table(text, origin, time_column).series;
+                                 const std::string& time_column, const std::string& time_unit) {
+  return parse_table(text, origin, time_column, time_unit).series;
 }
 
-TimeSeries read_csv_time_series(const std::string& path, const std::string& time_column) {
-  return parse_csv_time_series(read_text_file(path), path, time_column);
+TimeSeries read_csv_time_series(const std::string& path, const std::string& time_column,
+                                const std::string& time_unit) {
+  return parse_csv_time_series(read_text_file(path), path, time_column, time_unit);
 }
 
 std::string format_csv(const TimeSeries& series) {

@@ -7,7 +7,8 @@
 // followed by its unit in brackets ("time [s]", "pitch [rad]"; the unit goes to
 // TimeSeries::Column::unit). Every later line is one row with exactly one number per header
 // cell. One column is the time (named "time" unless told otherwise; its unit, if given, must
-// be s); times must increase strictly. Numbers are decimal or scientific (locale
+// be the expected time unit: s unless told ms, in which case the times are converted to s);
+// times must increase strictly. Numbers are decimal or scientific (locale
 // independent); NaN and infinities are rejected. Cells are trimmed; there is no quoting, so
 // names and units may not contain commas or brackets.
 //
@@ -20,11 +21,14 @@
 namespace ahtsim::io {
 
 /// Parses CSV text; `origin` names it in messages.
+/// `time_unit` is "s" or "ms" (anything else throws ahtsim::Error).
 TimeSeries parse_csv_time_series(const std::string& text, const std::string& origin,
-                                 const std::string& time_column = "time");
+                                 const std::string& time_column = "time",
+                                 const std::string& time_unit = "s");
 
 /// Reads a CSV file (see above).
-TimeSeries read_csv_time_series(const std::string& path, const std::string& time_column = "time");
+TimeSeries read_csv_time_series(const std::string& path, const std::string& time_column = "time",
+                                const std::string& time_unit = "s");
 
 /// CSV text "time [s],name [unit],..." (a column without unit: "name"), one row per time,
 /// numbers in the shortest form that reads back to the same double. Throws ahtsim::Error for
