@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "ahtsim/error.h"
+#include "ahtsim/io/embedded_files.h"
 #include "ahtsim/model/fields.h"
 
 namespace ahtsim::io {
@@ -59,7 +60,7 @@ TEST(ModelFile, ReferenceModelsLoadWithTheirNumbers) {
 }
 
 TEST(ModelFile, EveryNumberOfTheReferenceModelsHasASource) {
-  for (const char* name : {"infant-4.5mo", "infant-newborn", "infant-12mo"}) {
+  for (const std::string& name : embedded_names("models")) {
     const Model m = load_model(name);
     for (const auto& p : m.parameters) EXPECT_FALSE(p.source.empty()) << name << " parameter " << p.name;
     // A field is sourced when it is bound to a sourced parameter, carries its own source,
@@ -75,7 +76,7 @@ TEST(ModelFile, EveryNumberOfTheReferenceModelsHasASource) {
 }
 
 TEST(ModelFile, WriteReadIsLossless) {
-  for (const char* name : {"infant-4.5mo", "infant-newborn", "infant-12mo"}) {
+  for (const std::string& name : embedded_names("models")) {
     const Model a = load_model(name);
     const std::string text = format_model(a);
     const Model b = parse_model(text, "roundtrip.toml");
