@@ -83,6 +83,18 @@ TEST(Spectrum, HannWindowRefinedPeakFindsOffBinTones) {
   EXPECT_NEAR(on.amplitude[20], 4, 1e-10);
 }
 
+// Rectangular window (the thesis's plain FFT): Jacobsen's estimator finds off-bin tones
+// within 0.003 Hz (0.03 bin) and corrects the scalloping loss of the amplitude to 1 %,
+// where the largest bin alone is up to 0.05 Hz off and up to 36 % low.
+TEST(Spectrum, RectangularWindowRefinedPeakFindsOffBinTones) {
+  for (double f : {1.73, 2.08, 2.45}) {
+    const auto s = amplitude_spectrum(signal(9.81, {{12, f, 0.7}}, 250, 2500), 250);
+    const auto p = find_spectral_peak(s, 0.5, 8);
+    EXPECT_NEAR(p.frequency_hz, f, 0.003) << f;
+    EXPECT_NEAR(p.amplitude, 12, 0.01 * 12) << f;
+  }
+}
+
 // The band limits the search: a larger peak outside the band is ignored.
 TEST(Spectrum, PeakSearchStaysInTheBand) {
   const auto s = amplitude_spectrum(signal(0, {{5, 1.5, 0}, {50, 12, 0}}, 250, 2500), 250);

@@ -8,6 +8,8 @@
 #include <complex>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <utility>
 
 #include "ahtsim/error.h"
 
@@ -39,6 +41,28 @@ std::vector<std::complex<double>> real_dft(std::vector<double> in) {
   return out;
 }
 
+// (δ, height) by Gaussian interpolation of the amplitudes (see the header).
+std::optional<std::pair<double, double>> gaussian_refinement(double a, double b, double c) {
+  const double la = std::log(a), lb = std::log(b), lc = std::log(c);
+  const double curvature = la - 2 * lb + lc;
+  if (!(curvature < 0)) return std::nullopt;  // not a local maximum: keep the bin
+  const double delta = 0.5 * (la - lc) / curvature;
+  if (std::fabs(delta) > 0.5) return std::nullopt;
+  return std::make_pair(delta, std::exp(lb - 0.25 * (la - lc) * delta));
+}
+
+// (δ, height) by Jacobsen's estimator with Candan's correction (see the header).
+std::optional<std::pair<double, double>> jacobsen_refinement(const AmplitudeSpectrum& s, size_t k) {
+  const std::complex<double> xm = s.dft[k - 1], x0 = s.dft[k], xp = s.dft[k + 1];
+  const std::complex<double> denominator = 2.0 * x0 - xm - xp;
+  if (std::abs(denominator) == 0) return std::nullopt;
+  const double n = static_cast<double>(s.samples);
+  const double delta = std::tan(kPi / n) / (kPi / n) * ((xm - xp) / denominator).real();
+  if (!(std::fabs(delta) < 1)) return std::nullopt;  // about ½ at most; a midway tone may read ½ + ε
+  const double lobe = delta == 0 ? 1.0 : kPi * delta / std::sin(kPi * delta);
+  return std::make_pair(delta, s.amplitude[k] * lobe);
+}
+
 }  // namespace
 
 AmplitudeSpectrum amplitude_spectrum(const std::vector<double>& x, double rate_hz, SpectralWindow window) {
@@ -57,7 +81,10 @@ AmplitudeSpectrum amplitude_spectrum(const std::vector<double>& x, double rate_h
   const auto X = real_dft(std::move(weighted));
   AmplitudeSpectrum s;
   s.resolution_hz = rate_hz / static_cast<double>(n);
+  s.window = window;
+  s.samples = n;
   for (size_t k = 0; k < X.size(); ++k) {
+    s.dft.push_back(X[k] / window_sum);
     const bool single = k == 0 || (n % 2 == 0 && k == n / 2);
     s.frequency_hz.push_back(static_cast<double>(k) * s.resolution_hz);
     s.amplitude.push_back((single ? 1.0 : 2.0) * std::abs(X[k]) / window_sum);
@@ -82,17 +109,16 @@ SpectralPeak find_spectral_peak(const AmplitudeSpectrum& s, double low_hz, doubl
   p.bin_frequency_hz = s.frequency_hz[p.bin];
   p.frequency_hz = p.bin_frequency_hz;
   p.amplitude = p.bin_amplitude;
-  if (p.bin + 1 >= s.amplitude.size()) return p;
+  // No refinement at the ends, next to the mean (its bin is not a tone's neighbour) or
+  // without the complex coefficients.
+  if (p.bin < 2 || p.bin + 1 >= s.amplitude.size() || s.dft.size() != s.amplitude.size()) return p;
   const double a = s.amplitude[p.bin - 1], b = s.amplitude[p.bin], c = s.amplitude[p.bin + 1];
   // Neighbours at rounding level (an exactly on-bin tone) carry no information: keep the bin.
   if (!(std::min(a, c) > 1e-9 * b)) return p;
-  const double la = std::log(a), lb = std::log(b), lc = std::log(c);
-  const double curvature = la - 2 * lb + lc;
-  if (!(curvature < 0)) return p;  // not a local maximum: keep the bin
-  const double delta = 0.5 * (la - lc) / curvature;
-  if (std::fabs(delta) > 0.5) return p;
-  p.frequency_hz = p.bin_frequency_hz + delta * s.resolution_hz;
-  p.amplitude = std::exp(lb - 0.25 * (la - lc) * delta);
+  const auto refined = s.window == SpectralWindow::kHann ? gaussian_refinement(a, b, c) : jacobsen_refinement(s, p.bin);
+  if (!refined) return p;
+  p.frequency_hz = p.bin_frequency_hz + refined->first * s.resolution_hz;
+  p.amplitude = refined->second;
   return p;
 }
 

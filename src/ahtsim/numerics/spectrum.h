@@ -11,11 +11,19 @@
 // a constant reads its value at f = 0; off a bin the peak is lower (scalloping: at most
 // 36 % with the rectangular window, 15 % with Hann) and leaks into neighbouring bins.
 //
-// Peak refinement: a parabola through the natural logarithms of the peak bin's amplitude and
-// its two neighbours (Gaussian interpolation; exact for a Gaussian-shaped peak, and within a
-// few hundredths of a bin for the Hann window) gives the peak's frequency offset
-//     δ = ½ (ln A_{k−1} − ln A_{k+1}) / (ln A_{k−1} − 2 ln A_k + ln A_{k+1}),  |δ| ≤ ½,
-// and its height exp(ln A_k − ¼ (ln A_{k−1} − ln A_{k+1}) δ).
+// Peak refinement (the frequency between bins), by window:
+//  - rectangular: Jacobsen's estimator on the complex DFT with Candan's bias correction
+//    (E. Jacobsen & P. Kootsookos, IEEE Signal Processing Magazine 24(3), 2007; Ç. Candan,
+//    IEEE Signal Processing Letters 18(6), 2011):
+//        δ = tan(π/N)/(π/N) · Re[(X_{k−1} − X_{k+1}) / (2X_k − X_{k−1} − X_{k+1})],
+//    and the height A_k · πδ/sin(πδ) (the Dirichlet kernel's main lobe);
+//  - Hann: a parabola through the natural logarithms of the three amplitudes (Gaussian
+//    interpolation, within a few hundredths of a bin for this window):
+//        δ = ½ (ln A_{k−1} − ln A_{k+1}) / (ln A_{k−1} − 2 ln A_k + ln A_{k+1}),
+//    and the height exp(ln A_k − ¼ (ln A_{k−1} − ln A_{k+1}) δ).
+// f = f_k + δ f_s/N with |δ| ≲ ½. Both are exact or nearly so for one tone; with several
+// tones or harmonics close by, leakage biases them (a longer record helps).
+#include <complex>
 #include <cstddef>
 #include <vector>
 
@@ -27,6 +35,9 @@ struct AmplitudeSpectrum {
   std::vector<double> frequency_hz;  ///< f_k = k f_s / N
   std::vector<double> amplitude;     ///< A_k, in the signal's unit
   double resolution_hz = 0;          ///< f_s / N
+  SpectralWindow window = SpectralWindow::kRectangular;
+  size_t samples = 0;                          ///< N
+  std::vector<std::complex<double>> dft;       ///< X_k / Σ w (for the refinement)
 };
 
 /// Throws ahtsim::Error for fewer than 2 samples, a non-finite sample or a bad rate.
@@ -42,8 +53,8 @@ struct SpectralPeak {
   double amplitude = 0;         ///< refined
 };
 
-/// The largest bin with low_hz ≤ f_k ≤ high_hz (f_k > 0), refined when both neighbours exist
-/// and exceed 1e-9 of it (an exactly on-bin tone keeps its bin). Throws ahtsim::Error when no bin lies in the band.
+/// The largest bin with low_hz ≤ f_k ≤ high_hz (f_k > 0), refined (see above) when k ≥ 2,
+/// k + 1 exists and both neighbours exceed 1e-9 of it (an exactly on-bin tone keeps its bin). Throws ahtsim::Error when no bin lies in the band.
 SpectralPeak find_spectral_peak(const AmplitudeSpectrum& spectrum, double low_hz, double high_hz);
 
 }  // namespace ahtsim

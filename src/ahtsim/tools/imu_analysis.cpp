@@ -147,6 +147,7 @@ ImuAnalysis analyze_imu(const TimeSeries& recording, const ImuAnalysisOptions& o
     ChannelAnalysis ch;
     ch.name = c.name;
     ch.unit = c.unit;
+    ch.values = c.values;
     ch.spectrum = amplitude_spectrum(c.values, a.sample_rate_hz, o.window);
     ch.peak = find_spectral_peak(ch.spectrum, o.band_low_hz, o.band_high_hz);
     ch.mean = ch.spectrum.amplitude.front();

@@ -78,6 +78,7 @@ CycleStatistic summarize(std::vector<double> times_s, std::vector<double> values
 struct ChannelAnalysis {
   std::string name;
   std::string unit;
+  std::vector<double> values;     ///< the analysed samples (on ImuAnalysis::time_s)
   AmplitudeSpectrum spectrum;
   SpectralPeak peak;              ///< this channel's own largest in-band peak
   double amplitude_at_f0 = 0;     ///< A in the reference fundamental's bin (Table 5.1)
