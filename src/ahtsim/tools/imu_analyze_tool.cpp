@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/report/imu_report.h"
@@ -12,7 +13,8 @@ namespace {
 
 std::string mean_sd(const CycleStatistic& s) {
   if (s.values.empty()) return "-";
-  return fmt::format("{:.4g} ± {:.3g}", s.mean, s.sd);
+  const double sd = s.sd < 1e-9 * std::fabs(s.mean) ? 0.0 : s.sd;  // rounding noise of equal values
+  return fmt::format("{:.4g} ± {:.3g}", s.mean, sd);
 }
 
 std::vector<Peak> as_marks(const CycleStatistic& s) {
