@@ -66,6 +66,13 @@ TEST(ImuCsv, MapsColumnsAndConvertsUnitsToSi) {
   EXPECT_DOUBLE_EQ(s.columns[2].values[2], kPi);
 }
 
+TEST(ImuCsv, NegatesAReversedAxis) {
+  const TempFile f("rec.csv", kRecording);
+  ImuCsvMapping m = lamb_mapping();
+  m.columns[1] = parse_imu_column("accel_z=-az", "test");
+  EXPECT_DOUBLE_EQ(read_imu_csv(f.path(), m).columns[1].values[1], -0.5 * 9.80665);
+}
+
 TEST(ImuCsv, SelectsTheTimeWindow) {
   const TempFile f("rec.csv", kRecording);
   ImuCsvMapping m = lamb_mapping();
@@ -83,7 +90,11 @@ TEST(ImuCsv, ParsesColumnSpecifications) {
   EXPECT_EQ(c.channel, "gyro_y");
   EXPECT_EQ(c.file_column, "wy");
   EXPECT_EQ(c.unit, "deg/s");
+  c = parse_imu_column("az=-acc_y[g]", "--column");
+  EXPECT_TRUE(c.negate);
+  EXPECT_EQ(c.file_column, "acc_y");
   c = parse_imu_column("ax", "--column");
+  EXPECT_FALSE(c.negate);
   EXPECT_EQ(c.channel, "ax");
   EXPECT_EQ(c.unit, "");
   EXPECT_NE(error_of([] { parse_imu_column("ax[furlongs]", "--column"); }).find("furlongs"), std::string::npos);

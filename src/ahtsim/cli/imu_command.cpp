@@ -53,7 +53,8 @@ void add_imu_command(CLI::App& app) {
   c->footer(
       "Input: a CSV recording (header of column names, optional '[unit]' per name, '#' comments; see\n"
       "io/imu_csv.h). Each --column maps a file column to a channel and states its unit:\n"
-      "  CHANNEL=COLUMN[UNIT]  or  COLUMN[UNIT]  or  COLUMN (unit from the header)\n"
+      "  CHANNEL=COLUMN[UNIT]  or  COLUMN[UNIT]  or  COLUMN (unit from the header);\n"
+      "  CHANNEL=-COLUMN[UNIT] negates it (an axis mounted the other way round)\n"
       "  units: m/s^2, g (9.80665 m/s^2), rad/s, deg/s; converted to SI.\n"
       "--imu NAME takes the six columns NAME_accel_x/y/z, NAME_gyro_x/y/z of an `ahtsim simulate` output.\n"
       "The fundamental is the largest spectral peak in --band of the reference channel (default: the\n"

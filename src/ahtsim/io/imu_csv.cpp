@@ -76,6 +76,11 @@ ImuColumn parse_imu_column(const std::string& text, const std::string& what) {
     c.channel = std::string(trim(std::string_view(rest).substr(0, eq)));
     rest = rest.substr(eq + 1);
   }
+  const std::string_view lead = trim(rest);
+  if (!lead.empty() && lead.front() == '-' && eq != std::string::npos) {
+    c.negate = true;
+    rest = std::string(lead.substr(1));
+  }
   const size_t open = rest.find('[');
   c.file_column = std::string(trim(std::string_view(rest).substr(0, open)));
   if (open != std::string::npos) {
@@ -146,7 +151,8 @@ TimeSeries parse_imu_csv(const std::string& text, const std::string& origin,
     const auto& c = all.columns[static_cast<size_t>(i)];
     const SiConversion conv = column_conversion(m, c, origin);
     TimeSeries::Column out{m.channel, conv.si_unit, c.values};
-    for (double& v : out.values) v *= conv.factor;
+    const double factor = m.negate ? -conv.factor : conv.factor;
+    for (double& v : out.values) v *= factor;
     picked.columns.push_back(std::move(out));
   }
   return select_time_window(picked, mapping.window_start_s, mapping.window_end_s, origin);

@@ -30,6 +30,7 @@ struct ImuColumn {
   std::string file_column;  ///< name in the CSV header, e.g. "ax"
   std::string channel;      ///< name of the returned column, e.g. "head_imu_accel_x"
   std::string unit;         ///< unit of the file's numbers; empty: the header's unit
+  bool negate = false;      ///< the channel is minus the column (a sensor axis mounted reversed)
 };
 
 /// Which columns of an IMU recording to read, their units, and the window.
@@ -51,6 +52,7 @@ std::optional<SiConversion> imu_si_conversion(const std::string& unit);
 
 /// Parses "CHANNEL=FILECOLUMN[UNIT]" (also "FILECOLUMN[UNIT]" or "FILECOLUMN", the channel
 /// then named like the file column; the unit may be omitted when the header states it).
+/// "CHANNEL=-FILECOLUMN[UNIT]" negates the column (negate = true).
 /// Throws ahtsim::Error naming `what` (e.g. "--column") and the text when malformed.
 ImuColumn parse_imu_column(const std::string& text, const std::string& what);
 
