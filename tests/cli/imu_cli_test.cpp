@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "support/headless_chromium.h"
 #include "support/run_command.h"
 
 namespace {
@@ -69,18 +70,10 @@ TEST(ImuCli, AnalyzesAMappedRecordingIntoJsonTableAndPage) {
     EXPECT_LT(p["value_mps2"].get<double>(), 1.002 * 250.3);
   }
 
-  const char* browser = "/usr/bin/chromium";
-  if (!fs::exists(browser)) GTEST_SKIP() << "Debian's chromium is not installed (scripts/test.sh installs it)";
-  const std::string dom = ahtsim::testing::run_command(std::string(browser) +
-                              " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
-                              "--disable-background-networking --disable-component-update --disable-sync "
-                              "--user-data-dir=" + (d.path / "profile").string() +
-                              " --virtual-time-budget=10000 --dump-dom file://" + html.string(), false).output;
-  auto attribute = [&](const std::string& name) {
-    const std::string key = name + "=\"";
-    const auto at = dom.find(key);
-    return at == std::string::npos ? std::string("<missing>") : dom.substr(at + key.size(), dom.find('"', at + key.size()) - at - key.size());
-  };
+  if (!fs::exists(ahtsim::testing::kChromium))
+    GTEST_SKIP() << "Debian's chromium is not installed (scripts/test.sh installs it)";
+  const std::string dom = ahtsim::testing::render_dom(html, d.path / "profile");
+  auto attribute = [&](const std::string& name) { return ahtsim::testing::dom_attribute(dom, name); };
   EXPECT_EQ(attribute("data-charts-expected"), "time0,time1,time2,time3,spectrum0,spectrum1,spectrum2");
   EXPECT_EQ(attribute("data-charts-drawn"), attribute("data-charts-expected")) << attribute("data-chart-error");
 }

@@ -1,0 +1,32 @@
+#pragma once
+// Loads a self-contained HTML page in Debian's headless Chromium (offline) and returns the DOM
+// after its scripts ran, for tests that check that every chart drew (report/html_page.h).
+#include <filesystem>
+#include <string>
+
+#include "support/run_command.h"
+
+namespace ahtsim::testing {
+
+inline constexpr const char* kChromium = "/usr/bin/chromium";
+
+/// The DOM of `page` after its scripts ran; `profile_dir` is a scratch browser profile.
+inline std::string render_dom(const std::filesystem::path& page, const std::filesystem::path& profile_dir) {
+  return run_command(std::string(kChromium) +
+                         " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+                         "--disable-background-networking --disable-component-update --disable-sync "
+                         "--user-data-dir=" + profile_dir.string() +
+                         " --virtual-time-budget=10000 --dump-dom file://" + page.string(),
+                     false)
+      .output;
+}
+
+/// The value of the first attribute `name="…"` in `dom`, or "<missing>".
+inline std::string dom_attribute(const std::string& dom, const std::string& name) {
+  const std::string key = name + "=\"";
+  const auto at = dom.find(key);
+  if (at == std::string::npos) return "<missing>";
+  return dom.substr(at + key.size(), dom.find('"', at + key.size()) - at - key.size());
+}
+
+}  // namespace ahtsim::testing
