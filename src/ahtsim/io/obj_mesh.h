@@ -1,0 +1,34 @@
+#pragma once
+// Wavefront .obj triangle meshes (SPEC §10: bone surfaces).
+//
+// Read with Debian's tinyobjloader (double precision build, TINYOBJLOADER_USE_DOUBLE):
+// every `v x y z` line is a vertex (all groups/objects of the file form one mesh, indices as
+// in the file), every `f` line a face; texture and normal indices (`f 1/2/3`, `f 1//3`) are
+// ignored. Faces of n > 3 vertices are split by a fan from their first vertex (v0 v1 v2,
+// v0 v2 v3, …), exactly as the .vtp reader splits polygons, so the same surface read from
+// either format gives the same triangles; tinyobjloader's own triangulation is off. Lines,
+// points, materials and colours are ignored. Positions are multiplied by `scale_to_m`
+// (e.g. 0.001 for a file in millimetres), which `TriangleMesh::source` records.
+// tinyobjloader's decimal parser is fast but not correctly rounded: a number may come back
+// a few units in the last place off the nearest double (≈1e-17 m for bone coordinates).
+//
+// Bad files (cannot open, no vertex, a face with fewer than 3 vertices or an index outside
+// the vertex list) throw ahtsim::Error naming the file and the face.
+//
+// Written: a comment with the mesh's source, `v` lines with 17 significant digits (reading
+// back gives the same doubles) and 1-based `f a b c` lines (read back to within the parser's last-place error).
+#include <string>
+
+#include "ahtsim/anatomy/mesh.h"
+
+namespace ahtsim::io {
+
+anatomy::TriangleMesh read_obj_mesh(const std::string& path, double scale_to_m = 1.0);
+
+/// Writes atomically (io/atomic_file); positions in metres as stored.
+void write_obj_mesh(const std::string& path, const anatomy::TriangleMesh& mesh);
+
+/// The text write_obj_mesh writes.
+std::string obj_mesh_text(const anatomy::TriangleMesh& mesh);
+
+}  // namespace ahtsim::io
