@@ -73,7 +73,7 @@ TEST(Registration, IcpRecoversAKnownPlacementUnderNoise) {
                                    {{1, 0, 0}, -30, {0, -0.006, 0.008}},
                                    {{1, 2, -1}, 25, {-0.005, 0.005, 0.005}},
                                    {{-2, 1, 3}, 30, {0.004, 0.008, -0.003}}};
-  for (const std::string& bone : {"cerv4", "skull"}) {
+  for (const std::string bone : {"cerv4", "skull"}) {
     const TriangleMesh mesh = ahtsim::io::read_mesh(kGeometry + bone + ".vtp");
     for (std::size_t c = 0; c < cases.size(); ++c) {
       const Eigen::Isometry3d truth = Eigen::Translation3d(cases[c].translation_m) *
@@ -99,7 +99,7 @@ TEST(Registration, IcpRecoversAKnownPlacementUnderNoise) {
 // it must say so (converged = false) rather than return a wrong placement as a result.
 TEST(Registration, IcpReportsFailureFromABadStart) {
   REQUIRE_GEOMETRY();
-  for (const std::string& bone : {"cerv4", "skull"}) {
+  for (const std::string bone : {"cerv4", "skull"}) {
     const TriangleMesh mesh = ahtsim::io::read_mesh(kGeometry + bone + ".vtp");
     for (const Eigen::Vector3d& axis : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 1, 1)}) {
       const Eigen::Isometry3d truth(Eigen::AngleAxisd(170 * M_PI / 180, axis.normalized()));
