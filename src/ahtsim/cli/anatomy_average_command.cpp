@@ -1,0 +1,83 @@
+// `ahtsim anatomy average MESH... --out mean.vtp`: the average shape of one bone across
+// meshes, with the per-vertex spread (anatomy/average_shape).
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "ahtsim/anatomy/average_shape.h"
+#include "ahtsim/cli/anatomy_commands.h"
+#include "ahtsim/io/anatomy_json.h"
+#include "ahtsim/io/atomic_file.h"
+#include "ahtsim/io/mesh_file.h"
+
+namespace ahtsim::cli {
+namespace {
+
+struct AverageOptions {
+  std::vector<std::string> meshes;
+  std::string out, json;
+  std::string correspondence = "known";
+  std::string method = "point";
+  std::size_t reference = 0;
+  double scale = 1.0;
+};
+
+void print_summary(const anatomy::AverageShape& a) {
+  std::cout << fmt::format("average of {} meshes: {} vertices, {} triangles\n", a.alignments.size(), a.mean.vertex_count(),
+                           a.mean.triangle_count());
+  std::cout << fmt::format("  {:<48} {:<32} {:>12}  {}\n", "mesh", "alignment", "RMS mm", "status");
+  for (std::size_t k = 0; k < a.alignments.size(); ++k) {
+    const auto& r = a.alignments[k];
+    std::cout << fmt::format("  {:<48} {:<32} {:>12.5g}  {}\n", a.sources[k], r.method, 1e3 * r.rms_distance_m,
+                             r.converged ? "ok" : "NOT CONVERGED: " + r.reason);
+  }
+  std::cout << fmt::format("  per-vertex spread (RMS distance to the mean): mean {:.4g} mm, median {:.4g} mm, max {:.4g} mm\n",
+                           1e3 * a.mean_spread_m(), 1e3 * a.median_spread_m(), 1e3 * a.max_spread_m());
+}
+
+void run(const AverageOptions& o) {
+  std::vector<anatomy::TriangleMesh> meshes;
+  for (const auto& m : o.meshes) meshes.push_back(io::read_mesh(m, o.scale));
+  anatomy::AverageShapeOptions options;
+  options.correspondence = o.correspondence == "known" ? anatomy::Correspondence::kKnown : anatomy::Correspondence::kNearestNeighbour;
+  options.reference = o.reference;
+  options.icp.metric = o.method == "plane" ? anatomy::IcpMetric::kPointToPlane : anatomy::IcpMetric::kPointToPoint;
+  const anatomy::AverageShape a = anatomy::average_shape(meshes, options);
+  print_summary(a);
+  io::write_mesh(o.out, a.mean);
+  std::cout << "wrote " << o.out << "\n";
+  if (!o.json.empty()) {
+    io::write_file_atomically(o.json, io::average_shape_json(a).dump(2) + "\n");
+    std::cout << "wrote " << o.json << "\n";
+  }
+  if (!a.all_aligned()) throw CLI::RuntimeError(1);
+}
+
+}  // namespace
+
+void add_anatomy_average(CLI::App& anatomy) {
+  auto o = std::make_shared<AverageOptions>();
+  CLI::App* c = anatomy.add_subcommand("average", "Average shape of one bone across meshes, with per-vertex spread");
+  c->footer(
+      "Example:\n"
+      "  ahtsim anatomy average cerv2.vtp cerv3.vtp cerv4.vtp cerv5.vtp cerv6.vtp --out mean.vtp --json mean.json\n"
+      "Each mesh is rigidly aligned to the reference (Kabsch for known correspondences, ICP otherwise),\n"
+      "then corresponding vertices are averaged. known: vertex i is the same point on every mesh (one\n"
+      "topology); nearest: each reference vertex's nearest vertex on each aligned mesh. The mean mesh has the\n"
+      "reference's triangles and frame. Exit code 1 when an ICP alignment did not converge.");
+  c->add_option("meshes", o->meshes, "Meshes of one bone (.vtp or .obj), at least two")->required()->check(CLI::ExistingFile);
+  c->add_option("--out", o->out, "Mean mesh to write (.vtp or .obj)")->required();
+  c->add_option("--json", o->json, "Write the alignments and spreads as JSON");
+  c->add_option("--correspondence", o->correspondence, "known (same vertex order) or nearest (nearest neighbour after ICP)")
+      ->check(CLI::IsMember({"known", "nearest"}))
+      ->capture_default_str();
+  c->add_option("--method", o->method, "ICP metric for --correspondence nearest: point or plane")
+      ->check(CLI::IsMember({"point", "plane"}))
+      ->capture_default_str();
+  c->add_option("--reference", o->reference, "Index (0-based) of the reference mesh among MESHES")->capture_default_str();
+  c->add_option("--scale", o->scale, "Unit scale of the files to metres (0.001 for mm)")->check(CLI::PositiveNumber)->capture_default_str();
+  c->callback([o] { run(*o); });
+}
+
+}  // namespace ahtsim::cli
