@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
-add_executable(ahtsim_bench bench_simulate.cpp)
+file(GLOB AHTSIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(ahtsim_bench ${AHTSIM_BENCH_SOURCES})
 target_link_libraries(ahtsim_bench PRIVATE ahtsim_lib benchmark::benchmark)
+target_compile_definitions(ahtsim_bench PRIVATE AHTSIM_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
