@@ -101,7 +101,10 @@ TEST(Registration, IcpReportsFailureFromABadStart) {
   REQUIRE_GEOMETRY();
   for (const std::string bone : {"cerv4", "skull"}) {
     const TriangleMesh mesh = ahtsim::io::read_mesh(kGeometry + bone + ".vtp");
-    for (const Eigen::Vector3d& axis : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 1, 1)}) {
+    // Four axes on the small vertebra, two on the skull (whose stalls take longer).
+    std::vector<Eigen::Vector3d> axes = {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 1, 1)};
+    if (bone == "cerv4") axes.insert(axes.end(), {Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1)});
+    for (const Eigen::Vector3d& axis : axes) {
       const Eigen::Isometry3d truth(Eigen::AngleAxisd(170 * M_PI / 180, axis.normalized()));
       const TriangleMesh fixed = moved_noisy_copy(mesh, truth, 1e-4, 5);
       for (auto metric : {IcpMetric::kPointToPoint, IcpMetric::kPointToPlane}) {

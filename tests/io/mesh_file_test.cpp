@@ -4,7 +4,10 @@
 // format, and malformed files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <string>
@@ -148,6 +151,38 @@ TEST(VtpMesh, CompressedRoundTripSpansSeveralZlibBlocks) {
     const TriangleMesh back = ahtsim::io::parse_vtp_mesh(ahtsim::io::vtp_mesh_text(m, {format, true, false}), "big.vtp");
     EXPECT_TRUE(back.vertices_m == m.vertices_m);
   }
+}
+
+// Hand-made inline binary arrays: big-endian data, and header and data base64-encoded in one
+// stream (both legal VTK; the writer produces neither).
+template <class T>
+std::string big_endian_bytes(const std::vector<T>& values) {
+  std::string out;
+  for (T v : values) {
+    char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));
+    std::reverse(b, b + sizeof(T));  // the tests run on little-endian hosts
+    out.append(b, sizeof(T));
+  }
+  return out;
+}
+
+TEST(VtpMesh, ReadsBigEndianDataAndHeaderEncodedWithItsData) {
+  const std::vector<double> xyz = {0, 0, 0, 0.25, 0, 0, 0, 0.5, 0};
+  const std::vector<std::int32_t> conn = {0, 1, 2}, offsets = {3};
+  auto array = [](const std::string& data) {
+    const std::uint32_t n = static_cast<std::uint32_t>(data.size());
+    return ahtsim::io::encode_base64(big_endian_bytes(std::vector<std::uint32_t>{n}) + data);
+  };
+  const std::string text = R"(<VTKFile type="PolyData" byte_order="BigEndian"><PolyData><Piece NumberOfPoints="3" NumberOfPolys="1">
+<Points><DataArray type="Float64" NumberOfComponents="3" format="binary">)" + array(big_endian_bytes(xyz)) +
+                           R"(</DataArray></Points><Polys><DataArray type="Int32" Name="connectivity" format="binary">)" +
+                           array(big_endian_bytes(conn)) + R"(</DataArray><DataArray type="Int32" Name="offsets" format="binary">)" +
+                           array(big_endian_bytes(offsets)) + "</DataArray></Polys></Piece></PolyData></VTKFile>";
+  const TriangleMesh m = ahtsim::io::parse_vtp_mesh(text, "big-endian.vtp");
+  EXPECT_EQ(m.vertices_m(0, 1), 0.25);
+  EXPECT_EQ(m.vertices_m(1, 2), 0.5);
+  EXPECT_EQ(m.triangles(2, 0), 2);
 }
 
 TEST(ObjMesh, RoundTripsAndFanTriangulates) {

@@ -133,14 +133,15 @@ void finish(RegistrationResult& r, const TriangleMesh& moving, const TriangleMes
   if (!r.converged) return;  // ran out of iterations: reason already set
   if (r.rms_distance_m > r.acceptable_rms_m) {
     r.converged = false;
-    r.reason = fmt::format("stopped in a local minimum with RMS distance {:.4g} mm > acceptable {:.4g} mm "
-                           "(a poor initial guess, or meshes that do not match)",
-                           1e3 * r.rms_distance_m, 1e3 * r.acceptable_rms_m);
+    r.reason = fmt::format("{}, but the RMS distance {:.4g} mm exceeds the acceptable {:.4g} mm: a local minimum (poor "
+                           "initial guess), or meshes that differ more than accepted (raise the acceptable RMS for "
+                           "different bones)",
+                           r.reason, 1e3 * r.rms_distance_m, 1e3 * r.acceptable_rms_m);
   } else if (!std::isnan(r.normal_agreement) && r.normal_agreement < o.min_normal_agreement) {
     r.converged = false;
-    r.reason = fmt::format("stopped in a local minimum where paired surface normals disagree (mean cosine {:.3f} < {:.3f}): "
-                           "probably matched flipped; try another initial guess",
-                           r.normal_agreement, o.min_normal_agreement);
+    r.reason = fmt::format("{}, but paired surface normals disagree (mean cosine {:.3f} < {:.3f}): a local minimum, "
+                           "probably matched turned round; try another initial guess",
+                           r.reason, r.normal_agreement, o.min_normal_agreement);
   }
 }
 

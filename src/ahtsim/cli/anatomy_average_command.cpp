@@ -1,6 +1,7 @@
 // `ahtsim anatomy average MESH... --out mean.vtp`: the average shape of one bone across
 // meshes, with the per-vertex spread (anatomy/average_shape).
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include <fmt/format.h>
@@ -21,6 +22,7 @@ struct AverageOptions {
   std::string method = "point";
   std::size_t reference = 0;
   double scale = 1.0;
+  double acceptable_rms_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 void print_summary(const anatomy::AverageShape& a) {
@@ -42,6 +44,7 @@ void run(const AverageOptions& o) {
   anatomy::AverageShapeOptions options;
   options.correspondence = o.correspondence == "known" ? anatomy::Correspondence::kKnown : anatomy::Correspondence::kNearestNeighbour;
   options.reference = o.reference;
+  options.icp.acceptable_rms_m = o.acceptable_rms_m;
   options.icp.metric = o.method == "plane" ? anatomy::IcpMetric::kPointToPlane : anatomy::IcpMetric::kPointToPoint;
   const anatomy::AverageShape a = anatomy::average_shape(meshes, options);
   print_summary(a);
@@ -75,6 +78,10 @@ void add_anatomy_average(CLI::App& anatomy) {
   c->add_option("--method", o->method, "ICP metric for --correspondence nearest: point or plane")
       ->check(CLI::IsMember({"point", "plane"}))
       ->capture_default_str();
+  c->add_option("--acceptable-rms", o->acceptable_rms_m,
+                "ICP alignment accepted only if its RMS pair distance is at most this (m); default 1 % of the reference's "
+                "bounding-box diagonal — raise it to the expected shape difference between subjects")
+      ->check(CLI::PositiveNumber);
   c->add_option("--reference", o->reference, "Index (0-based) of the reference mesh among MESHES")->capture_default_str();
   c->add_option("--scale", o->scale, "Unit scale of the files to metres (0.001 for mm)")->check(CLI::PositiveNumber)->capture_default_str();
   c->callback([o] { run(*o); });

@@ -433,7 +433,9 @@ std::string vtp_mesh_text(const anatomy::TriangleMesh& mesh, const VtpWriteOptio
   std::string s = "<?xml version=\"1.0\"?>\n";
   s += fmt::format(R"(<VTKFile type="PolyData" version="1.0" byte_order="LittleEndian" header_type="{}"{}>)",
                    o.header_uint64 ? "UInt64" : "UInt32", binary && o.zlib ? R"( compressor="vtkZLibDataCompressor")" : "");
-  s += "\n  <!-- ahtsim triangle mesh, metres -->\n  <PolyData>\n";
+  std::string source = mesh.source.empty() ? "(none)" : mesh.source;
+  for (std::size_t i; (i = source.find("--")) != std::string::npos;) source.replace(i, 2, "- -");  // not allowed in XML comments
+  s += "\n  <!-- ahtsim triangle mesh, metres; source: " + source + " -->\n  <PolyData>\n";
   s += fmt::format(R"(    <Piece NumberOfPoints="{}" NumberOfVerts="0" NumberOfLines="0" NumberOfStrips="0" NumberOfPolys="{}">)",
                    mesh.vertex_count(), mesh.triangle_count());
   s += "\n      <Points>\n        " + points + "\n      </Points>\n      <Polys>\n        " + conn + "\n        " + offs +
