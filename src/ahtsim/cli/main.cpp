@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   ahtsim::cli::add_study_command(app);
   ahtsim::cli::add_thresholds_command(app);
   ahtsim::cli::add_imu_command(app);
+  ahtsim::cli::add_anatomy_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
