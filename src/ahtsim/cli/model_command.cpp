@@ -7,6 +7,7 @@
 #include "ahtsim/cli/commands.h"
 #include "ahtsim/io/embedded_files.h"
 #include "ahtsim/io/model_file.h"
+#include "ahtsim/io/osim/osim_writer.h"
 #include "ahtsim/model/fields.h"
 #include "ahtsim/model/validate.h"
 #include "ahtsim/tools/contact_onset.h"
@@ -41,7 +42,11 @@ void show(const ShowOptions& o) {
   std::cout << "\njoints and passive laws:\n";
   for (const auto& j : m.joints) {
     std::string coords;
-    for (const auto& c : j.coordinates) coords += (coords.empty() ? "" : ", ") + c.name + " (" + to_string(c.axis) + ")";
+    for (const auto& c : j.coordinates)
+      coords += (coords.empty() ? "" : ", ") + c.name +
+                (j.spatial_transform.empty() ? " (" + to_string(c.axis) + ")" : "") + (c.locked ? " locked" : "") +
+                (c.prescribed ? " prescribed" : "");
+    if (!j.spatial_transform.empty()) coords = "general (custom) joint: " + coords;
     std::cout << fmt::format("  {:<6} {:>6} -> {:<6} at y = {:+.4f} m in parent; {}\n", j.name, j.parent, j.child,
                              j.frame_in_parent.position_m[1], coords.empty() ? "welded" : coords);
   }
@@ -56,6 +61,14 @@ void show(const ShowOptions& o) {
                                lin.stiffness_Nm_per_rad, lin.damping_Nms_per_rad, lin.zero_angle_rad);
     }
   }
+  for (const auto& f : m.expression_forces)
+    std::cout << fmt::format("  {:<14} expression on {}: {}\n", f.name, f.coordinate, f.expression);
+  for (const auto& f : m.limit_forces)
+    std::cout << fmt::format("  {:<14} limits on {}: [{:.4g}, {:.4g}]  k {:.4g}/{:.4g}  c {:.4g}  width {:.4g} (SI)\n", f.name,
+                             f.coordinate, f.lower_limit, f.upper_limit, f.lower_stiffness, f.upper_stiffness, f.damping, f.transition);
+  for (const auto& b : m.bushings)
+    std::cout << fmt::format("  {:<14} bushing {} - {}: k_rot ({}, {}, {}) N·m/rad\n", b.name, b.body1, b.body2,
+                             b.rotational_stiffness_Nm_per_rad[0], b.rotational_stiffness_Nm_per_rad[1], b.rotational_stiffness_Nm_per_rad[2]);
   std::cout << "\ncontact surfaces:\n";
   for (const auto& s : m.surfaces)
     std::cout << fmt::format("  {:<8} on {:<8} {:<10} R {:.3f} m at ({:.3f}, {:.3f}, {:.3f})  E {:.4g} Pa  c {:.3g} s/m\n", s.name,
@@ -101,13 +114,26 @@ void add_model_command(CLI::App& app) {
   s->add_option("model", so->model, "Reference model name or model file")->required();
   s->add_flag("--fields", so->fields, "Also list every field path (for --set)");
   s->callback([so] { show(*so); });
-  auto eo = std::make_shared<std::pair<std::string, std::string>>();
-  CLI::App* e = c->add_subcommand("export", "Write a model as an ahtsim model file (TOML)");
-  e->add_option("model", eo->first, "Reference model name or model file")->required();
-  e->add_option("--out", eo->second, "Output file (.toml)")->required();
+  struct ExportOptions {
+    std::string model, out, format = "toml";
+  };
+  auto eo = std::make_shared<ExportOptions>();
+  CLI::App* e = c->add_subcommand("export", "Write a model as an ahtsim model file (TOML) or an OpenSim 4 model (.osim)");
+  e->footer(
+      "Examples:\n"
+      "  ahtsim model export infant-4.5mo --out infant.toml\n"
+      "  ahtsim model export infant-4.5mo --format osim --out infant.osim\n"
+      "  ahtsim model export arm26.osim --format osim   # writes arm26.osim in the current folder\n"
+      "OpenSim export: see docs/opensim.md (the torso's base joint is written locked; prescribe it to shake)");
+  e->add_option("model", eo->model, "Reference model name or model file (.toml or .osim)")->required();
+  e->add_option("--format", eo->format, "toml (ahtsim) or osim (OpenSim 4)")->check(CLI::IsMember({"toml", "osim"}))->capture_default_str();
+  e->add_option("--out", eo->out, "Output file (default: <model name>.toml or .osim)");
   e->callback([eo] {
-    io::write_model_file(io::load_model(eo->first), eo->second);
-    std::cout << "wrote " << eo->second << "\n";
+    const Model m = io::load_model(eo->model);
+    const std::string out = eo->out.empty() ? m.name + "." + eo->format : eo->out;
+    if (eo->format == "osim") io::write_osim_file(m, out);
+    else io::write_model_file(m, out);
+    std::cout << "wrote " << out << "\n";
   });
 }
 

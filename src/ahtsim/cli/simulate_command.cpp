@@ -76,6 +76,7 @@ void add_simulate_command(CLI::App& app) {
       "  ahtsim simulate --model infant-4.5mo --shake arc --out out/arc\n"
       "  ahtsim simulate --shake linear --frequency 3 --set damping=0.3 --accuracy 1e-7\n"
       "  ahtsim simulate --model my-model.toml --amplitudes 0.26,0.39,0.22 --phase 1.57\n"
+      "  ahtsim simulate --model double_pendulum.osim --still --head rod2 --duration 2\n"
       "Outputs: DIR/timeseries.csv, DIR/timeseries.sto (OpenSim), DIR/summary.json");
   c->add_option("--model", o->settings.model, "Reference model name (see `ahtsim model list`) or model file")->capture_default_str();
   c->add_option("--shaker", o->settings.shaker, "Shipped shaker name or shaker file")->capture_default_str();
@@ -85,6 +86,9 @@ void add_simulate_command(CLI::App& app) {
   c->add_option("--amplitudes", o->amplitudes, "Shoulder, elbow, wrist amplitudes SH,EL,WR (rad)");
   c->add_option("--phase", o->settings.phase_rad, "Phase of elbow and wrist relative to the shoulder (rad)");
   c->add_option("--base-csv", o->settings.base_csv, "Measured base pose CSV (time, x, y, pitch) instead of the shaker arm")->check(CLI::ExistingFile);
+  c->add_flag("--still", o->settings.still_base, "Hold the base at rest instead of shaking it (free motion under gravity)");
+  c->add_option("--head", o->settings.head_body, "Body whose kinematics are the outputs (default: the model's head; .osim: last body)");
+  c->add_option("--base", o->settings.base_body, "OpenSim models: the body to prescribe, attached to ground (default: ground)");
   c->add_option("--base-cutoff", o->settings.base_cutoff_hz, "Smoothing-spline cutoff for --base-csv (Hz)")->check(CLI::PositiveNumber)->capture_default_str();
   c->add_option("--set", o->sets, "Set a model parameter or field: name=value (repeatable)");
   c->add_option("--duration", o->settings.duration_s, "Shaking time after settling (s); default 5")->check(CLI::PositiveNumber);

@@ -1,11 +1,13 @@
 #include "ahtsim/io/model_file.h"
 
 #include <functional>
+#include <iostream>
 #include <sstream>
 
 #include "ahtsim/error.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/embedded_files.h"
+#include "ahtsim/io/osim/osim_reader.h"
 #include "ahtsim/io/toml_table.h"
 #include "ahtsim/model/fields.h"
 #include "ahtsim/model/validate.h"
@@ -476,15 +478,54 @@ Model parse_model(const std::string& text, const std::string& origin) {
 
 Model read_model_file(const std::string& path) { return parse_model(read_text_file(path), path); }
 
-std::string format_model(const Model& model) { return Writer{model, {}}.run(); }
+std::optional<std::string> toml_cannot_hold(const Model& m) {
+  if (!m.expression_forces.empty()) return "expression-based coordinate forces";
+  if (!m.limit_forces.empty()) return "coordinate limit forces";
+  if (!m.bushings.empty()) return "bushing forces";
+  for (const auto& j : m.joints) {
+    if (!j.spatial_transform.empty()) return "the general (custom) joint " + j.name;
+    for (const auto& q : j.coordinates)
+      if (q.locked || q.prescribed || q.clamped) return "the locked, prescribed or clamped coordinate " + q.name;
+  }
+  return std::nullopt;
+}
+
+std::string format_model(const Model& model) {
+  if (auto what = toml_cannot_hold(model))
+    throw Error("model '" + model.name + "': the ahtsim model format cannot hold " + *what +
+                " (yet); write it as an OpenSim model (--format osim)");
+  return Writer{model, {}}.run();
+}
 
 void write_model_file(const Model& model, const std::string& path) {
   write_file_atomically(path, format_model(model));
 }
 
-Model load_model(const std::string& name_or_path) {
+Model load_model(const std::string& name_or_path) { return load_model(name_or_path, ModelLoadOptions{}); }
+
+bool is_osim_path(const std::string& path) {
+  return path.size() > 5 && path.compare(path.size() - 5, 5, ".osim") == 0;
+}
+
+Model load_model(const std::string& name_or_path, const ModelLoadOptions& options) {
+  if (is_osim_path(name_or_path)) {
+    OsimImportOptions o;
+    o.base_body = options.base_body;
+    o.head_body = options.head_body;
+    OsimImport imported = read_osim_file(name_or_path, o);
+    if (const std::string w = imported.warning(); !w.empty())
+      (options.warnings ? *options.warnings : std::cerr) << name_or_path << ": warning: " << w << "\n";
+    return imported.model;
+  }
+  if (!options.base_body.empty())
+    throw Error("--base " + options.base_body + ": only an OpenSim (.osim) model takes a base body option");
   NamedText f = read_shipped_or_file("models", name_or_path, "--model");
-  return parse_model(f.text, f.origin);
+  Model m = parse_model(f.text, f.origin);
+  if (!options.head_body.empty()) {
+    m.head_body = options.head_body;
+    validate(m, "--head");
+  }
+  return m;
 }
 
 }  // namespace ahtsim::io

@@ -38,6 +38,10 @@ std::optional<Axis> axis_from_string(const std::string& text) {
   return std::nullopt;
 }
 
+bool operator==(const ScalarFunction& a, const ScalarFunction& b) {
+  return a.kind == b.kind && a.coefficients == b.coefficients && a.x == b.x && a.y == b.y && a.inner == b.inner;
+}
+
 bool is_rotation(Axis axis) {
   return axis == Axis::kRotationX || axis == Axis::kRotationY || axis == Axis::kRotationZ;
 }

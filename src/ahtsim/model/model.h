@@ -15,6 +15,8 @@
 #include <variant>
 #include <vector>
 
+#include "ahtsim/model/function.h"
+
 namespace ahtsim {
 
 using Vec3 = std::array<double, 3>;
@@ -45,12 +47,34 @@ struct Coordinate {
   double default_speed = 0.0;  ///< rad/s or m/s
   double range_min = -1e30;    ///< informative (OpenSim range); not enforced by a force
   double range_max = 1e30;
+  /// OpenSim `clamped`: informative (OpenSim clamps a clamped coordinate only where its
+  /// value is set, e.g. in inverse kinematics, never in forward dynamics).
+  bool clamped = false;
+  /// Held at default_value by a constraint (OpenSim `locked`).
+  bool locked = false;
+  /// Follows prescribed_function(t) by a constraint (OpenSim `prescribed`).
+  bool prescribed = false;
+  std::optional<ScalarFunction> prescribed_function;  ///< of time (s)
+};
+
+/// One axis of a general joint's spatial transform (OpenSim CustomJoint TransformAxis): a
+/// rotation about, or a translation along, `axis` (a direction in the parent's joint
+/// frame) by function(coordinate), or by the constant function when no coordinate is named.
+struct TransformAxis {
+  Vec3 axis{0, 0, 1};
+  std::string coordinate;  ///< a coordinate of this joint, or empty
+  ScalarFunction function = ScalarFunction::constant(0.0);
+  int coordinate_index = -1;  ///< resolved by validate(): index within the joint's coordinates
 };
 
 /// A joint places the child's joint frame relative to the parent's joint frame through its
 /// coordinates (SPEC §1). The reference models use one sagittal rotation (kRotationZ); the
 /// representation holds up to six coordinates, at most one per axis, applied as
 /// translations then X-Y-Z body-fixed rotations (SPEC §1, OpenSim CustomJoint semantics).
+/// A general joint (an OpenSim CustomJoint) instead has a `spatial_transform` of exactly six
+/// axes, three rotations then three translations, each mapping a coordinate through a
+/// function (MobilizedBody::FunctionBased, as OpenSim builds it); its coordinates' `axis`
+/// is then unused.
 struct Joint {
   std::string name;
   std::string parent;
@@ -58,6 +82,7 @@ struct Joint {
   FrameOffset frame_in_parent;
   FrameOffset frame_in_child;
   std::vector<Coordinate> coordinates;
+  std::vector<TransformAxis> spatial_transform;  ///< empty, or six axes (rx ry rz tx ty tz order of use)
   // Resolved by validate():
   int parent_index = -1;  ///< -1 = ground
   int child_index = -1;
@@ -109,6 +134,48 @@ struct ContactSurface {
   int body_index = -1;  ///< resolved by validate()
 };
 
+/// A generalized force on one coordinate given by an expression in q and qdot (OpenSim
+/// ExpressionBasedCoordinateForce). The expression uses the variables `q` (rad or m) and
+/// `qdot`, + - * / ^, parentheses, exp log sqrt sin cos tan abs min max and step(x)
+/// (1 for x ≥ 0, else 0), a subset that OpenSim's Lepton parser and muparser share.
+struct ExpressionForce {
+  std::string name;
+  std::string coordinate;
+  std::string expression;
+  int joint_index = -1;       ///< resolved by validate()
+  int coordinate_index = -1;
+};
+
+/// OpenSim CoordinateLimitForce in SI units (rad or m): stiff springs beyond each limit,
+/// switched on over a transition width by a quintic step, with damping switched alike.
+struct CoordinateLimitForce {
+  std::string name;
+  std::string coordinate;
+  double upper_stiffness = 0.0;  ///< N·m/rad or N/m
+  double upper_limit = 0.0;      ///< rad or m
+  double lower_stiffness = 0.0;
+  double lower_limit = 0.0;
+  double damping = 0.0;          ///< N·m·s/rad or N·s/m
+  double transition = 0.0;       ///< rad or m
+  int joint_index = -1;          ///< resolved by validate()
+  int coordinate_index = -1;
+};
+
+/// Linear bushing between a frame on body1 and a frame on body2 (OpenSim BushingForce,
+/// Simbody Force::LinearBushing): deflection = body-fixed X-Y-Z angles and translation of
+/// frame2 in frame1; generalized force −K q − D q̇ per deflection component.
+struct Bushing {
+  std::string name;
+  std::string body1, body2;
+  FrameOffset frame1, frame2;
+  Vec3 rotational_stiffness_Nm_per_rad{0, 0, 0};
+  Vec3 translational_stiffness_N_per_m{0, 0, 0};
+  Vec3 rotational_damping_Nms_per_rad{0, 0, 0};
+  Vec3 translational_damping_Ns_per_m{0, 0, 0};
+  int body1_index = -1;  ///< resolved by validate()
+  int body2_index = -1;
+};
+
 /// Two surfaces that may touch; surfaces never touch outside a declared pair (SPEC §4).
 struct ContactPair {
   std::string name;
@@ -152,6 +219,10 @@ struct InitialState {
   double settle_duration_s = 0.0;
 };
 
+/// The base body of a model imported from OpenSim whose joints hang from ground has this
+/// name: a stand-in for OpenSim's Ground, moved (or held still) by the base motion.
+inline constexpr const char* kGroundBodyName = "ground";
+
 struct Model {
   std::string name;
   std::string description;
@@ -161,6 +232,9 @@ struct Model {
   std::vector<Body> bodies;
   std::vector<Joint> joints;
   std::vector<JointLaw> laws;
+  std::vector<ExpressionForce> expression_forces;
+  std::vector<CoordinateLimitForce> limit_forces;
+  std::vector<Bushing> bushings;
   std::vector<ContactSurface> surfaces;
   std::vector<ContactPair> pairs;
   std::vector<Imu> imus;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "ahtsim/error.h"
 #include "ahtsim/model/fields.h"
@@ -46,19 +47,56 @@ struct Checker {
 void check_inertia(const Checker& c, const Body& b) {
   const auto& I = b.inertia_kgm2;
   const std::string p = "bodies." + b.name + ".inertia_kgm2";
+  // Zero moments are allowed (point masses, as OpenSim models have them); negative are not.
   for (int i = 0; i < 3; ++i)
-    c.positive(p + "." + std::string(i == 0 ? "Ixx" : i == 1 ? "Iyy" : "Izz"), I[i]);
+    c.non_negative(p + "." + std::string(i == 0 ? "Ixx" : i == 1 ? "Iyy" : "Izz"), I[i]);
   // Principal moments of a real body obey the triangle inequality (with a relative
   // tolerance for the planar/thin limits that data tables round to).
   const double tol = 1e-9 * (I[0] + I[1] + I[2]);
   if (I[0] + I[1] + tol < I[2] || I[1] + I[2] + tol < I[0] || I[0] + I[2] + tol < I[1])
     c.fail(p, Checker::num(I[0]) + ", " + Checker::num(I[1]) + ", " + Checker::num(I[2]),
            "moments violate the triangle inequality (no rigid body has them)");
-  // Positive definite (Sylvester's criterion on the full symmetric matrix).
+  // Positive definite (Sylvester's criterion on the full symmetric matrix); a point mass
+  // (all moments zero) is the one semi-definite case accepted.
   const double a = I[0], bb = I[1], cc = I[2], xy = I[3], xz = I[4], yz = I[5];
+  if (a == 0 && bb == 0 && cc == 0 && xy == 0 && xz == 0 && yz == 0) return;
   const double m2 = a * bb - xy * xy;
   const double det = a * (bb * cc - yz * yz) - xy * (xy * cc - yz * xz) + xz * (xy * yz - bb * xz);
-  if (!(m2 > 0) || !(det > 0)) c.fail(p, "", "inertia matrix is not positive definite");
+  if (!(a > 0) || !(m2 > 0) || !(det > 0)) c.fail(p, "", "inertia matrix is not positive definite");
+}
+
+void check_spatial_transform(const Checker& c, Joint& j) {
+  if (j.spatial_transform.empty()) return;
+  const std::string p = "joints." + j.name + ".spatial_transform";
+  if (j.spatial_transform.size() != 6) c.fail(p, "", "must have exactly six axes (three rotations, three translations)");
+  std::vector<bool> used(j.coordinates.size(), false);
+  for (size_t a = 0; a < 6; ++a) {
+    TransformAxis& t = j.spatial_transform[a];
+    const std::string ap = p + "[" + std::to_string(a) + "]";
+    const double n = std::sqrt(t.axis[0] * t.axis[0] + t.axis[1] * t.axis[1] + t.axis[2] * t.axis[2]);
+    if (!(n > 0) || !std::isfinite(n)) c.fail(ap + ".axis", "", "must be a non-zero direction");
+    t.coordinate_index = -1;
+    if (t.coordinate.empty()) {
+      if (t.function.kind != FunctionKind::kConstant || t.function.coefficients.size() != 1)
+        c.fail(ap + ".function", "", "an axis without a coordinate must have a constant function");
+      continue;
+    }
+    for (size_t i = 0; i < j.coordinates.size(); ++i)
+      if (j.coordinates[i].name == t.coordinate) t.coordinate_index = static_cast<int>(i);
+    if (t.coordinate_index < 0) c.fail(ap + ".coordinate", "\"" + t.coordinate + "\"", "is not a coordinate of this joint");
+    used[t.coordinate_index] = true;
+  }
+  for (size_t i = 0; i < used.size(); ++i)
+    if (!used[i]) c.fail("joints." + j.name + ".coordinates." + j.coordinates[i].name, "", "no axis of the spatial transform uses this coordinate");
+  if (j.coordinates.empty()) c.fail(p, "", "a general joint needs at least one coordinate (use a weld)");
+}
+
+// Index of the joint and coordinate named `name`, or fails at `path`.
+std::pair<int, int> find_coordinate(const Checker& c, const Model& m, const std::string& path, const std::string& name) {
+  for (size_t ji = 0; ji < m.joints.size(); ++ji)
+    for (size_t qi = 0; qi < m.joints[ji].coordinates.size(); ++qi)
+      if (m.joints[ji].coordinates[qi].name == name) return {static_cast<int>(ji), static_cast<int>(qi)};
+  c.fail(path, "\"" + name + "\"", "no joint has this coordinate");
 }
 
 }  // namespace
@@ -83,7 +121,7 @@ void validate(Model& m, const std::string& origin) {
   if (m.bodies.empty()) c.fail("bodies", "", "the model has no bodies");
 
   for (const auto& b : m.bodies) {
-    c.positive("bodies." + b.name + ".mass_kg", b.mass_kg);
+    c.non_negative("bodies." + b.name + ".mass_kg", b.mass_kg);
     check_inertia(c, b);
   }
   m.base_index = c.body(m, "base_body", m.base_body);
@@ -108,10 +146,20 @@ void validate(Model& m, const std::string& origin) {
       if (q.name.empty()) c.fail(p + ".coordinates", "", "a coordinate has no name");
       if (!coordinate_names.insert(q.name).second)
         c.fail(p + ".coordinates." + q.name, "", "coordinate name is used twice in the model");
-      if (!axes.insert(q.axis).second)
+      if (j.spatial_transform.empty() && !axes.insert(q.axis).second)
         c.fail(p + ".coordinates." + q.name + ".axis", to_string(q.axis), "two coordinates of one joint use the same axis");
+      if (q.prescribed && !q.prescribed_function)
+        c.fail(p + ".coordinates." + q.name + ".prescribed", "true", "a prescribed coordinate needs a prescribed_function");
+      if (q.prescribed && q.locked)
+        c.fail(p + ".coordinates." + q.name + ".locked", "true", "a coordinate cannot be both locked and prescribed");
     }
+    check_spatial_transform(c, j);
   }
+  // A massless body is accepted only where it cannot move relative to its parent (welded,
+  // as OpenSim models' frame-carrying bodies often are) or is the prescribed base.
+  for (const auto& j : m.joints)
+    if (m.bodies[j.child_index].mass_kg == 0 && !j.coordinates.empty())
+      c.fail("bodies." + j.child + ".mass_kg", "0", "must be a positive number (only a welded body may be massless)");
   for (size_t i = 0; i < m.bodies.size(); ++i) {
     if (static_cast<int>(i) == m.base_index) continue;
     if (parent_of[i] == -2)
@@ -146,6 +194,28 @@ void validate(Model& m, const std::string& origin) {
       c.non_negative(p + ".stiffness_Nm_per_rad", lin.stiffness_Nm_per_rad);
       c.non_negative(p + ".damping_Nms_per_rad", lin.damping_Nms_per_rad);
     }
+  }
+
+  c.unique_names(m.expression_forces, "expression_forces");
+  c.unique_names(m.limit_forces, "limit_forces");
+  c.unique_names(m.bushings, "bushings");
+  for (auto& f : m.expression_forces) {
+    std::tie(f.joint_index, f.coordinate_index) = find_coordinate(c, m, "expression_forces." + f.name + ".coordinate", f.coordinate);
+    if (f.expression.empty()) c.fail("expression_forces." + f.name + ".expression", "", "is empty");
+  }
+  for (auto& f : m.limit_forces) {
+    const std::string p = "limit_forces." + f.name;
+    std::tie(f.joint_index, f.coordinate_index) = find_coordinate(c, m, p + ".coordinate", f.coordinate);
+    c.non_negative(p + ".upper_stiffness", f.upper_stiffness);
+    c.non_negative(p + ".lower_stiffness", f.lower_stiffness);
+    c.non_negative(p + ".damping", f.damping);
+    c.positive(p + ".transition", f.transition);
+    if (!(f.lower_limit <= f.upper_limit)) c.fail(p + ".lower_limit", Checker::num(f.lower_limit), "must not exceed upper_limit");
+  }
+  for (auto& b : m.bushings) {
+    b.body1_index = c.body(m, "bushings." + b.name + ".body1", b.body1);
+    b.body2_index = c.body(m, "bushings." + b.name + ".body2", b.body2);
+    if (b.body1_index == b.body2_index) c.fail("bushings." + b.name, "", "both frames are on body '" + b.body1 + "'");
   }
 
   for (auto& s : m.surfaces) {

@@ -10,6 +10,7 @@
 #include "ahtsim/io/base_motion_csv.h"
 #include "ahtsim/io/csv_file.h"
 #include "ahtsim/io/model_file.h"
+#include "ahtsim/io/osim/osim_writer.h"
 #include "ahtsim/io/shaker_file.h"
 #include "ahtsim/io/sto_file.h"
 #include "ahtsim/model/fields.h"
@@ -34,7 +35,10 @@ std::string fingerprint(const std::string& text) {
 
 SimulateRun run_simulate(const SimulateSettings& st) {
   SimulateRun run;
-  run.model = io::load_model(st.model);
+  io::ModelLoadOptions load;
+  load.base_body = st.base_body;
+  load.head_body = st.head_body;
+  run.model = io::load_model(st.model, load);
   run.model_origin = st.model;
   for (const auto& [name, value] : st.sets) set_value(run.model, name, value);
   if (!st.sets.empty()) validate(run.model, "--set");
@@ -46,7 +50,10 @@ SimulateRun run_simulate(const SimulateSettings& st) {
   EngineChoice engine = choose_engine(st.engine, run.model, run.solver.integrator);
   run.engine_note = engine.note;
   std::unique_ptr<BaseMotion> base;
-  if (!st.base_csv.empty()) {
+  if (st.still_base && !st.base_csv.empty()) throw Error("--still and --base-csv exclude each other");
+  if (st.still_base) {
+    base = std::make_unique<FixedBaseMotion>();
+  } else if (!st.base_csv.empty()) {
     base = io::read_base_motion_csv(st.base_csv, st.base_cutoff_hz);
   } else {
     run.arm = io::load_shaker(st.shaker);
@@ -144,12 +151,14 @@ std::string format_summary_json(const SimulateRun& run) {
                             {"joints", joints}, {"within_limits", k.within_limits},
                             {"limits", "isometric, thesis Table 6.7, times the strength factor"}};
   }
-  const std::string model_text = io::format_model(run.model);
+  // The model as run: ahtsim's TOML where it can hold the model, else OpenSim XML.
+  const bool toml = !io::toml_cannot_hold(run.model);
+  const std::string model_text = toml ? io::format_model(run.model) : io::format_osim(run.model);
   json params = json::object();
   for (const auto& p : run.model.parameters) params[p.name] = p.value;
   j["model"] = {{"name", run.model.name}, {"requested", run.model_origin},
                 {"fingerprint_fnv1a64", fingerprint(model_text)}, {"parameters", params},
-                {"model_file", model_text}};
+                {"model_file", model_text}, {"model_file_format", toml ? "ahtsim-model/1" : "osim"}};
   return j.dump(2) + "\n";
 }
 

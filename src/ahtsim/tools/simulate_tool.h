@@ -28,6 +28,9 @@ struct SimulateSettings {
   std::optional<std::array<double, 3>> amplitudes_rad;
   std::optional<double> phase_rad;
   std::string base_csv;                   ///< measured base pose CSV instead of the arm
+  bool still_base = false;                ///< hold the base at rest (no shake): free motion under gravity
+  std::string head_body;                  ///< overrides the model's head body (outputs)
+  std::string base_body;                  ///< .osim models: the prescribed body (default ground)
   double base_cutoff_hz = 10.0;           ///< smoothing-spline cutoff for base_csv
   std::vector<std::pair<std::string, double>> sets;  ///< --set name=value, in order
   std::optional<double> duration_s;       ///< default 5 s

@@ -27,7 +27,13 @@ std::optional<std::string> chain_disqualification(const Model& m) {
   if (static_cast<int>(m.bodies.size()) > kMaxBodies)
     return "it has " + std::to_string(m.bodies.size()) + " bodies (the chain engine takes at most " + std::to_string(kMaxBodies) + ")";
   if (m.gravity_mps2[2] != 0.0) return "gravity has a z component";
+  if (!m.expression_forces.empty()) return "it has expression-based coordinate forces";
+  if (!m.limit_forces.empty()) return "it has coordinate limit forces";
+  if (!m.bushings.empty()) return "it has bushing forces";
   for (const auto& j : m.joints) {
+    if (!j.spatial_transform.empty()) return "joint '" + j.name + "' is a general (custom) joint";
+    for (const auto& q : j.coordinates)
+      if (q.locked || q.prescribed) return "coordinate '" + q.name + "' is locked or prescribed";
     if (j.coordinates.size() != 1 || j.coordinates[0].axis != Axis::kRotationZ)
       return "joint '" + j.name + "' is not a single rotation_z joint";
     if (!in_plane(j.frame_in_parent) || !in_plane(j.frame_in_child))

@@ -1,7 +1,10 @@
 #include "ahtsim/engine/simbody/simbody_system.h"
 
 #include "ahtsim/error.h"
+#include "ahtsim/laws/coordinate_limit.h"
+#include "ahtsim/laws/expression_force.h"
 #include "ahtsim/laws/joint_law.h"
+#include "ahtsim/numerics/scalar_function.h"
 
 namespace ahtsim {
 namespace {
@@ -57,6 +60,73 @@ class JointLawsImpl : public Force::Custom::Implementation {
   std::vector<MobilizedBody> mobods_;
 };
 
+// A ScalarFunction of one argument as a SimTK::Function (OpenSim's FunctionAdapter role).
+class EvaluatorFunction : public SimTK::Function {
+ public:
+  explicit EvaluatorFunction(const ScalarFunction& f) : f_(std::make_shared<numerics::FunctionEvaluator>(f)) {}
+  Real calcValue(const Vector& x) const override { return (*f_)(x[0], 0); }
+  Real calcDerivative(const Array_<int>& components, const Vector& x) const override {
+    return (*f_)(x[0], static_cast<int>(components.size()));
+  }
+  int getArgumentSize() const override { return 1; }
+  int getMaxDerivativeOrder() const override { return 3; }
+
+ private:
+  std::shared_ptr<const numerics::FunctionEvaluator> f_;
+};
+
+// The expression-based and limit forces on single coordinates, as one force element.
+class CoordinateForcesImpl : public Force::Custom::Implementation {
+ public:
+  CoordinateForcesImpl(const Model& model, const std::vector<MobilizedBody>& joint_mobods)
+      : limits_(model.limit_forces), mobods_(joint_mobods) {
+    for (const auto& f : model.expression_forces) {
+      expressions_.push_back(std::make_unique<laws::CompiledExpression>(f.expression, "expression_forces." + f.name));
+      expression_targets_.push_back({f.joint_index, f.coordinate_index});
+    }
+  }
+  void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<SimTK::Vec3>&, Vector& mobility) const override {
+    for (size_t k = 0; k < expressions_.size(); ++k) {
+      const auto [ji, qi] = expression_targets_[k];
+      const MobilizedBody& mb = mobods_[ji];
+      mb.applyOneMobilityForce(s, MobilizerUIndex(qi), (*expressions_[k])(mb.getOneQ(s, qi), mb.getOneU(s, qi)), mobility);
+    }
+    for (const auto& f : limits_) {
+      const MobilizedBody& mb = mobods_[f.joint_index];
+      const int qi = f.coordinate_index;
+      mb.applyOneMobilityForce(s, MobilizerUIndex(qi), laws::coordinate_limit_force(f, mb.getOneQ(s, qi), mb.getOneU(s, qi)), mobility);
+    }
+  }
+  Real calcPotentialEnergy(const State&) const override { return 0; }
+
+ private:
+  std::vector<std::unique_ptr<laws::CompiledExpression>> expressions_;
+  std::vector<std::pair<int, int>> expression_targets_;
+  std::vector<CoordinateLimitForce> limits_;
+  std::vector<MobilizedBody> mobods_;
+};
+
+// A general joint (OpenSim CustomJoint): FunctionBased with the spatial transform's axes
+// and functions, exactly as OpenSim's CustomJoint builds it.
+MobilizedBody make_general_joint(MobilizedBody& parent, const Joint& j, const Transform& X_PF, const SimTK::Body& body,
+                                 const Transform& X_BM) {
+  std::vector<const Function*> functions;
+  std::vector<std::vector<int>> inputs;
+  std::vector<SimTK::Vec3> axes;
+  for (const TransformAxis& t : j.spatial_transform) {
+    if (t.coordinate_index < 0) {
+      functions.push_back(new Function::Constant(t.function.coefficients[0], 0));
+      inputs.emplace_back();
+    } else {
+      functions.push_back(new EvaluatorFunction(t.function));
+      inputs.push_back({t.coordinate_index});
+    }
+    axes.push_back(UnitVec3(v3(t.axis)));
+  }
+  return MobilizedBody::FunctionBased(parent, X_PF, body, X_BM, static_cast<int>(j.coordinates.size()), functions,
+                                      inputs, axes);
+}
+
 // A joint mobilizer. One rotation_z coordinate: Pin about the joint frames' common z.
 // Otherwise FunctionBased: each used spatial axis follows its coordinate linearly, unused
 // axes are constant zero (OpenSim CustomJoint semantics, SPEC §1).
@@ -64,6 +134,7 @@ MobilizedBody make_joint(MobilizedBody& parent, const Joint& j, const ahtsim::Bo
   const Transform X_PF = to_transform(j.frame_in_parent);
   const Transform X_BM = to_transform(j.frame_in_child);
   const MassProperties mp = to_mass_properties(child);
+  if (!j.spatial_transform.empty()) return make_general_joint(parent, j, X_PF, SimTK::Body::Rigid(mp), X_BM);
   if (j.coordinates.size() == 1 && j.coordinates[0].axis == Axis::kRotationZ)
     return MobilizedBody::Pin(parent, X_PF, SimTK::Body::Rigid(mp), X_BM);
   if (j.coordinates.empty()) return MobilizedBody::Weld(parent, X_PF, SimTK::Body::Rigid(mp), X_BM);
@@ -124,6 +195,24 @@ SimbodySystem::SimbodySystem(const Model& m, const BaseMotion& base) : mobods(m.
     if (done == before) throw Error("model '" + m.name + "': joints do not form a tree rooted at the base");
   }
   Force::Custom(forces, new JointLawsImpl(m, joint_mobods));
+  if (!m.expression_forces.empty() || !m.limit_forces.empty())
+    Force::Custom(forces, new CoordinateForcesImpl(m, joint_mobods));
+  for (const Bushing& b : m.bushings) {
+    const SimTK::Vec3& kr = v3(b.rotational_stiffness_Nm_per_rad), kt = v3(b.translational_stiffness_N_per_m);
+    const SimTK::Vec3& dr = v3(b.rotational_damping_Nms_per_rad), dt = v3(b.translational_damping_Ns_per_m);
+    Force::LinearBushing(forces, mobods[b.body1_index], to_transform(b.frame1), mobods[b.body2_index],
+                         to_transform(b.frame2), Vec6(kr[0], kr[1], kr[2], kt[0], kt[1], kt[2]),
+                         Vec6(dr[0], dr[1], dr[2], dt[0], dt[1], dt[2]));
+  }
+  // Locked and prescribed coordinates (OpenSim builds both as Constraint::PrescribedMotion).
+  for (size_t ji = 0; ji < m.joints.size(); ++ji)
+    for (size_t i = 0; i < m.joints[ji].coordinates.size(); ++i) {
+      const Coordinate& q = m.joints[ji].coordinates[i];
+      if (!q.locked && !q.prescribed) continue;
+      const Function* f = q.locked ? static_cast<const Function*>(new Function::Constant(q.default_value, 1))
+                                   : new EvaluatorFunction(*q.prescribed_function);
+      Constraint::PrescribedMotion(matter, f, joint_mobods[ji].getMobilizedBodyIndex(), MobilizerQIndex(static_cast<int>(i)));
+    }
   for (const auto& pair : m.pairs) {
     const ContactSetIndex set = contacts.createContactSet();
     HuntCrossleyForce hc(forces, contacts, set);
