@@ -24,9 +24,11 @@ Recorder::Recorder(const Model& m, const Protocol& p) : model_(m), protocol_(p),
   add(series_, kColumnBaseY, "m");
   add(series_, "base_pitch", "rad");
   for (const auto& j : m.joints)
-    for (const auto& c : j.coordinates) add(series_, c.name, is_rotation(c.axis) ? "rad" : "m");
+    for (size_t i = 0; i < j.coordinates.size(); ++i)
+      add(series_, j.coordinates[i].name, coordinate_is_rotation(j, i) ? "rad" : "m");
   for (const auto& j : m.joints)
-    for (const auto& c : j.coordinates) add(series_, c.name + "_rate", is_rotation(c.axis) ? "rad/s" : "m/s");
+    for (size_t i = 0; i < j.coordinates.size(); ++i)
+      add(series_, j.coordinates[i].name + "_rate", coordinate_is_rotation(j, i) ? "rad/s" : "m/s");
   add(series_, "head_angle_rel_torso", "rad");
   for (const char* ax : {"x", "y", "z"}) add(series_, std::string("head_angular_velocity_") + ax, "rad/s");
   for (const char* ax : {"x", "y", "z"}) add(series_, std::string("head_angular_acceleration_") + ax, "rad/s^2");

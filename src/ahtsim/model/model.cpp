@@ -42,6 +42,13 @@ bool operator==(const ScalarFunction& a, const ScalarFunction& b) {
   return a.kind == b.kind && a.coefficients == b.coefficients && a.x == b.x && a.y == b.y && a.inner == b.inner;
 }
 
+bool coordinate_is_rotation(const Joint& j, size_t index) {
+  if (j.spatial_transform.empty()) return is_rotation(j.coordinates[index].axis);
+  for (size_t a = 0; a < 3 && a < j.spatial_transform.size(); ++a)
+    if (j.spatial_transform[a].coordinate == j.coordinates[index].name) return true;
+  return false;
+}
+
 bool is_rotation(Axis axis) {
   return axis == Axis::kRotationX || axis == Axis::kRotationY || axis == Axis::kRotationZ;
 }

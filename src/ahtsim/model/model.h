@@ -256,5 +256,8 @@ struct Model {
 std::string to_string(Axis axis);
 std::optional<Axis> axis_from_string(const std::string& text);
 bool is_rotation(Axis axis);
+/// True when coordinate `index` of `joint` is an angle (rad) rather than a length (m): its
+/// axis, or, for a general joint, whether it drives one of the three rotations.
+bool coordinate_is_rotation(const Joint& joint, size_t index);
 
 }  // namespace ahtsim

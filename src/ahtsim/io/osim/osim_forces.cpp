@@ -146,7 +146,7 @@ void coordinate_force(Context& c, const pugi::xml_node& f) {
     lin.damping_Nms_per_rad = c.doc.number(f, "viscosity", 0.0);
     c.model.laws.push_back({name, coordinate, lin, -1, -1});
   } else {  // CoordinateLimitForce: OpenSim gives rotational quantities per degree
-    const double w = is_rotational(*j, qi) ? kDegree : 1.0;
+    const double w = coordinate_is_rotation(*j, qi) ? kDegree : 1.0;
     CoordinateLimitForce l;
     l.name = name, l.coordinate = coordinate;
     l.upper_stiffness = c.doc.number(f, "upper_stiffness", 1.0) / w;

@@ -146,13 +146,6 @@ Coordinate read_coordinate(const XmlDocument& doc, const pugi::xml_node& node) {
   return q;
 }
 
-bool is_rotational(const Joint& j, size_t qi) {
-  if (j.spatial_transform.empty()) return is_rotation(j.coordinates[qi].axis);
-  for (int a = 0; a < 3; ++a)
-    if (j.spatial_transform[a].coordinate == j.coordinates[qi].name) return true;
-  return false;
-}
-
 void read_joints(Context& c, const pugi::xml_node& jointset) {
   for (const auto& node : set_objects(jointset)) {
     Joint j = read_kinematics(c.doc, node);

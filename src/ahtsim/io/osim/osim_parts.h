@@ -44,7 +44,5 @@ void read_joints(Context& c, const pugi::xml_node& jointset);
 void read_nested_joint(Context& c, const pugi::xml_node& joint, const std::string& child);
 /// ForceSet and ContactGeometrySet.
 void read_forces(Context& c, const pugi::xml_node& model_node);
-/// True when coordinate `qi` of joint `j` rotates (OpenSim's Rotational motion type).
-bool is_rotational(const Joint& j, size_t qi);
 
 }  // namespace ahtsim::io::osim

@@ -168,14 +168,15 @@ void read_markers(Context& c, const pugi::xml_node& model) {
 
 // Makes `base` the prescribed base: its one joint to ground is dropped (the base motion
 // replaces it). Returns a note for the warning.
-void take_base_joint(Context& c, const std::string& base, const pugi::xml_node& model) {
+void take_base_joint(Context& c, const std::string& base, const pugi::xml_node& model, bool note) {
   auto& joints = c.model.joints;
   for (size_t i = 0; i < joints.size(); ++i)
     if (joints[i].child == base) {
       if (joints[i].parent != kGroundBodyName)
         c.doc.fail(model, "base body \"" + base + "\" is not attached to ground (its parent is \"" + joints[i].parent + "\")");
-      c.approximations.push_back("joint " + joints[i].name + " of base body " + base +
-                                 " replaced by ahtsim's prescribed base motion");
+      if (note)  // not for ahtsim's own exported base joint: that is its documented form
+        c.approximations.push_back("joint " + joints[i].name + " of base body " + base +
+                                   " replaced by ahtsim's prescribed base motion");
       joints.erase(joints.begin() + static_cast<long>(i));
       return;
     }
@@ -244,7 +245,7 @@ OsimImport parse_osim(const std::string& text, const std::string& origin, const 
   const std::string base = !options.base_body.empty() ? options.base_body : note.base_body;
   if (!base.empty() && base != kGroundBodyName) {
     if (m.find_body(base) < 0) doc.fail(model, "base body \"" + base + "\" is not a body of this model");
-    take_base_joint(c, base, model);
+    take_base_joint(c, base, model, !options.base_body.empty());
     m.bodies.erase(m.bodies.begin());  // no ground body: nothing else may hang from ground
     for (const auto& j : m.joints)
       if (j.parent == kGroundBodyName)

@@ -99,14 +99,6 @@ Joint base_joint(const Model& m) {
   return j;
 }
 
-bool rotational(const Model& m, int ji, int qi) {
-  const Joint& j = m.joints[ji];
-  if (j.spatial_transform.empty()) return is_rotation(j.coordinates[qi].axis);
-  for (int a = 0; a < 3; ++a)
-    if (j.spatial_transform[a].coordinate == j.coordinates[qi].name) return true;
-  return false;
-}
-
 void forces(pugi::xml_node set, const Model& m) {
   for (const auto& l : m.laws) {
     if (const auto* e = std::get_if<ExponentialLaw>(&l.law)) {
@@ -128,7 +120,7 @@ void forces(pugi::xml_node set, const Model& m) {
     prop(n, "expression", f.expression);
   }
   for (const auto& f : m.limit_forces) {
-    const double w = rotational(m, f.joint_index, f.coordinate_index) ? kDegree : 1.0;
+    const double w = coordinate_is_rotation(m.joints[f.joint_index], f.coordinate_index) ? kDegree : 1.0;
     pugi::xml_node n = named(set, "CoordinateLimitForce", f.name);
     prop(n, "coordinate", f.coordinate);
     prop(n, "upper_stiffness", number_text(f.upper_stiffness * w));
