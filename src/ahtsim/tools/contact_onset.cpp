@@ -20,7 +20,7 @@ struct Posed {
     for (size_t ji = 0; ji < m.joints.size(); ++ji)
       for (size_t i = 0; i < m.joints[ji].coordinates.size(); ++i)
         sys.joint_mobods[ji].setOneQ(state, static_cast<int>(i),
-                                     is_rotation(m.joints[ji].coordinates[i].axis) ? theta : 0.0);
+                                     coordinate_is_rotation(m.joints[ji], i) ? theta : 0.0);
     sys.system.realize(state, SimTK::Stage::Position);
     const ContactSurface& a = m.surfaces[pr.surface1_index];
     const ContactSurface& b = m.surfaces[pr.surface2_index];
@@ -60,7 +60,7 @@ std::vector<ContactOnset> contact_onsets(const Model& model) {
   Posed posed(model);
   int rotational = 0;
   for (const auto& j : model.joints)
-    for (const auto& c : j.coordinates) rotational += is_rotation(c.axis) ? 1 : 0;
+    for (size_t i = 0; i < j.coordinates.size(); ++i) rotational += coordinate_is_rotation(j, i) ? 1 : 0;
   std::vector<ContactOnset> out;
   for (const auto& pr : model.pairs) {
     ContactOnset o;
