@@ -36,7 +36,10 @@ TEST(OsimRoundTrip, EveryShippedModelComesBackIdentical) {
     // The TOML text holds every field of the model: equal texts, equal models.
     EXPECT_EQ(io::format_model(back.model), io::format_model(without_provenance(original))) << name;
     ASSERT_EQ(back.model.laws.size(), original.laws.size());
-    EXPECT_TRUE(std::holds_alternative<ExponentialLaw>(back.model.laws[0].law)) << name;
+    // Each law comes back as the same kind (the exponential neck law is recognised in its
+    // expression, a linear law is a SpringGeneralizedForce), so the chain engine still qualifies.
+    for (size_t i = 0; i < original.laws.size(); ++i)
+      EXPECT_EQ(back.model.laws[i].law.index(), original.laws[i].law.index()) << name << " law " << i;
   }
 }
 

@@ -1,7 +1,9 @@
 // Forces of an .osim document: HuntCrossleyForce with ContactSphere / ContactHalfSpace,
 // ExpressionBasedCoordinateForce, SpringGeneralizedForce (= ahtsim's linear law),
 // CoordinateLimitForce, BushingForce. Any other force is listed as skipped.
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "ahtsim/io/osim/osim_neck_law.h"
@@ -202,10 +204,25 @@ void read_forces(Context& c, const pugi::xml_node& model) {
       else if (type == "BushingForce") bushing(c, f);
       else c.skipped.push_back(type + " " + f.attribute("name").value());
     }
-  if (pugi::xml_node set = model.child("ContactGeometrySet"))
-    for (const auto& g : set_objects(set))
+  if (pugi::xml_node set = model.child("ContactGeometrySet")) {
+    std::map<std::string, size_t> rank;  // the file's geometry order
+    for (const auto& g : set_objects(set)) {
+      rank.emplace(g.attribute("name").value(), rank.size());
       if (!used.count(g.attribute("name").value()))
         c.skipped.push_back(std::string(g.name()) + " " + g.attribute("name").value() + " (no supported force uses it)");
+    }
+    // Surfaces were created in the order the forces name them; list them in the file's
+    // ContactGeometrySet order instead (a surface suffixed "_k" follows its geometry), so that
+    // export -> import keeps a model's surface order (lossless round trip).
+    auto rank_of = [&](const std::string& name) {
+      for (std::string base = name;; base = base.substr(0, base.rfind('_'))) {
+        if (auto it = rank.find(base); it != rank.end()) return it->second;
+        if (base.rfind('_') == std::string::npos) return rank.size();
+      }
+    };
+    std::stable_sort(c.model.surfaces.begin(), c.model.surfaces.end(),
+                     [&](const ContactSurface& a, const ContactSurface& b) { return rank_of(a.name) < rank_of(b.name); });
+  }
 }
 
 }  // namespace ahtsim::io::osim
