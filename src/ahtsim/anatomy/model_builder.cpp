@@ -1,0 +1,144 @@
+#include "ahtsim/anatomy/model_builder.h"
+
+#include <Eigen/Geometry>
+
+#include "ahtsim/anatomy/mesh_volume_properties.h"
+#include "ahtsim/anatomy/point_cloud_inertia.h"
+#include "ahtsim/anatomy/solid_shapes.h"
+#include "ahtsim/error.h"
+
+namespace ahtsim::anatomy {
+namespace {
+
+const std::vector<std::pair<InertiaMethod, std::string>>& method_names() {
+  static const std::vector<std::pair<InertiaMethod, std::string>> names{
+      {InertiaMethod::kMeshVolume, "mesh_volume"},
+      {InertiaMethod::kPointCloud, "point_cloud"},
+      {InertiaMethod::kEllipticCylinder, "elliptic_cylinder"},
+      {InertiaMethod::kCylinder, "cylinder"},
+      {InertiaMethod::kBox, "box"}};
+  return names;
+}
+
+bool uses_mesh(InertiaMethod m) {
+  return m == InertiaMethod::kMeshVolume || m == InertiaMethod::kPointCloud;
+}
+
+const TriangleMesh& mesh_of(const BoneSpec& b) {
+  if (!b.mesh)
+    throw Error("bone '" + b.name + "': inertia method " + to_string(b.inertia) + " needs a mesh");
+  return *b.mesh;
+}
+
+/// Exact volume properties at the bone's density, or rescaled to its given mass.
+MassProperties volume_properties(const BoneSpec& b) {
+  const TriangleMesh& mesh = mesh_of(b);
+  const double density = b.density_kg_per_m3 > 0 ? b.density_kg_per_m3 : 1.0;
+  MassProperties p = mesh_volume_properties(mesh, VolumeOptions{density, b.allow_open_mesh});
+  if (b.mass_kg > 0) {  // the given mass, distributed uniformly over the volume
+    const double f = b.mass_kg / p.mass_kg;
+    p.source += "; rescaled to the given mass " + std::to_string(b.mass_kg) + " kg (uniform density " +
+                std::to_string(density * f) + " kg/m³)";
+    p.mass_kg *= f;
+    p.inertia_kgm2 *= f;
+  } else if (!(b.density_kg_per_m3 > 0)) {
+    throw Error("bone '" + b.name + "': give mass_kg or density_kg_per_m3");
+  }
+  return p;
+}
+
+MassProperties primitive(const BoneSpec& b, const RigidTransform& frame) {
+  const MassSpec spec{b.mass_kg > 0 ? 0.0 : b.density_kg_per_m3, b.mass_kg};
+  MassProperties local;
+  try {
+    switch (b.inertia) {
+      case InertiaMethod::kEllipticCylinder:
+        local = elliptic_cylinder(b.shape_m.x(), b.shape_m.z(), b.shape_m.y(), spec);
+        break;
+      case InertiaMethod::kCylinder: local = solid_cylinder(b.shape_m.x(), b.shape_m.y(), spec); break;
+      default: local = box(b.shape_m, spec); break;
+    }
+  } catch (const Error& e) {
+    throw Error("bone '" + b.name + "': " + e.what());
+  }
+  // Centred on the bone origin with the bone's axes; expressed in the common system.
+  MassProperties common = local;
+  common.com_m = frame.translation_m;
+  common.inertia_kgm2 = frame.rotation * local.inertia_kgm2 * frame.rotation.transpose();
+  common.source = local.source + ", centred on the bone origin along the bone axes";
+  return common;
+}
+
+std::optional<Eigen::Vector3d> centroid_of(const BoneSpec& b) {
+  if (!b.mesh || b.mesh->vertex_count() == 0) return std::nullopt;
+  return Eigen::Vector3d(b.mesh->vertices_m.rowwise().mean());
+}
+
+MassProperties in_bone(const MassProperties& p, const RigidTransform& frame) {
+  return expressed_in_frame(p, frame.rotation, frame.translation_m);
+}
+
+}  // namespace
+
+std::string to_string(InertiaMethod method) {
+  for (const auto& [m, n] : method_names())
+    if (m == method) return n;
+  return "?";
+}
+
+std::optional<InertiaMethod> inertia_method_from_string(const std::string& text) {
+  for (const auto& [m, n] : method_names())
+    if (n == text) return m;
+  return std::nullopt;
+}
+
+MassProperties bone_mass_properties(const BoneSpec& b, const RigidTransform& frame) {
+  switch (b.inertia) {
+    case InertiaMethod::kMeshVolume: return volume_properties(b);
+    case InertiaMethod::kPointCloud: {
+      const double mass = b.mass_kg > 0 ? b.mass_kg : volume_properties(b).mass_kg;
+      MassProperties p = point_cloud_mass_properties(mesh_of(b).vertices_m, mass, mesh_of(b).source);
+      if (!(b.mass_kg > 0)) p.source += "; mass from the mesh volume at " + std::to_string(b.density_kg_per_m3) + " kg/m³";
+      return p;
+    }
+    default: return primitive(b, frame);
+  }
+}
+
+AnatomyBuild build_anatomy(const std::vector<BoneSpec>& bones, const BuildOptions& options) {
+  if (bones.size() < 2) throw Error("an anatomy build needs at least two bones (one joint)");
+  AnatomyBuild out;
+  for (const BoneSpec& b : bones) {
+    BuiltBone bb;
+    bb.name = b.name;
+    bb.frame = anatomical_frame(b.frame_rule, b.landmarks, b.name, centroid_of(b));
+    bb.mass = in_bone(bone_mass_properties(b, bb.frame), bb.frame);
+    for (const auto& [name, x] : b.landmarks) bb.landmarks_in_bone[name] = bb.frame.inverse().apply(x);
+    if (b.mesh && (b.allow_open_mesh || check_closure(*b.mesh).defective_edges == 0) &&
+        (b.mass_kg > 0 || b.density_kg_per_m3 > 0)) {
+      MethodComparison c;
+      c.volume = in_bone(volume_properties(b), bb.frame);
+      c.point_cloud = in_bone(point_cloud_mass_properties(b.mesh->vertices_m, c.volume.mass_kg, b.mesh->source), bb.frame);
+      c.com_distance_m = (c.point_cloud.com_m - c.volume.com_m).norm();
+      c.moment_ratio = c.point_cloud.inertia_kgm2.diagonal().cwiseQuotient(c.volume.inertia_kgm2.diagonal());
+      bb.comparison = c;
+    }
+    if (!uses_mesh(b.inertia) && b.mesh) bb.mass.source += " (mesh used for the frame only)";
+    out.bones.push_back(std::move(bb));
+  }
+  for (size_t i = 0; i + 1 < out.bones.size(); ++i) {
+    const BuiltBone& p = out.bones[i];
+    const BuiltBone& c = out.bones[i + 1];
+    BuiltJoint j;
+    j.name = p.name + c.name;
+    j.parent = p.name;
+    j.child = c.name;
+    j.fsu = functional_spinal_unit(p.frame, c.frame);
+    j.used = options.sagittal_projection ? sagittal_projection(j.fsu) : j.fsu;
+    j.joint = sagittal_joint(j.name, j.parent, j.child, j.used);
+    out.joints.push_back(std::move(j));
+  }
+  return out;
+}
+
+}  // namespace ahtsim::anatomy
