@@ -12,7 +12,7 @@ namespace {
 using namespace ahtsim::anatomy;
 
 struct Truth {
-  Eigen::Matrix3d R = ahtsim::numerics::rotation_from_body_xyz({0.2, -0.4, 0.7});
+  Eigen::Matrix3d R = ahtsim::numerics::rotation_from_xyz_body_fixed({0.2, -0.4, 0.7});
   Eigen::Vector3d p{0.01, 0.12, -0.03};
   Eigen::Vector3d at(double x, double y, double z) const { return R * Eigen::Vector3d(x, y, z) + p; }
 };

@@ -24,7 +24,7 @@ double relative_error(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 TEST(MeshVolumeProperties, RotatedBoxMatchesTheClosedForm) {
   const Eigen::Vector3d sides(0.040, 0.020, 0.030);
   const double rho = 1180.0;
-  const Eigen::Matrix3d R = ahtsim::numerics::rotation_from_body_xyz({0.3, -0.5, 1.2});
+  const Eigen::Matrix3d R = ahtsim::numerics::rotation_from_xyz_body_fixed({0.3, -0.5, 1.2});
   const Eigen::Vector3d p(0.5, -0.2, 0.3);
   const auto props = mesh_volume_properties(ahtsim_test::moved(ahtsim_test::box_mesh(sides), R, p),
                                             VolumeOptions{rho, false});

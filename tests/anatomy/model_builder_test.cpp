@@ -12,7 +12,7 @@
 namespace {
 
 using namespace ahtsim::anatomy;
-using ahtsim::numerics::rotation_from_body_xyz;
+using ahtsim::numerics::rotation_from_xyz_body_fixed;
 
 /// A box vertebra 16 × 14 × 20 mm whose ISB frame is X (landmarks on its faces).
 BoneSpec box_vertebra(const std::string& name, const RigidTransform& X) {
@@ -29,10 +29,10 @@ BoneSpec box_vertebra(const std::string& name, const RigidTransform& X) {
 }
 
 std::vector<RigidTransform> stacked_frames() {
-  const RigidTransform ct{rotation_from_body_xyz({0.1, 0.3, -0.2}), {0.05, 0.3, -0.1}};  // "CT" pose
+  const RigidTransform ct{rotation_from_xyz_body_fixed({0.1, 0.3, -0.2}), {0.05, 0.3, -0.1}};  // "CT" pose
   std::vector<RigidTransform> X{ct};
   for (int i = 1; i < 4; ++i)
-    X.push_back(X.back().compose({rotation_from_body_xyz({0, 0, 0.05 * i}), {0.001 * i, 0.018, 0}}));
+    X.push_back(X.back().compose({rotation_from_xyz_body_fixed({0, 0, 0.05 * i}), {0.001 * i, 0.018, 0}}));
   return X;
 }
 
@@ -89,7 +89,7 @@ TEST(AxialScaling, RecoversKnownStretches) {
   std::vector<BoneSpec> bones;
   for (int i = 0; i < 4; ++i) bones.push_back(box_vertebra("V" + std::to_string(i), X[i]));
   const std::vector<double> truth{0.001, 0.003, 0.002};
-  const RigidTransform scanner{rotation_from_body_xyz({-0.3, 0.2, 0.9}), {0.4, -0.1, 0.2}};
+  const RigidTransform scanner{rotation_from_xyz_body_fixed({-0.3, 0.2, 0.9}), {0.4, -0.1, 0.2}};
   auto subject = [&](const std::vector<double>& s, bool all) {
     ScalingInput in;
     in.equal_stretch = !all;

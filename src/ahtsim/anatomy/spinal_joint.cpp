@@ -14,7 +14,7 @@ FsuTransform from_transform(const RigidTransform& X) {
   FsuTransform f;
   f.child_in_parent = X;
   f.translation_m = X.translation_m;
-  f.euler_xyz_rad = numerics::body_xyz_from_rotation(X.rotation);
+  f.euler_xyz_rad = numerics::xyz_body_fixed_from_rotation(X.rotation);
   f.joint_centre_in_parent_m = 0.5 * X.translation_m;
   return f;
 }
@@ -29,7 +29,7 @@ FsuTransform functional_spinal_unit(const RigidTransform& parent_frame,
 FsuTransform sagittal_projection(const FsuTransform& fsu) {
   const Eigen::Matrix3d& R = fsu.child_in_parent.rotation;
   RigidTransform X;
-  X.rotation = numerics::rotation_from_body_xyz({0, 0, std::atan2(R(1, 0), R(0, 0))});
+  X.rotation = numerics::rotation_from_xyz_body_fixed({0, 0, std::atan2(R(1, 0), R(0, 0))});
   X.translation_m = {fsu.translation_m.x(), fsu.translation_m.y(), 0.0};
   return from_transform(X);
 }
@@ -44,7 +44,7 @@ Joint sagittal_joint(const std::string& name, const std::string& parent, const s
   j.child = child;
   j.frame_in_parent.position_m = to_vec3(half);
   j.frame_in_child.position_m = to_vec3(-(R.transpose() * half));
-  j.frame_in_child.orientation_rad = to_vec3(numerics::body_xyz_from_rotation(R.transpose()));
+  j.frame_in_child.orientation_rad = to_vec3(numerics::xyz_body_fixed_from_rotation(R.transpose()));
   Coordinate c;
   c.name = name + "_angle";
   c.axis = Axis::kRotationZ;
@@ -53,8 +53,8 @@ Joint sagittal_joint(const std::string& name, const std::string& parent, const s
 }
 
 void stretch_axially(Joint& joint, double stretch_m) {
-  const Eigen::Matrix3d Rp = numerics::rotation_from_body_xyz(from_vec3(joint.frame_in_parent.orientation_rad));
-  const Eigen::Matrix3d Rc = numerics::rotation_from_body_xyz(from_vec3(joint.frame_in_child.orientation_rad));
+  const Eigen::Matrix3d Rp = numerics::rotation_from_xyz_body_fixed(from_vec3(joint.frame_in_parent.orientation_rad));
+  const Eigen::Matrix3d Rc = numerics::rotation_from_xyz_body_fixed(from_vec3(joint.frame_in_child.orientation_rad));
   const Eigen::Vector3d axis_in_parent = Rp.col(1);  // the parent joint frame's y
   // In the neutral pose the joint frames coincide, so the same axis in child coordinates is
   // Rc's y column; moving each frame by half the stretch keeps the centre halfway.
