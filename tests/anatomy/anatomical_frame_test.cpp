@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
 #include "ahtsim/error.h"
 #include "ahtsim/numerics/euler_xyz.h"
 
