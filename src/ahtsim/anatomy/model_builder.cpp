@@ -32,19 +32,9 @@ const TriangleMesh& mesh_of(const BoneSpec& b) {
 
 /// Exact volume properties at the bone's density, or rescaled to its given mass.
 MassProperties volume_properties(const BoneSpec& b) {
-  const TriangleMesh& mesh = mesh_of(b);
-  const double density = b.density_kg_per_m3 > 0 ? b.density_kg_per_m3 : 1.0;
-  MassProperties p = mesh_volume_properties(mesh, VolumeOptions{density, b.allow_open_mesh});
-  if (b.mass_kg > 0) {  // the given mass, distributed uniformly over the volume
-    const double f = b.mass_kg / p.mass_kg;
-    p.source += "; rescaled to the given mass " + std::to_string(b.mass_kg) + " kg (uniform density " +
-                std::to_string(density * f) + " kg/m³)";
-    p.mass_kg *= f;
-    p.inertia_kgm2 *= f;
-  } else if (!(b.density_kg_per_m3 > 0)) {
+  if (!(b.density_kg_per_m3 > 0) && !(b.mass_kg > 0))
     throw Error("bone '" + b.name + "': give mass_kg or density_kg_per_m3");
-  }
-  return p;
+  return compare_inertia_methods(mesh_of(b), b.density_kg_per_m3, b.mass_kg, b.allow_open_mesh).volume;
 }
 
 MassProperties primitive(const BoneSpec& b, const RigidTransform& frame) {
@@ -115,14 +105,10 @@ AnatomyBuild build_anatomy(const std::vector<BoneSpec>& bones, const BuildOption
     bb.mass = in_bone(bone_mass_properties(b, bb.frame), bb.frame);
     for (const auto& [name, x] : b.landmarks) bb.landmarks_in_bone[name] = bb.frame.inverse().apply(x);
     if (b.mesh && (b.allow_open_mesh || check_closure(*b.mesh).defective_edges == 0) &&
-        (b.mass_kg > 0 || b.density_kg_per_m3 > 0)) {
-      MethodComparison c;
-      c.volume = in_bone(volume_properties(b), bb.frame);
-      c.point_cloud = in_bone(point_cloud_mass_properties(b.mesh->vertices_m, c.volume.mass_kg, b.mesh->source), bb.frame);
-      c.com_distance_m = (c.point_cloud.com_m - c.volume.com_m).norm();
-      c.moment_ratio = c.point_cloud.inertia_kgm2.diagonal().cwiseQuotient(c.volume.inertia_kgm2.diagonal());
-      bb.comparison = c;
-    }
+        (b.mass_kg > 0 || b.density_kg_per_m3 > 0))
+      bb.comparison = expressed_in_frame(
+          compare_inertia_methods(*b.mesh, b.density_kg_per_m3, b.mass_kg, b.allow_open_mesh),
+          bb.frame.rotation, bb.frame.translation_m);
     if (!uses_mesh(b.inertia) && b.mesh) bb.mass.source += " (mesh used for the frame only)";
     out.bones.push_back(std::move(bb));
   }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ahtsim/anatomy/anatomical_frame.h"
+#include "ahtsim/anatomy/inertia_comparison.h"
 #include "ahtsim/anatomy/mass_properties.h"
 #include "ahtsim/anatomy/mesh.h"
 #include "ahtsim/anatomy/spinal_joint.h"
@@ -43,14 +44,6 @@ struct BuildOptions {
   /// Project each FSU onto the sagittal plane (t_z = 0, rotation about z only) so that the
   /// model is planar (chain engine); the dropped out-of-plane parts are reported.
   bool sagittal_projection = true;
-};
-
-/// The two mesh methods side by side for one bone (issue 7: "how much they differ").
-struct MethodComparison {
-  MassProperties volume;       ///< exact, in the bone frame
-  MassProperties point_cloud;  ///< thesis Eqs. 4.1–4.2 with the same mass, in the bone frame
-  double com_distance_m = 0.0;
-  Eigen::Vector3d moment_ratio = Eigen::Vector3d::Ones();  ///< point cloud / volume, xx yy zz
 };
 
 struct BuiltBone {

@@ -446,7 +446,10 @@ struct Writer {
 }  // namespace
 
 Model parse_model(const std::string& text, const std::string& origin) {
-  toml::table doc = parse_toml(text, origin);
+  return parse_model_table(parse_toml(text, origin), origin);
+}
+
+Model parse_model_table(const toml::table& doc, const std::string& origin) {
   TomlTable root(doc, origin, "");
   root.expect_format(kFormat);
   Model m;

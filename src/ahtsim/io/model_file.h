@@ -21,12 +21,16 @@
 // carry `source`. Unknown keys are errors. The full list of fields is in docs/model-format.md.
 #include <string>
 
+#include <toml++/toml.h>
+
 #include "ahtsim/model/model.h"
 
 namespace ahtsim::io {
 
 /// Parses and validates a model; errors name `origin`, the line and the field.
 Model parse_model(const std::string& toml_text, const std::string& origin);
+/// The same from a parsed TOML document (e.g. one that a model builder completed).
+Model parse_model_table(const toml::table& document, const std::string& origin);
 Model read_model_file(const std::string& path);
 std::string format_model(const Model& model);
 void write_model_file(const Model& model, const std::string& path);

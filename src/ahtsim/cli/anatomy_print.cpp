@@ -1,0 +1,152 @@
+#include "ahtsim/cli/anatomy_print.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "ahtsim/io/atomic_file.h"
+
+namespace ahtsim::cli {
+namespace {
+
+nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json mat(const Eigen::Matrix3d& m) {
+  return {vec(m.row(0).transpose()), vec(m.row(1).transpose()), vec(m.row(2).transpose())};
+}
+double deg(double rad) { return rad * 180.0 / M_PI; }
+
+}  // namespace
+
+nlohmann::json to_json(const anatomy::MassProperties& p) {
+  return {{"mass_kg", p.mass_kg},
+          {"com_m", vec(p.com_m)},
+          {"inertia_about_com_kgm2", mat(p.inertia_kgm2)},
+          {"principal_moments_kgm2", vec(p.principal_moments_kgm2())},
+          {"source", p.source}};
+}
+
+nlohmann::json to_json(const anatomy::MethodComparison& c) {
+  return {{"volume", to_json(c.volume)},
+          {"point_cloud", to_json(c.point_cloud)},
+          {"com_distance_m", c.com_distance_m},
+          {"moment_ratio_point_cloud_over_volume", vec(c.moment_ratio)},
+          {"principal_ratio_point_cloud_over_volume", vec(c.principal_ratio)}};
+}
+
+nlohmann::json to_json(const anatomy::RigidTransform& X) {
+  nlohmann::json m = nlohmann::json::array();
+  const Eigen::Matrix4d M = X.matrix();
+  for (int r = 0; r < 4; ++r) m.push_back({M(r, 0), M(r, 1), M(r, 2), M(r, 3)});
+  return {{"matrix", m}, {"origin_m", vec(X.translation_m)}, {"axes_as_columns", mat(X.rotation)}};
+}
+
+nlohmann::json to_json(const anatomy::FsuTransform& f) {
+  return {{"translation_m", vec(f.translation_m)},
+          {"euler_xyz_body_fixed_rad", vec(f.euler_xyz_rad)},
+          {"joint_centre_in_parent_m", vec(f.joint_centre_in_parent_m)},
+          {"matrix", to_json(f.child_in_parent)["matrix"]}};
+}
+
+nlohmann::json frames_json(const anatomy::AnatomyBuild& build) {
+  nlohmann::json bones = nlohmann::json::array(), joints = nlohmann::json::array();
+  for (const auto& b : build.bones) {
+    nlohmann::json l;
+    for (const auto& [n, x] : b.landmarks_in_bone) l[n] = vec(x);
+    bones.push_back({{"name", b.name}, {"frame_in_common", to_json(b.frame)}, {"landmarks_in_bone_m", l}});
+  }
+  for (const auto& j : build.joints)
+    joints.push_back({{"name", j.name}, {"parent", j.parent}, {"child", j.child},
+                      {"fsu", to_json(j.fsu)}, {"used", to_json(j.used)}});
+  return {{"bones", bones}, {"joints", joints}};
+}
+
+nlohmann::json build_json(const io::AnatomyBuildResult& r, const std::string& model_path) {
+  nlohmann::json j = frames_json(r.build);
+  j["model"] = r.model.name;
+  j["model_file"] = model_path;
+  for (size_t i = 0; i < r.build.bones.size(); ++i) {
+    const auto& b = r.build.bones[i];
+    j["bones"][i]["mass_properties_in_bone"] = to_json(b.mass);
+    if (b.comparison) j["bones"][i]["mesh_methods_in_bone"] = to_json(*b.comparison);
+  }
+  if (r.scaling) {
+    nlohmann::json s{{"rms_before_m", r.scaling->rms_before_m}, {"rms_after_m", r.scaling->rms_after_m}};
+    for (size_t i = 0; i < r.build.joints.size(); ++i) s["stretch_m"][r.build.joints[i].name] = r.scaling->stretch_m[i];
+    for (const auto& x : r.scaling->residuals)
+      s["residuals"].push_back({{"bone", x.bone}, {"landmark", x.landmark}, {"before_m", x.before_m}, {"after_m", x.after_m}});
+    j["scaling"] = s;
+  }
+  return j;
+}
+
+void print_comparison_header(std::ostream& out) {
+  out << fmt::format("{:<12} {:>9} {:>8} | {:>10} {:>10} {:>10} | {:>10} {:>10} {:>10} | {:>7} {:>6} {:>6} {:>6}\n",
+                     "part", "mass g", "vol cm3", "Ixx vol", "Iyy vol", "Izz vol", "Ixx cloud", "Iyy cloud",
+                     "Izz cloud", "dCOM mm", "xx", "yy", "zz");
+  out << fmt::format("{:<12} {:>9} {:>8} | {:>32} | {:>32} | {:>7} {:>20}\n", "", "", "",
+                     "volume integrals (kg m^2)", "point cloud, same mass (kg m^2)", "", "cloud/volume");
+}
+
+void print_comparison_row(std::ostream& out, const std::string& name, const anatomy::MethodComparison& c) {
+  const Eigen::Vector3d v = c.volume.inertia_kgm2.diagonal(), p = c.point_cloud.inertia_kgm2.diagonal();
+  const double volume_cm3 = 1e6 * c.volume.mass_kg / c.density_kg_per_m3;
+  out << fmt::format("{:<12} {:>9.3f} {:>8.3f} | {:>10.3e} {:>10.3e} {:>10.3e} | {:>10.3e} {:>10.3e} {:>10.3e} | {:>7.2f} {:>6.3f} {:>6.3f} {:>6.3f}\n",
+                     name, 1e3 * c.volume.mass_kg, volume_cm3, v.x(), v.y(), v.z(), p.x(), p.y(), p.z(),
+                     1e3 * c.com_distance_m, c.moment_ratio.x(), c.moment_ratio.y(), c.moment_ratio.z());
+}
+
+void print_frames(std::ostream& out, const anatomy::AnatomyBuild& build) {
+  out << "Anatomical frames (origin in the common system, mm; axes as columns):\n";
+  for (const auto& b : build.bones) {
+    const auto& X = b.frame;
+    out << fmt::format("  {:<8} origin [{:8.3f} {:8.3f} {:8.3f}]  x [{:6.3f} {:6.3f} {:6.3f}]  y [{:6.3f} {:6.3f} {:6.3f}]  z [{:6.3f} {:6.3f} {:6.3f}]\n",
+                       b.name, 1e3 * X.translation_m.x(), 1e3 * X.translation_m.y(), 1e3 * X.translation_m.z(),
+                       X.rotation(0, 0), X.rotation(1, 0), X.rotation(2, 0), X.rotation(0, 1), X.rotation(1, 1),
+                       X.rotation(2, 1), X.rotation(0, 2), X.rotation(1, 2), X.rotation(2, 2));
+  }
+  out << "Functional spinal units (child in parent: translations mm, body-fixed X-Y-Z angles deg; centre = t/2):\n";
+  out << fmt::format("  {:<8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8}   {}\n", "joint", "tx", "ty", "tz", "rx", "ry", "rz",
+                     "used in the model");
+  for (const auto& j : build.joints) {
+    const auto& t = j.fsu.translation_m;
+    const auto& q = j.fsu.euler_xyz_rad;
+    out << fmt::format("  {:<8} {:8.3f} {:8.3f} {:8.3f} {:8.3f} {:8.3f} {:8.3f}   t [{:.3f} {:.3f} {:.3f}] mm, rz {:.3f} deg\n",
+                       j.name, 1e3 * t.x(), 1e3 * t.y(), 1e3 * t.z(), deg(q.x()), deg(q.y()), deg(q.z()),
+                       1e3 * j.used.translation_m.x(), 1e3 * j.used.translation_m.y(), 1e3 * j.used.translation_m.z(),
+                       deg(j.used.euler_xyz_rad.z()));
+  }
+}
+
+void print_bodies(std::ostream& out, const anatomy::AnatomyBuild& build) {
+  out << "Bodies (bone frame; inertia about the COM):\n";
+  out << fmt::format("  {:<8} {:>9} {:>24} {:>10} {:>10} {:>10}  {}\n", "bone", "mass g", "COM mm", "Ixx", "Iyy", "Izz", "method");
+  for (const auto& b : build.bones) {
+    const auto& m = b.mass;
+    out << fmt::format("  {:<8} {:9.3f} [{:6.2f} {:6.2f} {:6.2f}] {:10.3e} {:10.3e} {:10.3e}  {}\n", b.name,
+                       1e3 * m.mass_kg, 1e3 * m.com_m.x(), 1e3 * m.com_m.y(), 1e3 * m.com_m.z(), m.inertia_kgm2(0, 0),
+                       m.inertia_kgm2(1, 1), m.inertia_kgm2(2, 2), m.source.substr(0, m.source.find(" (")));
+  }
+  bool any = false;
+  for (const auto& b : build.bones)
+    if (b.comparison) {
+      if (!any) {
+        out << "Mesh methods in the bone frame (same mass):\n";
+        print_comparison_header(out);
+        any = true;
+      }
+      print_comparison_row(out, b.name, *b.comparison);
+    }
+}
+
+void print_scaling(std::ostream& out, const anatomy::AnatomyBuild& build, const anatomy::ScalingResult& s) {
+  out << fmt::format("Axial scaling (least squares): landmark RMS {:.3f} mm -> {:.3f} mm\n", 1e3 * s.rms_before_m,
+                     1e3 * s.rms_after_m);
+  for (size_t i = 0; i < build.joints.size(); ++i)
+    out << fmt::format("  {:<8} stretch {:+.3f} mm\n", build.joints[i].name, 1e3 * s.stretch_m[i]);
+}
+
+void write_json_file(const std::string& path, const nlohmann::json& j) {
+  io::write_file_atomically(path, j.dump(2) + "\n");
+}
+
+}  // namespace ahtsim::cli
