@@ -140,6 +140,8 @@ BoneInput read_bone(TomlTable& b, const fs::path& dir) {
   if (const toml::node* n = b.node("shape_m")) s.shape_m = vector3(b, "shape_m", *n);
   s.allow_open_mesh = b.boolean("allow_open_mesh").value_or(false);
   s.landmarks = landmarks(b, raw, scale, place, in.landmark_source);
+  if (!in.mesh_path.empty())
+    in.landmark_source = "on " + fs::path(in.mesh_path).filename().string() + ": " + in.landmark_source;
   b.string("source");
   b.reject_unknown_keys();
   return in;
