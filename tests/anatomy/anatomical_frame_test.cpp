@@ -20,10 +20,10 @@ struct Truth {
 };
 
 void expect_frame(const RigidTransform& X, const Truth& t) {
-  EXPECT_LT((X.rotation - t.R).norm(), 1e-12);
-  EXPECT_LT((X.translation_m - t.p).norm(), 1e-14);
-  EXPECT_NEAR(X.rotation.determinant(), 1.0, 1e-12);  // right-handed
-  EXPECT_LT((X.rotation.transpose() * X.rotation - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+  EXPECT_LT((X.linear() - t.R).norm(), 1e-12);
+  EXPECT_LT((X.translation() - t.p).norm(), 1e-14);
+  EXPECT_NEAR(X.linear().determinant(), 1.0, 1e-12);  // right-handed
+  EXPECT_LT((X.linear().transpose() * X.linear() - Eigen::Matrix3d::Identity()).norm(), 1e-12);
 }
 
 // A vertebra: endplate centres 7 mm above and below the origin on y, superior articular
@@ -46,9 +46,9 @@ TEST(AnatomicalFrame, VertebraWithSkewLateralHintKeepsYExact) {
                     {"left_superior_articular_process", t.at(-0.012, 0.002, -0.012)},
                     {"right_superior_articular_process", t.at(-0.008, 0.009, 0.012)}};
   const RigidTransform X = anatomical_frame(FrameRule::kVertebra, l, "C4");
-  EXPECT_LT((X.rotation.col(1) - t.R.col(1)).norm(), 1e-12);
-  EXPECT_NEAR(X.rotation.determinant(), 1.0, 1e-12);
-  EXPECT_GT(X.rotation.col(2).dot(t.R.col(2)), 0.9);  // still to the right
+  EXPECT_LT((X.linear().col(1) - t.R.col(1)).norm(), 1e-12);
+  EXPECT_NEAR(X.linear().determinant(), 1.0, 1e-12);
+  EXPECT_GT(X.linear().col(2).dot(t.R.col(2)), 0.9);  // still to the right
 }
 
 TEST(AnatomicalFrame, AtlasRulesUseTheMeshCentroid) {

@@ -18,21 +18,21 @@ using ahtsim::numerics::rotation_from_xyz_body_fixed;
 BoneSpec box_vertebra(const std::string& name, const RigidTransform& X) {
   BoneSpec b;
   b.name = name;
-  b.mesh = ahtsim_test::moved(ahtsim_test::box_mesh({0.016, 0.014, 0.020}), X.rotation, X.translation_m);
+  b.mesh = ahtsim_test::moved(ahtsim_test::box_mesh({0.016, 0.014, 0.020}), X.linear(), X.translation());
   b.mesh->source = name + " box";
-  b.landmarks = {{"superior_endplate", X.apply({0, 0.007, 0})},
-                 {"inferior_endplate", X.apply({0, -0.007, 0})},
-                 {"left_superior_articular_process", X.apply({-0.008, 0.007, -0.01})},
-                 {"right_superior_articular_process", X.apply({-0.008, 0.007, 0.01})}};
+  b.landmarks = {{"superior_endplate", X * Eigen::Vector3d(0, 0.007, 0)},
+                 {"inferior_endplate", X * Eigen::Vector3d(0, -0.007, 0)},
+                 {"left_superior_articular_process", X * Eigen::Vector3d(-0.008, 0.007, -0.01)},
+                 {"right_superior_articular_process", X * Eigen::Vector3d(-0.008, 0.007, 0.01)}};
   b.density_kg_per_m3 = 1400;
   return b;
 }
 
 std::vector<RigidTransform> stacked_frames() {
-  const RigidTransform ct{rotation_from_xyz_body_fixed({0.1, 0.3, -0.2}), {0.05, 0.3, -0.1}};  // "CT" pose
+  const RigidTransform ct = rigid_transform(rotation_from_xyz_body_fixed({0.1, 0.3, -0.2}), {0.05, 0.3, -0.1});  // "CT" pose
   std::vector<RigidTransform> X{ct};
   for (int i = 1; i < 4; ++i)
-    X.push_back(X.back().compose({rotation_from_xyz_body_fixed({0, 0, 0.05 * i}), {0.001 * i, 0.018, 0}}));
+    X.push_back(X.back() * rigid_transform(rotation_from_xyz_body_fixed({0, 0, 0.05 * i}), {0.001 * i, 0.018, 0}));
   return X;
 }
 
@@ -44,7 +44,7 @@ TEST(ModelBuilder, FramesMassAndJointsOfStackedBoxes) {
   ASSERT_EQ(build.joints.size(), 3u);
   for (int i = 0; i < 4; ++i) {
     const BuiltBone& b = build.bones[i];
-    EXPECT_LT((b.frame.rotation - X[i].rotation).norm(), 1e-12);
+    EXPECT_LT((b.frame.linear() - X[i].linear()).norm(), 1e-12);
     EXPECT_NEAR(b.mass.mass_kg, 1400 * 0.016 * 0.014 * 0.020, 1e-12);
     EXPECT_LT(b.mass.com_m.norm(), 1e-12);  // box centred on its frame
     // box: I_zz = m(x² + y²)/12 in the bone frame
@@ -89,20 +89,20 @@ TEST(AxialScaling, RecoversKnownStretches) {
   std::vector<BoneSpec> bones;
   for (int i = 0; i < 4; ++i) bones.push_back(box_vertebra("V" + std::to_string(i), X[i]));
   const std::vector<double> truth{0.001, 0.003, 0.002};
-  const RigidTransform scanner{rotation_from_xyz_body_fixed({-0.3, 0.2, 0.9}), {0.4, -0.1, 0.2}};
+  const RigidTransform scanner = rigid_transform(rotation_from_xyz_body_fixed({-0.3, 0.2, 0.9}), {0.4, -0.1, 0.2});
   auto subject = [&](const std::vector<double>& s, bool all) {
     ScalingInput in;
     in.equal_stretch = !all;
     RigidTransform pose = scanner;  // subject base placed in the scanner
     for (int i = 0; i < 4; ++i) {
       if (i > 0) {
-        RigidTransform step = X[i - 1].inverse().compose(X[i]);
-        step.translation_m += s[i - 1] * Eigen::Vector3d::UnitY();
-        pose = pose.compose(step);
+        RigidTransform step = X[i - 1].inverse() * X[i];
+        step.translation() += s[i - 1] * Eigen::Vector3d::UnitY();
+        pose = pose * step;
       }
       if (all || i == 0 || i == 3)
         for (const auto& [n, x] : bones[i].landmarks)
-          in.measured["V" + std::to_string(i)][n] = pose.apply(X[i].inverse().apply(x));
+          in.measured["V" + std::to_string(i)][n] = pose * (X[i].inverse() * x);
     }
     return in;
   };

@@ -105,21 +105,21 @@ RigidTransform anatomical_frame(FrameRule rule, const Landmarks& landmarks, cons
   const auto lateral = [&]() -> Eigen::Vector3d {
     return P["right_superior_articular_process"] - P["left_superior_articular_process"];
   };
-  RigidTransform X;
+  RigidTransform X = RigidTransform::Identity();
   switch (rule) {
     case FrameRule::kVertebra:
-      X.rotation = axes_from_y(P, P["superior_endplate"] - P["inferior_endplate"], lateral());
-      X.translation_m = 0.5 * (P["superior_endplate"] + P["inferior_endplate"]);
+      X.linear() = axes_from_y(P, P["superior_endplate"] - P["inferior_endplate"], lateral());
+      X.translation() = 0.5 * (P["superior_endplate"] + P["inferior_endplate"]);
       break;
     case FrameRule::kAtlas:
-      X.rotation = axes_from_y(P, P["superior"] - P["inferior"], lateral());
-      X.translation_m = *centroid;
+      X.linear() = axes_from_y(P, P["superior"] - P["inferior"], lateral());
+      X.translation() = *centroid;
       break;
     case FrameRule::kAtlasInfant:
-      X.rotation = axes_from_z(
+      X.linear() = axes_from_z(
           P, lateral(),
           *centroid - 0.5 * (P["left_posterior_arch_tip"] + P["right_posterior_arch_tip"]));
-      X.translation_m = *centroid;
+      X.translation() = *centroid;
       break;
     case FrameRule::kSkull:
     case FrameRule::kSkullInfant: {
@@ -130,9 +130,9 @@ RigidTransform anatomical_frame(FrameRule rule, const Landmarks& landmarks, cons
       else  // infant: parallel to the Frankfort plane (thesis §6.1.1)
         anterior = 0.5 * (P["left_orbitale"] + P["right_orbitale"]) -
                    0.5 * (P["left_porion"] + P["right_porion"]);
-      X.rotation = axes_from_z(
+      X.linear() = axes_from_z(
           P, P["right_occipital_condyle"] - P["left_occipital_condyle"], anterior);
-      X.translation_m = mid;
+      X.translation() = mid;
       break;
     }
   }

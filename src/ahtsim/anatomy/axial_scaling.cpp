@@ -17,9 +17,9 @@ struct Row {
 
 /// Neutral-pose pose of every bone in the base frame (bones[0]), from the joints' transforms.
 std::vector<RigidTransform> poses_in_base(const AnatomyBuild& build) {
-  std::vector<RigidTransform> pose(build.bones.size());
+  std::vector<RigidTransform> pose(build.bones.size(), RigidTransform::Identity());
   for (size_t i = 0; i < build.joints.size(); ++i)
-    pose[i + 1] = pose[i].compose(build.joints[i].used.child_in_parent);
+    pose[i + 1] = pose[i] * build.joints[i].used.child_in_parent;
   return pose;
 }
 
@@ -43,8 +43,8 @@ ScalingResult fit_axial_stretch(AnatomyBuild& build, FrameRule base_rule, const 
       if (l == build.bones[b].landmarks_in_bone.end())
         throw Error("scaling: measured landmark '" + name + "' of bone '" + build.bones[b].name +
                     "' is not a landmark of the model's bone");
-      rows.push_back({build.bones[b].name, name, pose[b].apply(l->second),
-                      subject_base.inverse().apply(x), b});
+      rows.push_back({build.bones[b].name, name, pose[b] * l->second,
+                      subject_base.inverse() * x, b});
     }
   }
   if (rows.empty()) throw Error("scaling: no measured landmarks on any bone above the base '" + base + "'");
@@ -59,7 +59,7 @@ ScalingResult fit_axial_stretch(AnatomyBuild& build, FrameRule base_rule, const 
   Eigen::VectorXd r(3 * rows.size());
   for (size_t k = 0; k < rows.size(); ++k) {
     for (size_t j = 0; j < rows[k].bone_index; ++j) {  // joints below the landmark's bone
-      const Eigen::Vector3d u = pose[j].rotation.col(1);  // joint j's axis: its parent's y
+      const Eigen::Vector3d u = pose[j].linear().col(1);  // joint j's axis: its parent's y
       A.block<3, 1>(3 * k, in.equal_stretch ? 0 : static_cast<int>(j)) += u;
     }
     r.segment<3>(3 * k) = rows[k].measured_m - rows[k].model_m;
@@ -82,8 +82,8 @@ ScalingResult fit_axial_stretch(AnatomyBuild& build, FrameRule base_rule, const 
   for (size_t j = 0; j < nj; ++j) {  // lock the stretch into the joints
     stretch_axially(build.joints[j].joint, out.stretch_m[j]);
     BuiltJoint& bj = build.joints[j];
-    bj.used.child_in_parent.translation_m += out.stretch_m[j] * Eigen::Vector3d::UnitY();
-    bj.used.translation_m = bj.used.child_in_parent.translation_m;
+    bj.used.child_in_parent.translation() += out.stretch_m[j] * Eigen::Vector3d::UnitY();
+    bj.used.translation_m = bj.used.child_in_parent.translation();
     bj.used.joint_centre_in_parent_m = 0.5 * bj.used.translation_m;
   }
   return out;

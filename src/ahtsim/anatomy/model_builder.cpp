@@ -53,8 +53,8 @@ MassProperties primitive(const BoneSpec& b, const RigidTransform& frame) {
   }
   // Centred on the bone origin with the bone's axes; expressed in the common system.
   MassProperties common = local;
-  common.com_m = frame.translation_m;
-  common.inertia_kgm2 = frame.rotation * local.inertia_kgm2 * frame.rotation.transpose();
+  common.com_m = frame.translation();
+  common.inertia_kgm2 = frame.linear() * local.inertia_kgm2 * frame.linear().transpose();
   common.source = local.source + ", centred on the bone origin along the bone axes";
   return common;
 }
@@ -65,7 +65,7 @@ std::optional<Eigen::Vector3d> centroid_of(const BoneSpec& b) {
 }
 
 MassProperties in_bone(const MassProperties& p, const RigidTransform& frame) {
-  return expressed_in_frame(p, frame.rotation, frame.translation_m);
+  return expressed_in_frame(p, frame.linear(), frame.translation());
 }
 
 }  // namespace
@@ -103,12 +103,12 @@ AnatomyBuild build_anatomy(const std::vector<BoneSpec>& bones, const BuildOption
     bb.name = b.name;
     bb.frame = anatomical_frame(b.frame_rule, b.landmarks, b.name, centroid_of(b));
     bb.mass = in_bone(bone_mass_properties(b, bb.frame), bb.frame);
-    for (const auto& [name, x] : b.landmarks) bb.landmarks_in_bone[name] = bb.frame.inverse().apply(x);
+    for (const auto& [name, x] : b.landmarks) bb.landmarks_in_bone[name] = bb.frame.inverse() * x;
     if (b.mesh && (b.allow_open_mesh || check_closure(*b.mesh).defective_edges == 0) &&
         (b.mass_kg > 0 || b.density_kg_per_m3 > 0))
       bb.comparison = expressed_in_frame(
           compare_inertia_methods(*b.mesh, b.density_kg_per_m3, b.mass_kg, b.allow_open_mesh),
-          bb.frame.rotation, bb.frame.translation_m);
+          bb.frame.linear(), bb.frame.translation());
     if (!uses_mesh(b.inertia) && b.mesh) bb.mass.source += " (mesh used for the frame only)";
     out.bones.push_back(std::move(bb));
   }

@@ -48,7 +48,7 @@ struct BuildOptions {
 
 struct BuiltBone {
   std::string name;
-  RigidTransform frame;              ///< bone frame in the common coordinate system
+  RigidTransform frame = RigidTransform::Identity();  ///< bone frame in the common coordinate system
   MassProperties mass;               ///< in the bone frame, by the chosen method
   std::optional<MethodComparison> comparison;  ///< when the bone has a closed mesh
   Landmarks landmarks_in_bone;       ///< the landmarks in the bone frame

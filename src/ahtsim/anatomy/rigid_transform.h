@@ -1,30 +1,22 @@
 #pragma once
-// A rigid transform X = (R, p): x_outer = R · x_inner + p. An anatomical frame is a rigid
-// transform from the bone's frame to the coordinate system its landmarks were given in
-// (the CT scanner's, or the mesh's); R's columns are the frame's x, y, z axes.
+// Rigid transforms of the anatomy toolset are Eigen isometries, as in registration.h:
+// x_outer = X * x_inner, X.linear() the rotation (for an anatomical frame its columns are the
+// frame's x, y, z axes in the outer system), X.translation() the origin. An anatomical frame
+// maps the bone's frame to the coordinate system its landmarks were given in (the CT
+// scanner's, or the mesh's).
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace ahtsim::anatomy {
 
-struct RigidTransform {
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d translation_m = Eigen::Vector3d::Zero();
+using RigidTransform = Eigen::Isometry3d;
 
-  Eigen::Vector3d apply(const Eigen::Vector3d& x) const { return rotation * x + translation_m; }
-  RigidTransform inverse() const {
-    return {rotation.transpose(), -(rotation.transpose() * translation_m)};
-  }
-  /// this ∘ inner: first inner, then this.
-  RigidTransform compose(const RigidTransform& inner) const {
-    return {rotation * inner.rotation, rotation * inner.translation_m + translation_m};
-  }
-  /// 4×4 homogeneous matrix.
-  Eigen::Matrix4d matrix() const {
-    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-    m.topLeftCorner<3, 3>() = rotation;
-    m.topRightCorner<3, 1>() = translation_m;
-    return m;
-  }
-};
+/// The isometry x ↦ R x + p.
+inline RigidTransform rigid_transform(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
+  RigidTransform X = RigidTransform::Identity();
+  X.linear() = R;
+  X.translation() = p;
+  return X;
+}
 
 }  // namespace ahtsim::anatomy

@@ -13,9 +13,9 @@ Eigen::Vector3d from_vec3(const Vec3& v) { return {v[0], v[1], v[2]}; }
 FsuTransform from_transform(const RigidTransform& X) {
   FsuTransform f;
   f.child_in_parent = X;
-  f.translation_m = X.translation_m;
-  f.euler_xyz_rad = numerics::xyz_body_fixed_from_rotation(X.rotation);
-  f.joint_centre_in_parent_m = 0.5 * X.translation_m;
+  f.translation_m = X.translation();
+  f.euler_xyz_rad = numerics::xyz_body_fixed_from_rotation(X.linear());
+  f.joint_centre_in_parent_m = 0.5 * X.translation();
   return f;
 }
 
@@ -23,20 +23,20 @@ FsuTransform from_transform(const RigidTransform& X) {
 
 FsuTransform functional_spinal_unit(const RigidTransform& parent_frame,
                                     const RigidTransform& child_frame) {
-  return from_transform(parent_frame.inverse().compose(child_frame));
+  return from_transform(parent_frame.inverse() * child_frame);
 }
 
 FsuTransform sagittal_projection(const FsuTransform& fsu) {
-  const Eigen::Matrix3d& R = fsu.child_in_parent.rotation;
-  RigidTransform X;
-  X.rotation = numerics::rotation_from_xyz_body_fixed({0, 0, std::atan2(R(1, 0), R(0, 0))});
-  X.translation_m = {fsu.translation_m.x(), fsu.translation_m.y(), 0.0};
+  const Eigen::Matrix3d& R = fsu.child_in_parent.linear();
+  RigidTransform X = RigidTransform::Identity();
+  X.linear() = numerics::rotation_from_xyz_body_fixed({0, 0, std::atan2(R(1, 0), R(0, 0))});
+  X.translation() = Eigen::Vector3d(fsu.translation_m.x(), fsu.translation_m.y(), 0.0);
   return from_transform(X);
 }
 
 Joint sagittal_joint(const std::string& name, const std::string& parent, const std::string& child,
                      const FsuTransform& fsu) {
-  const Eigen::Matrix3d& R = fsu.child_in_parent.rotation;
+  const Eigen::Matrix3d& R = fsu.child_in_parent.linear();
   const Eigen::Vector3d half = 0.5 * fsu.translation_m;
   Joint j;
   j.name = name;

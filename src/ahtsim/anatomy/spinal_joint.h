@@ -13,7 +13,7 @@
 namespace ahtsim::anatomy {
 
 struct FsuTransform {
-  RigidTransform child_in_parent;  ///< x_parent = R x_child + t
+  RigidTransform child_in_parent = RigidTransform::Identity();  ///< x_parent = R x_child + t
   /// t: the child origin in the parent frame (m) — the translation applied first, in the
   /// parent frame's axes, before the rotation about the translated frame (model.h's order).
   Eigen::Vector3d translation_m = Eigen::Vector3d::Zero();

@@ -37,7 +37,7 @@ nlohmann::json to_json(const anatomy::RigidTransform& X) {
   nlohmann::json m = nlohmann::json::array();
   const Eigen::Matrix4d M = X.matrix();
   for (int r = 0; r < 4; ++r) m.push_back({M(r, 0), M(r, 1), M(r, 2), M(r, 3)});
-  return {{"matrix", m}, {"origin_m", vec(X.translation_m)}, {"axes_as_columns", mat(X.rotation)}};
+  return {{"matrix", m}, {"origin_m", vec(X.translation())}, {"axes_as_columns", mat(X.linear())}};
 }
 
 nlohmann::json to_json(const anatomy::FsuTransform& f) {
@@ -100,9 +100,9 @@ void print_frames(std::ostream& out, const anatomy::AnatomyBuild& build) {
   for (const auto& b : build.bones) {
     const auto& X = b.frame;
     out << fmt::format("  {:<8} origin [{:8.3f} {:8.3f} {:8.3f}]  x [{:6.3f} {:6.3f} {:6.3f}]  y [{:6.3f} {:6.3f} {:6.3f}]  z [{:6.3f} {:6.3f} {:6.3f}]\n",
-                       b.name, 1e3 * X.translation_m.x(), 1e3 * X.translation_m.y(), 1e3 * X.translation_m.z(),
-                       X.rotation(0, 0), X.rotation(1, 0), X.rotation(2, 0), X.rotation(0, 1), X.rotation(1, 1),
-                       X.rotation(2, 1), X.rotation(0, 2), X.rotation(1, 2), X.rotation(2, 2));
+                       b.name, 1e3 * X.translation().x(), 1e3 * X.translation().y(), 1e3 * X.translation().z(),
+                       X.linear()(0, 0), X.linear()(1, 0), X.linear()(2, 0), X.linear()(0, 1), X.linear()(1, 1),
+                       X.linear()(2, 1), X.linear()(0, 2), X.linear()(1, 2), X.linear()(2, 2));
   }
   out << "Functional spinal units (child in parent: translations mm, body-fixed X-Y-Z angles deg; centre = t/2):\n";
   out << fmt::format("  {:<8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8}   {}\n", "joint", "tx", "ty", "tz", "rx", "ry", "rz",

@@ -5,12 +5,13 @@
 
 #include <fmt/format.h>
 
+#include "ahtsim/anatomy/mesh_geometry.h"
+#include "ahtsim/anatomy/registration.h"
 #include "ahtsim/error.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/mesh_file.h"
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/io/toml_table.h"
-#include "ahtsim/numerics/euler_xyz.h"
 
 namespace ahtsim::io {
 namespace {
@@ -47,14 +48,13 @@ std::optional<double> sourced_number(TomlTable& t, const std::string& key, std::
 }
 
 anatomy::RigidTransform placement(TomlTable& bone) {
-  anatomy::RigidTransform X;
   auto p = bone.table("placement");
-  if (!p) return X;
-  if (const toml::node* n = p->node("position_m")) X.translation_m = vector3(*p, "position_m", *n);
-  if (const toml::node* n = p->node("orientation_rad"))
-    X.rotation = numerics::rotation_from_xyz_body_fixed(vector3(*p, "orientation_rad", *n));
+  if (!p) return anatomy::RigidTransform::Identity();
+  Eigen::Vector3d position = Eigen::Vector3d::Zero(), angles = Eigen::Vector3d::Zero();
+  if (const toml::node* n = p->node("position_m")) position = vector3(*p, "position_m", *n);
+  if (const toml::node* n = p->node("orientation_rad")) angles = vector3(*p, "orientation_rad", *n);
   p->reject_unknown_keys();
-  return X;
+  return anatomy::placement_from_translation_euler(position, angles);
 }
 
 /// Landmarks in mesh units → × scale → placed in the common frame.
@@ -99,7 +99,7 @@ Landmarks landmarks(TomlTable& bone, const std::optional<anatomy::TriangleMesh>&
       x = scale * vector3(*t, name, *n);
       d << name << " = point; ";
     }
-    out[name] = place.apply(x);
+    out[name] = place * x;
   }
   description = d.str();
   return out;
@@ -119,9 +119,7 @@ BoneInput read_bone(TomlTable& b, const fs::path& dir) {
     if (!fs::exists(p))
       b.fail("mesh", fmt::format("file '{}' not found (resolved to '{}')", *mesh, in.mesh_path));
     raw = read_mesh(in.mesh_path, scale);
-    anatomy::TriangleMesh placed = *raw;
-    placed.vertices_m = (place.rotation * raw->vertices_m).colwise() + place.translation_m;
-    s.mesh = placed;
+    s.mesh = anatomy::transformed(*raw, place);
   }
   const std::string rule = b.string("frame").value_or("vertebra");
   const auto r = anatomy::frame_rule_from_string(rule);
