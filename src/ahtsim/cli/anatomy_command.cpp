@@ -6,10 +6,14 @@
 namespace ahtsim::cli {
 
 void add_anatomy_command(CLI::App& app) {
-  CLI::App* anatomy = app.add_subcommand("anatomy", "Bone meshes to a model: rigid registration, average shapes (SPEC 10)");
+  CLI::App* anatomy = app.add_subcommand(
+      "anatomy", "Bone meshes to a model: registration, average shapes, frames, inertia, model building (SPEC 10)");
   anatomy->require_subcommand(1);
   add_anatomy_register(*anatomy);
   add_anatomy_average(*anatomy);
+  add_anatomy_frames(*anatomy);
+  add_anatomy_inertia(*anatomy);
+  add_anatomy_build(*anatomy);
 }
 
 }  // namespace ahtsim::cli

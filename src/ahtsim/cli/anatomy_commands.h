@@ -7,5 +7,8 @@ namespace ahtsim::cli {
 
 void add_anatomy_register(CLI::App& anatomy);
 void add_anatomy_average(CLI::App& anatomy);
+void add_anatomy_frames(CLI::App& anatomy);
+void add_anatomy_inertia(CLI::App& anatomy);
+void add_anatomy_build(CLI::App& anatomy);
 
 }  // namespace ahtsim::cli
