@@ -203,11 +203,17 @@ StorageFile read_storage(const std::string& path) {
 
 TimeSeries read_sto(const std::string& path) { return read_storage(path).series; }
 
-std::string format_sto(const TimeSeries& series, const std::string& name, bool in_degrees) {
+std::string format_sto(const TimeSeries& series, const std::string& name, bool in_degrees,
+                       const std::vector<std::string>& description) {
   check_writable(series, name, in_degrees);
-  std::string out =
-      fmt::format("{}\nversion=1\nnRows={}\nnColumns={}\ninDegrees={}\nendheader\n", name,
-                  series.rows(), series.columns.size() + 1, in_degrees ? "yes" : "no");
+  std::string out = fmt::format("{}\nversion=1\nnRows={}\nnColumns={}\ninDegrees={}\n", name,
+                                series.rows(), series.columns.size() + 1, in_degrees ? "yes" : "no");
+  for (const auto& line : description) {
+    if (line.find_first_of("=\n\r") != std::string::npos || trim(line) == "endheader")
+      throw Error(fmt::format("Storage description line '{}' holds '=', a newline or is endheader", line));
+    out += line + '\n';
+  }
+  out += "endheader\n";
   out += "time";
   for (const auto& c : series.columns) out += "\t" + c.name;
   out += '\n';
@@ -223,8 +229,8 @@ std::string format_sto(const TimeSeries& series, const std::string& name, bool i
 }
 
 void write_sto(const TimeSeries& series, const std::string& path, const std::string& name,
-               bool in_degrees) {
-  write_file_atomically(path, format_sto(series, name, in_degrees));
+               bool in_degrees, const std::vector<std::string>& description) {
+  write_file_atomically(path, format_sto(series, name, in_degrees, description));
 }
 
 }  // namespace ahtsim::io

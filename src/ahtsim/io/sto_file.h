@@ -7,6 +7,7 @@
 //     nRows=<rows>
 //     nColumns=<columns including time>
 //     inDegrees=yes|no
+//     <description lines, if any (OpenSim writes e.g. "Units are S.I. units ...")>
 //     endheader
 //     time<TAB>label<TAB>...
 //     <t><TAB><value><TAB>...           (one line per row)
@@ -26,6 +27,7 @@
 // "file:line: column 'label': what 'text'".
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ahtsim/numerics/time_series.h"
 
@@ -50,9 +52,12 @@ TimeSeries read_sto(const std::string& path);
 /// throws ahtsim::Error for an empty name or one holding '=' or a newline, a label that is
 /// empty, "time", a duplicate or holds whitespace, a column length that differs from the
 /// time's, a non-finite value, or times that do not increase strictly.
-std::string format_sto(const TimeSeries& series, const std::string& name, bool in_degrees);
+/// `description` lines go between the header keys and endheader (each must be free of '=',
+/// newlines and the word endheader, so that they read back as free text).
+std::string format_sto(const TimeSeries& series, const std::string& name, bool in_degrees,
+                       const std::vector<std::string>& description = {});
 /// Writes format_sto(...) to `path` atomically (io/atomic_file.h).
 void write_sto(const TimeSeries& series, const std::string& path, const std::string& name,
-               bool in_degrees);
+               bool in_degrees, const std::vector<std::string>& description = {});
 
 }  // namespace ahtsim::io

@@ -1,0 +1,165 @@
+#include "ahtsim/tools/inverse_dynamics.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include <Simbody.h>
+
+#include "ahtsim/engine/simbody/simbody_system.h"
+#include "ahtsim/error.h"
+#include "ahtsim/laws/joint_law.h"
+#include "ahtsim/motion/base_motion.h"
+#include "ahtsim/numerics/butterworth_lowpass.h"
+#include "ahtsim/numerics/gcv_spline.h"
+#include "ahtsim/numerics/reflection_pad.h"
+#include "ahtsim/tools/model_coordinates.h"
+
+namespace ahtsim::tools {
+namespace {
+using namespace SimTK;
+
+double smallest_step(const std::vector<double>& t) {
+  double dt = std::numeric_limits<double>::infinity();
+  for (size_t i = 1; i < t.size(); ++i) dt = std::min(dt, t[i] - t[i - 1]);
+  return dt;
+}
+
+// Storage::findIndex: the last sample at or before t (0 if none).
+size_t index_at_or_before(const std::vector<double>& t, double time) {
+  size_t i = 0;
+  while (i < t.size() && !(time < t[i])) ++i;
+  return i == 0 ? 0 : i - 1;
+}
+
+std::vector<double> solve_times(const PreparedCoordinates& p, const std::optional<std::array<double, 2>>& range) {
+  // The padded samples are never solved for (OpenSim's default time range, −∞ … ∞, would
+  // include them): the range is clipped to the span of the given coordinates.
+  const double first = p.data_first_s, last = p.data_last_s;
+  const double start = range ? std::max(first, (*range)[0]) : first;
+  const double final = range ? std::min(last, (*range)[1]) : last;
+  if (start > final) throw Error(fmt::format("inverse dynamics: time range [{}, {}] s holds no coordinate sample", start, final));
+  // A tolerance of 1e-9 s keeps a sample computed as t0 + k·dt that lands a rounding error
+  // past a range end inside the range.
+  const size_t i0 = index_at_or_before(p.times, start + 1e-9), i1 = index_at_or_before(p.times, final + 1e-9);
+  return std::vector<double>(p.times.begin() + i0, p.times.begin() + i1 + 1);
+}
+
+struct Exclusions {
+  bool all = false;
+  std::vector<int> laws;  // indices into model.laws whose torque is removed
+  std::vector<std::string> notes;
+};
+
+Exclusions exclusions(const Model& model, const std::vector<std::string>& names) {
+  Exclusions e;
+  for (const auto& n : names) {
+    std::string upper = n;
+    std::transform(upper.begin(), upper.end(), upper.begin(), ::toupper);
+    if (upper == "ALL") { e.all = true; continue; }
+    const auto law = std::find_if(model.laws.begin(), model.laws.end(), [&](const JointLaw& l) { return l.name == n; });
+    if (law != model.laws.end()) { e.laws.push_back(static_cast<int>(law - model.laws.begin())); continue; }
+    for (const auto& p : model.pairs)
+      if (p.name == n)
+        throw Error(fmt::format("inverse dynamics: excluding the contact force '{}' alone is not supported (exclude All)", n));
+    e.notes.push_back(fmt::format("forces_to_exclude '{}' matches no force of the model (nothing excluded)", n));
+  }
+  return e;
+}
+
+}  // namespace
+
+PreparedCoordinates prepare_coordinates(const TimeSeries& q, double cutoff_hz) {
+  PreparedCoordinates p;
+  if (q.rows() < 6) throw Error(fmt::format("inverse dynamics: {} coordinate samples, at least 6 needed", q.rows()));
+  std::vector<double> times = q.time_s;
+  p.data_first_s = q.time_s.front();
+  p.data_last_s = q.time_s.back();
+  std::vector<std::vector<double>> cols;
+  for (const auto& c : q.columns) cols.push_back(c.values), p.names.push_back(c.name);
+  if (cutoff_hz >= 0) {
+    const size_t pad = q.rows() / 2;
+    times = pad_by_odd_reflection(times, pad);
+    for (auto& c : cols) c = pad_by_odd_reflection(c, pad);
+    p.step_s = smallest_step(times);
+    const double mean = (times.back() - times.front()) / static_cast<double>(times.size() - 1);
+    if (mean - p.step_s > std::numeric_limits<double>::epsilon()) {
+      Resampled r = resample_uniform(times, cols, p.step_s);
+      times = std::move(r.times), cols = std::move(r.columns);
+      p.resampled = true;
+    }
+    for (auto& c : cols) c = butterworth3_lowpass_forward_backward(c, p.step_s, cutoff_hz);
+  }
+  for (const auto& c : cols) {
+    auto s = std::make_shared<GcvSpline>(times, c, 5, 0.0);
+    p.splines.push_back([s](double t, int order) { return order == 0 ? s->value(t) : s->derivative(t, order); });
+  }
+  p.times = std::move(times);
+  return p;
+}
+
+IdSolution solve_inverse_dynamics(const Model& model, const TimeSeries& coordinates, const IdProblem& problem,
+                                  const std::function<void(size_t, size_t)>& progress) {
+  const PreparedCoordinates prep = prepare_coordinates(coordinates, problem.lowpass_cutoff_hz);
+  const Exclusions ex = exclusions(model, problem.forces_to_exclude);
+  IdSolution out;
+  out.notes = ex.notes;
+  out.sample_step_s = prep.step_s;
+  out.resampled = prep.resampled;
+  FixedBaseMotion base;
+  SimbodySystem sys(model, base);
+  const std::vector<CoordinateSlot> coords = model_coordinates(model);
+  std::vector<int> column_of(coords.size(), -1);
+  for (size_t i = 0; i < coords.size(); ++i) {
+    const auto it = std::find(prep.names.begin(), prep.names.end(), coords[i].name);
+    if (it != prep.names.end()) column_of[i] = static_cast<int>(it - prep.names.begin());
+    else out.notes.push_back(fmt::format("coordinate '{}' is not in the coordinates: held at its default value", coords[i].name));
+  }
+  for (const auto& n : prep.names)
+    if (std::none_of(coords.begin(), coords.end(), [&](const CoordinateSlot& c) { return c.name == n; }))
+      out.notes.push_back(fmt::format("column '{}' is not a coordinate of model '{}': ignored", n, model.name));
+  for (const auto& c : coords)
+    out.generalized_forces.columns.push_back({c.name + (c.rotational ? "_moment" : "_force"), c.rotational ? "N·m" : "N", {}});
+
+  State s = sys.make_state(model, 0.0);
+  if (ex.all)
+    for (ForceIndex fx(0); fx < sys.forces.getNumForces(); ++fx)
+      if (!Force::Gravity::isInstanceOf(sys.forces.getForce(fx))) sys.forces.setForceIsDisabled(s, fx, true);
+  const std::vector<double> times = solve_times(prep, problem.time_range_s);
+  for (size_t k = 0; k < times.size(); ++k) {
+    const double t = times[k];
+    s.setTime(t);
+    Vector udot(s.getNU(), 0.0);
+    for (size_t i = 0; i < coords.size(); ++i) {
+      const int c = column_of[i];
+      const double q = c < 0 ? coords[i].coordinate->default_value : prep.splines[c](t, 0);
+      set_coordinate(sys, s, coords[i], q, c < 0 ? 0.0 : prep.splines[c](t, 1));
+      const MobilizedBody& mb = sys.joint_mobods[coords[i].joint];
+      udot[mb.getFirstUIndex(s) + coords[i].index] = c < 0 ? 0.0 : prep.splines[c](t, 2);
+    }
+    sys.system.realize(s, Stage::Time);
+    sys.system.prescribe(s);
+    sys.system.realize(s, Stage::Dynamics);
+    Vector residual;
+    sys.matter.calcResidualForceIgnoringConstraints(s, sys.system.getMobilityForces(s, Stage::Dynamics),
+                                                    sys.system.getRigidBodyForces(s, Stage::Dynamics), udot, residual);
+    out.generalized_forces.time_s.push_back(t);
+    for (size_t i = 0; i < coords.size(); ++i) {
+      const MobilizedBody& mb = sys.joint_mobods[coords[i].joint];
+      double tau = residual[mb.getFirstUIndex(s) + coords[i].index];
+      for (int li : ex.laws) {
+        const JointLaw& law = model.laws[li];
+        if (!ex.all && law.joint_index == coords[i].joint && law.coordinate_index == coords[i].index)
+          tau += laws::joint_torque(law, mb.getOneQ(s, coords[i].index), mb.getOneU(s, coords[i].index));
+      }
+      out.generalized_forces.columns[i].values.push_back(tau);
+    }
+    if (progress) progress(k + 1, times.size());
+  }
+  return out;
+}
+
+}  // namespace ahtsim::tools

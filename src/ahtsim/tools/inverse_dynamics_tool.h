@@ -1,0 +1,42 @@
+#pragma once
+// `ahtsim id SETUP.xml`: OpenSim's InverseDynamicsTool from its setup file
+// (io/osim/id_setup_file.h): the model, the coordinates file (degrees per its inDegrees
+// header, else per coordinates_in_degrees), the low-pass cutoff, the time range and the
+// forces to exclude; solved by solve_inverse_dynamics (tools/inverse_dynamics.h). Outputs: the
+// generalized forces as OpenSim's .sto ("Inverse Dynamics Generalized Forces", columns
+// <coordinate>_moment / _force) and a JSON summary. external_loads_file is not supported yet:
+// a setup that names one is refused rather than solved without its loads.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ahtsim/io/osim/id_setup_file.h"
+#include "ahtsim/model/model.h"
+#include "ahtsim/tools/inverse_dynamics.h"
+
+namespace ahtsim::tools {
+
+struct IdToolSettings {
+  std::string setup;
+  std::optional<std::string> coordinates;  ///< overrides coordinates_file
+  std::optional<std::string> out;          ///< overrides output_gen_force_file
+  std::optional<double> cutoff_hz;         ///< overrides lowpass_cutoff_frequency_for_coordinates
+  std::optional<std::string> report;       ///< JSON summary; default: the .sto with .json
+};
+
+struct IdToolRun {
+  io::osim::IdSetup setup;
+  Model model;
+  std::string coordinates_path;
+  IdProblem problem;
+  IdSolution solution;
+  std::string forces_path;
+  std::string report_path;
+};
+
+IdToolRun run_id_tool(const IdToolSettings& settings, const std::function<void(size_t, size_t)>& progress = {});
+std::string format_id_report_json(const IdToolRun& run);
+std::vector<std::string> write_id_outputs(const IdToolRun& run);
+
+}  // namespace ahtsim::tools

@@ -1,0 +1,108 @@
+// Inverse dynamics against closed forms: a double pendulum (two links on z-pins, built from
+// the Model types) moving along a known analytic motion needs exactly the torques of its
+// textbook equations of motion, τ = M(q) q̈ + C(q, q̇) q̇ + g(q) (Spong, Hutchinson &
+// Vidyasagar, "Robot Modeling and Control", §7.3, two-link planar arm).
+#include "ahtsim/tools/inverse_dynamics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ahtsim/error.h"
+#include "engine/test_models.h"
+
+using ahtsim::TimeSeries;
+using ahtsim::tools::IdProblem;
+using ahtsim::tools::solve_inverse_dynamics;
+
+namespace {
+
+constexpr double kMass = 1.0, kLength = 0.5, kInertia = 0.002, kG = 9.80665;
+
+struct Motion {
+  double q1, q2, v1, v2, a1, a2;
+};
+Motion motion(double t) {
+  const double w1 = 2 * M_PI * 1.0, w2 = 2 * M_PI * 1.7;
+  return {0.6 * std::sin(w1 * t),           0.4 * std::cos(w2 * t) - 0.1, 0.6 * w1 * std::cos(w1 * t),
+          -0.4 * w2 * std::sin(w2 * t),     -0.6 * w1 * w1 * std::sin(w1 * t), -0.4 * w2 * w2 * std::cos(w2 * t)};
+}
+
+// Link 1: COM and joint 2 at l below joint 1; link 2: COM l below joint 2 (test_models.h).
+std::array<double, 2> closed_form_torques(const Motion& m) {
+  const double l = kLength, lc = kLength, I = kInertia, m1 = kMass, m2 = kMass;
+  const double c2 = std::cos(m.q2), h = m2 * l * lc * std::sin(m.q2);
+  const double M11 = I + I + m1 * lc * lc + m2 * (l * l + lc * lc + 2 * l * lc * c2);
+  const double M12 = I + m2 * (lc * lc + l * lc * c2), M22 = I + m2 * lc * lc;
+  const double g1 = (m1 * lc + m2 * l) * kG * std::sin(m.q1) + m2 * lc * kG * std::sin(m.q1 + m.q2);
+  const double g2 = m2 * lc * kG * std::sin(m.q1 + m.q2);
+  return {M11 * m.a1 + M12 * m.a2 - h * (2 * m.v1 * m.v2 + m.v2 * m.v2) + g1,
+          M12 * m.a1 + M22 * m.a2 + h * m.v1 * m.v1 + g2};
+}
+
+TimeSeries sampled(double rate_hz, double duration_s) {
+  TimeSeries q;
+  q.columns = {{"q1", "rad", {}}, {"q2", "rad", {}}};
+  const int n = static_cast<int>(std::lround(rate_hz * duration_s));
+  for (int i = 0; i <= n; ++i) {
+    const double t = i / rate_hz;
+    const Motion m = motion(t);
+    q.time_s.push_back(t);
+    q.columns[0].values.push_back(m.q1);
+    q.columns[1].values.push_back(m.q2);
+  }
+  return q;
+}
+
+}  // namespace
+
+TEST(InverseDynamics, DoublePendulumMatchesClosedFormTorques) {
+  const auto model = ahtsim::testing::hanging_chain(2, kMass, kLength, kInertia);
+  IdProblem p;
+  p.time_range_s = std::array<double, 2>{0.1, 0.9};  // away from the spline's natural ends
+  const auto sol = solve_inverse_dynamics(model, sampled(500, 1.0), p);
+  const auto& f = sol.generalized_forces;
+  ASSERT_EQ(f.columns.size(), 2u);
+  EXPECT_EQ(f.columns[0].name, "q1_moment");
+  EXPECT_EQ(f.columns[1].name, "q2_moment");
+  ASSERT_GT(f.rows(), 300u);
+  EXPECT_NEAR(f.time_s.front(), 0.1, 1e-12);
+  double worst = 0, scale = 0;
+  for (size_t r = 0; r < f.rows(); ++r) {
+    const auto tau = closed_form_torques(motion(f.time_s[r]));
+    for (int c = 0; c < 2; ++c) {
+      worst = std::max(worst, std::abs(f.columns[c].values[r] - tau[c]));
+      scale = std::max(scale, std::abs(tau[c]));
+    }
+  }
+  EXPECT_LT(worst, 1e-6 * scale) << "largest torque " << scale << " N·m";
+}
+
+TEST(InverseDynamics, StaticPoseNeedsTheGravityTorque) {
+  // Held still at q1 = 0.3, q2 = -0.2: τ = g(q) only, whatever the filter does to a constant.
+  const auto model = ahtsim::testing::hanging_chain(2, kMass, kLength, kInertia);
+  TimeSeries q;
+  q.columns = {{"q1", "rad", {}}, {"q2", "rad", {}}};
+  for (int i = 0; i <= 60; ++i) q.time_s.push_back(i / 60.0), q.columns[0].values.push_back(0.3), q.columns[1].values.push_back(-0.2);
+  IdProblem p;
+  p.lowpass_cutoff_hz = 6.0;
+  const auto sol = solve_inverse_dynamics(model, q, p);
+  const auto tau = closed_form_torques({0.3, -0.2, 0, 0, 0, 0});
+  ASSERT_EQ(sol.generalized_forces.rows(), 61u);
+  for (size_t r = 0; r < sol.generalized_forces.rows(); ++r) {
+    EXPECT_NEAR(sol.generalized_forces.columns[0].values[r], tau[0], 1e-9);
+    EXPECT_NEAR(sol.generalized_forces.columns[1].values[r], tau[1], 1e-9);
+  }
+}
+
+TEST(InverseDynamics, ExcludingAllForcesKeepsGravityAndUnknownNamesAreNoted) {
+  auto model = ahtsim::testing::hanging_chain(2, kMass, kLength, kInertia);
+  IdProblem p;
+  p.forces_to_exclude = {"Muscles"};
+  const auto sol = solve_inverse_dynamics(model, sampled(100, 0.2), p);
+  ASSERT_EQ(sol.notes.size(), 1u);
+  EXPECT_NE(sol.notes[0].find("'Muscles' matches no force"), std::string::npos);
+  p.forces_to_exclude = {"All"};
+  const auto all = solve_inverse_dynamics(model, sampled(100, 0.2), p);
+  EXPECT_NEAR(all.generalized_forces.columns[0].values[5], sol.generalized_forces.columns[0].values[5], 1e-12);
+}
