@@ -17,6 +17,7 @@ struct SimulateOptions {
   std::string shake = "arc";
   std::string integrator = "cpodes";
   std::string amplitudes;
+  std::vector<std::string> base_columns;
   std::vector<std::string> sets;
   std::string out = "ahtsim-out";
 };
@@ -57,6 +58,10 @@ void run(SimulateOptions& o) {
   o.settings.shake = o.shake == "linear" ? tools::ShakeKind::kLinear : tools::ShakeKind::kArc;
   o.settings.solver.integrator = o.integrator == "rkm" ? IntegratorKind::kRungeKuttaMerson : IntegratorKind::kCpodes;
   if (!o.amplitudes.empty()) o.settings.amplitudes_rad = parse_amplitudes(o.amplitudes);
+  if (!o.base_columns.empty()) {
+    if (o.base_columns.size() != 3) throw Error("--base-columns: expected three column names X,Y,PITCH");
+    o.settings.base_columns = std::array<std::string, 3>{o.base_columns[0], o.base_columns[1], o.base_columns[2]};
+  }
   for (const auto& s : o.sets) o.settings.sets.push_back(parse_set(s));
   std::cerr << "simulating " << o.settings.model << " (" << o.shake << " shake) ...\n";
   const tools::SimulateRun run = tools::run_simulate(o.settings);
@@ -76,6 +81,7 @@ void add_simulate_command(CLI::App& app) {
       "  ahtsim simulate --model infant-4.5mo --shake arc --out out/arc\n"
       "  ahtsim simulate --shake linear --frequency 3 --set damping=0.3 --accuracy 1e-7\n"
       "  ahtsim simulate --model my-model.toml --amplitudes 0.26,0.39,0.22 --phase 1.57\n"
+      "  ahtsim simulate --base-motion torso_ik.mot --base-columns torso_tx,torso_ty,torso_rz\n"
       "Outputs: DIR/timeseries.csv, DIR/timeseries.sto (OpenSim), DIR/summary.json");
   c->add_option("--model", o->settings.model, "Reference model name (see `ahtsim model list`) or model file")->capture_default_str();
   c->add_option("--shaker", o->settings.shaker, "Shipped shaker name or shaker file")->capture_default_str();
@@ -85,7 +91,13 @@ void add_simulate_command(CLI::App& app) {
   c->add_option("--amplitudes", o->amplitudes, "Shoulder, elbow, wrist amplitudes SH,EL,WR (rad)");
   c->add_option("--phase", o->settings.phase_rad, "Phase of elbow and wrist relative to the shoulder (rad)");
   c->add_option("--base-csv", o->settings.base_csv, "Measured base pose CSV (time, x, y, pitch) instead of the shaker arm")->check(CLI::ExistingFile);
-  c->add_option("--base-cutoff", o->settings.base_cutoff_hz, "Smoothing-spline cutoff for --base-csv (Hz)")->check(CLI::PositiveNumber)->capture_default_str();
+  c->add_option("--base-motion", o->settings.base_motion,
+                "Measured base motion: .csv (time, x, y, pitch) or OpenSim .mot/.sto (e.g. from `ahtsim ik`)")
+      ->check(CLI::ExistingFile);
+  c->add_option("--base-columns", o->base_columns,
+                "Columns of a .mot/.sto base motion for x, y, pitch (default: the ones ending _tx, _ty, _rz)")
+      ->delimiter(',');
+  c->add_option("--base-cutoff", o->settings.base_cutoff_hz, "Smoothing-spline cutoff for --base-csv / --base-motion (Hz)")->check(CLI::PositiveNumber)->capture_default_str();
   c->add_option("--set", o->sets, "Set a model parameter or field: name=value (repeatable)");
   c->add_option("--duration", o->settings.duration_s, "Shaking time after settling (s); default 5")->check(CLI::PositiveNumber);
   c->add_option("--output-step", o->settings.output_step_s, "Output grid step (s)")->check(CLI::PositiveNumber)->capture_default_str();

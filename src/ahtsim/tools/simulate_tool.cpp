@@ -8,6 +8,7 @@
 #include "ahtsim/error.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/base_motion_csv.h"
+#include "ahtsim/io/base_motion_storage.h"
 #include "ahtsim/io/csv_file.h"
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/io/shaker_file.h"
@@ -46,8 +47,12 @@ SimulateRun run_simulate(const SimulateSettings& st) {
   EngineChoice engine = choose_engine(st.engine, run.model, run.solver.integrator);
   run.engine_note = engine.note;
   std::unique_ptr<BaseMotion> base;
+  if (!st.base_csv.empty() && !st.base_motion.empty())
+    throw Error("--base-csv and --base-motion: give one measured base motion, not both");
   if (!st.base_csv.empty()) {
     base = io::read_base_motion_csv(st.base_csv, st.base_cutoff_hz);
+  } else if (!st.base_motion.empty()) {
+    base = io::read_base_motion(st.base_motion, st.base_cutoff_hz, st.base_columns);
   } else {
     run.arm = io::load_shaker(st.shaker);
     shaker::ShakeSinusoids s = st.shake == ShakeKind::kArc ? run.arm->arc_shake : run.arm->linear_shake;

@@ -28,7 +28,10 @@ struct SimulateSettings {
   std::optional<std::array<double, 3>> amplitudes_rad;
   std::optional<double> phase_rad;
   std::string base_csv;                   ///< measured base pose CSV instead of the arm
-  double base_cutoff_hz = 10.0;           ///< smoothing-spline cutoff for base_csv
+  /// Measured base motion (.csv, or .mot/.sto e.g. from `ahtsim ik`; io/base_motion_storage.h)
+  std::string base_motion;
+  std::optional<std::array<std::string, 3>> base_columns;  ///< x, y, pitch columns of a .mot
+  double base_cutoff_hz = 10.0;           ///< smoothing-spline cutoff for base_csv / base_motion
   std::vector<std::pair<std::string, double>> sets;  ///< --set name=value, in order
   std::optional<double> duration_s;       ///< default 5 s
   double output_step_s = 1e-3;
