@@ -202,3 +202,18 @@ TEST(StoFile, ReadsOpenSimUnfilteredInverseDynamicsSto) {
   EXPECT_EQ(ts.columns[1].values.back(), 2.65928951);
   expect_monotonic(ts);
 }
+
+TEST(StoFile, DescriptionLinesGoBeforeEndheaderAndReadBack) {
+  TimeSeries ts;
+  ts.time_s = {0.0, 0.5};
+  ts.columns = {{"r_elbow_flex", "deg", {1.5, 2.5}}};
+  const std::string text = format_sto(ts, "Coordinates", true, {"", "Units are S.I. units (second, meters, Newtons, ...)", "Angles are in degrees."});
+  EXPECT_EQ(text,
+            "Coordinates\nversion=1\nnRows=2\nnColumns=2\ninDegrees=yes\n\nUnits are S.I. units (second, meters, Newtons, ...)\n"
+            "Angles are in degrees.\nendheader\ntime\tr_elbow_flex\n0\t1.5\n0.5\t2.5\n");
+  const auto back = parse_storage(text, "mem.mot");
+  EXPECT_EQ(back.name, "Coordinates");
+  EXPECT_EQ(back.series.columns[0].values, ts.columns[0].values);
+  EXPECT_NE(error_of([&] { format_sto(ts, "x", true, {"a=b"}); }).find("description line 'a=b'"), std::string::npos);
+  EXPECT_NE(error_of([&] { format_sto(ts, "x", true, {"endheader"}); }).find("description line"), std::string::npos);
+}
