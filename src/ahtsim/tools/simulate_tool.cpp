@@ -11,6 +11,7 @@
 #include "ahtsim/io/base_motion_storage.h"
 #include "ahtsim/io/csv_file.h"
 #include "ahtsim/io/model_file.h"
+#include "ahtsim/io/osim/osim_writer.h"
 #include "ahtsim/io/shaker_file.h"
 #include "ahtsim/io/sto_file.h"
 #include "ahtsim/model/fields.h"
@@ -35,7 +36,10 @@ std::string fingerprint(const std::string& text) {
 
 SimulateRun run_simulate(const SimulateSettings& st) {
   SimulateRun run;
-  run.model = io::load_model(st.model);
+  io::ModelLoadOptions load;
+  load.base_body = st.base_body;
+  load.head_body = st.head_body;
+  run.model = io::load_model(st.model, load);
   run.model_origin = st.model;
   for (const auto& [name, value] : st.sets) set_value(run.model, name, value);
   if (!st.sets.empty()) validate(run.model, "--set");
@@ -49,7 +53,11 @@ SimulateRun run_simulate(const SimulateSettings& st) {
   std::unique_ptr<BaseMotion> base;
   if (!st.base_csv.empty() && !st.base_motion.empty())
     throw Error("--base-csv and --base-motion: give one measured base motion, not both");
-  if (!st.base_csv.empty()) {
+  if (st.still_base && (!st.base_csv.empty() || !st.base_motion.empty()))
+    throw Error("--still and --base-csv / --base-motion exclude each other");
+  if (st.still_base) {
+    base = std::make_unique<FixedBaseMotion>();
+  } else if (!st.base_csv.empty()) {
     base = io::read_base_motion_csv(st.base_csv, st.base_cutoff_hz);
   } else if (!st.base_motion.empty()) {
     base = io::read_base_motion(st.base_motion, st.base_cutoff_hz, st.base_columns);
@@ -149,12 +157,14 @@ std::string format_summary_json(const SimulateRun& run) {
                             {"joints", joints}, {"within_limits", k.within_limits},
                             {"limits", "isometric, thesis Table 6.7, times the strength factor"}};
   }
-  const std::string model_text = io::format_model(run.model);
+  // The model as run: ahtsim's TOML where it can hold the model, else OpenSim XML.
+  const bool toml = !io::toml_cannot_hold(run.model);
+  const std::string model_text = toml ? io::format_model(run.model) : io::format_osim(run.model);
   json params = json::object();
   for (const auto& p : run.model.parameters) params[p.name] = p.value;
   j["model"] = {{"name", run.model.name}, {"requested", run.model_origin},
                 {"fingerprint_fnv1a64", fingerprint(model_text)}, {"parameters", params},
-                {"model_file", model_text}};
+                {"model_file", model_text}, {"model_file_format", toml ? "ahtsim-model/1" : "osim"}};
   return j.dump(2) + "\n";
 }
 

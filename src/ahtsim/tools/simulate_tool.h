@@ -31,6 +31,9 @@ struct SimulateSettings {
   /// Measured base motion (.csv, or .mot/.sto e.g. from `ahtsim ik`; io/base_motion_storage.h)
   std::string base_motion;
   std::optional<std::array<std::string, 3>> base_columns;  ///< x, y, pitch columns of a .mot
+  bool still_base = false;                ///< hold the base at rest (no shake): free motion under gravity
+  std::string head_body;                  ///< overrides the model's head body (outputs)
+  std::string base_body;                  ///< .osim models: the prescribed body (default ground)
   double base_cutoff_hz = 10.0;           ///< smoothing-spline cutoff for base_csv / base_motion
   std::vector<std::pair<std::string, double>> sets;  ///< --set name=value, in order
   std::optional<double> duration_s;       ///< default 5 s
