@@ -4,12 +4,15 @@
 // synthetic markers from a known motion. The tolerances: IK within 0.1°, ID within
 // 1 % of each column's range, synthetic IK within 1e-6 rad.
 //
-// The model: arm26 typed in from its .osim with the Model types (tests/support/arm26_by_hand.h).
+// Each test runs on two models: arm26.osim through ahtsim's .osim importer, and arm26 typed
+// in from that file with the Model types (tests/support/arm26_by_hand.h), an independent
+// check of the importer.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include <Simbody.h>
 
@@ -19,6 +22,7 @@
 #include "ahtsim/tools/inverse_dynamics.h"
 #include "ahtsim/tools/inverse_kinematics.h"
 #include "ahtsim/tools/opensim_motion.h"
+#include "ahtsim/io/model_file.h"
 #include "support/arm26_by_hand.h"
 
 namespace {
@@ -61,11 +65,24 @@ void expect_matches_reference_id(const ahtsim::Model& model, double cutoff_hz, c
   }
 }
 
+class Arm26OpenSimReference : public ::testing::TestWithParam<const char*> {
+ protected:
+  ahtsim::Model model() const {
+    if (std::string(GetParam()) == "by_hand") return ahtsim::testing::arm26_by_hand();
+    std::ostringstream warnings;  // the importer lists the skipped muscles here
+    ahtsim::io::ModelLoadOptions options;
+    options.warnings = &warnings;
+    return ahtsim::io::load_model(kDir + "arm26.osim", options);
+  }
+};
+
 }  // namespace
 
-TEST(Arm26OpenSimReference, InverseKinematicsReproducesOpenSimWithinATenthOfADegree) {
+INSTANTIATE_TEST_SUITE_P(Models, Arm26OpenSimReference, ::testing::Values("imported", "by_hand"));
+
+TEST_P(Arm26OpenSimReference, InverseKinematicsReproducesOpenSimWithinATenthOfADegree) {
   SKIP_WITHOUT_SHARED_DATA();
-  const auto model = ahtsim::testing::arm26_by_hand();
+  const auto model = this->model();
   const auto markers = ahtsim::io::read_trc(kDir + "arm26_elbow_flex.trc");
   const auto sol = ahtsim::tools::solve_inverse_kinematics(model, markers, arm26_ik_problem(model, 1e-5));
   const auto ref = ahtsim::tools::read_coordinates_file(kDir + "reference/arm26_InverseKinematics.mot", model, true);
@@ -77,18 +94,19 @@ TEST(Arm26OpenSimReference, InverseKinematicsReproducesOpenSimWithinATenthOfADeg
   for (const auto& e : sol.errors) EXPECT_LT(e.max_m, 0.01);  // markers fit to well under 1 cm
 }
 
-TEST(Arm26OpenSimReference, InverseDynamicsReproducesOpenSimFilteredAt6Hz) {
+TEST_P(Arm26OpenSimReference, InverseDynamicsReproducesOpenSimFilteredAt6Hz) {
   SKIP_WITHOUT_SHARED_DATA();
-  expect_matches_reference_id(ahtsim::testing::arm26_by_hand(), 6.0, "arm26_InverseDynamics_filtered.sto");
+  expect_matches_reference_id(model(), 6.0, "arm26_InverseDynamics_filtered.sto");
 }
 
-TEST(Arm26OpenSimReference, InverseDynamicsReproducesOpenSimUnfiltered) {
+TEST_P(Arm26OpenSimReference, InverseDynamicsReproducesOpenSimUnfiltered) {
   SKIP_WITHOUT_SHARED_DATA();
-  expect_matches_reference_id(ahtsim::testing::arm26_by_hand(), -1.0, "arm26_InverseDynamics_unfiltered.sto");
+  expect_matches_reference_id(model(), -1.0, "arm26_InverseDynamics_unfiltered.sto");
 }
 
-TEST(Arm26OpenSimReference, InverseKinematicsRecoversAKnownMotionFromSyntheticMarkers) {
-  const auto model = ahtsim::testing::arm26_by_hand();
+TEST_P(Arm26OpenSimReference, InverseKinematicsRecoversAKnownMotionFromSyntheticMarkers) {
+  SKIP_WITHOUT_SHARED_DATA();
+  const auto model = this->model();
   auto known = [](double t) { return std::array<double, 2>{0.4 + 0.5 * std::sin(2 * M_PI * t), 1.2 - 1.0 * std::cos(2 * M_PI * 1.3 * t)}; };
   ahtsim::FixedBaseMotion base;
   ahtsim::SimbodySystem sys(model, base);

@@ -7,8 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <sstream>
 
 #include "ahtsim/error.h"
+#include "ahtsim/io/model_file.h"
 #include "engine/test_models.h"
 
 using ahtsim::TimeSeries;
@@ -29,8 +32,9 @@ Motion motion(double t) {
 }
 
 // Link 1: COM and joint 2 at l below joint 1; link 2: COM l below joint 2 (test_models.h).
-std::array<double, 2> closed_form_torques(const Motion& m) {
-  const double l = kLength, lc = kLength, I = kInertia, m1 = kMass, m2 = kMass;
+// I: inertia of each link about its COM (0 for OpenSim's point masses).
+std::array<double, 2> closed_form_torques(const Motion& m, double I = kInertia) {
+  const double l = kLength, lc = kLength, m1 = kMass, m2 = kMass;
   const double c2 = std::cos(m.q2), h = m2 * l * lc * std::sin(m.q2);
   const double M11 = I + I + m1 * lc * lc + m2 * (l * l + lc * lc + 2 * l * lc * c2);
   const double M12 = I + m2 * (lc * lc + l * lc * c2), M22 = I + m2 * lc * lc;
@@ -54,10 +58,7 @@ TimeSeries sampled(double rate_hz, double duration_s) {
   return q;
 }
 
-}  // namespace
-
-TEST(InverseDynamics, DoublePendulumMatchesClosedFormTorques) {
-  const auto model = ahtsim::testing::hanging_chain(2, kMass, kLength, kInertia);
+void expect_closed_form_torques(const ahtsim::Model& model, double inertia) {
   IdProblem p;
   p.time_range_s = std::array<double, 2>{0.1, 0.9};  // away from the spline's natural ends
   const auto sol = solve_inverse_dynamics(model, sampled(500, 1.0), p);
@@ -69,13 +70,29 @@ TEST(InverseDynamics, DoublePendulumMatchesClosedFormTorques) {
   EXPECT_NEAR(f.time_s.front(), 0.1, 1e-12);
   double worst = 0, scale = 0;
   for (size_t r = 0; r < f.rows(); ++r) {
-    const auto tau = closed_form_torques(motion(f.time_s[r]));
+    const auto tau = closed_form_torques(motion(f.time_s[r]), inertia);
     for (int c = 0; c < 2; ++c) {
       worst = std::max(worst, std::abs(f.columns[c].values[r] - tau[c]));
       scale = std::max(scale, std::abs(tau[c]));
     }
   }
   EXPECT_LT(worst, 1e-6 * scale) << "largest torque " << scale << " N·m";
+}
+
+}  // namespace
+
+TEST(InverseDynamics, DoublePendulumMatchesClosedFormTorques) {
+  expect_closed_form_torques(ahtsim::testing::hanging_chain(2, kMass, kLength, kInertia), kInertia);
+}
+
+TEST(InverseDynamics, OpenSimDoublePendulumMatchesClosedFormTorques) {
+  // double_pendulum.osim: two 1 kg point masses, each 0.5 m below its pin; pin 2 at mass 1.
+  const std::string path = std::string(AHTSIM_SHARED_DATA_DIR) + "/opensim-models/double_pendulum.osim";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent (../shared/data not checked out)";
+  std::ostringstream warnings;
+  ahtsim::io::ModelLoadOptions options;
+  options.warnings = &warnings;
+  expect_closed_form_torques(ahtsim::io::load_model(path, options), 0.0);
 }
 
 TEST(InverseDynamics, StaticPoseNeedsTheGravityTorque) {

@@ -46,4 +46,11 @@ bool is_rotation(Axis axis) {
   return axis == Axis::kRotationX || axis == Axis::kRotationY || axis == Axis::kRotationZ;
 }
 
+bool coordinate_is_rotational(const Joint& j, size_t qi) {
+  if (j.spatial_transform.empty()) return is_rotation(j.coordinates[qi].axis);
+  for (int a = 0; a < 3; ++a)
+    if (j.spatial_transform[a].coordinate == j.coordinates[qi].name) return true;
+  return false;
+}
+
 }  // namespace ahtsim

@@ -256,5 +256,9 @@ struct Model {
 std::string to_string(Axis axis);
 std::optional<Axis> axis_from_string(const std::string& text);
 bool is_rotation(Axis axis);
+/// Whether coordinate `coordinate` of `joint` is rotational (OpenSim's motion type): its axis
+/// is a rotation, or, for a general joint, it drives one of the three rotation axes of the
+/// spatial transform.
+bool coordinate_is_rotational(const Joint& joint, size_t coordinate);
 
 }  // namespace ahtsim

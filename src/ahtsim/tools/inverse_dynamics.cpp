@@ -11,6 +11,8 @@
 
 #include "ahtsim/engine/simbody/simbody_system.h"
 #include "ahtsim/error.h"
+#include "ahtsim/laws/coordinate_limit.h"
+#include "ahtsim/laws/expression_force.h"
 #include "ahtsim/laws/joint_law.h"
 #include "ahtsim/motion/base_motion.h"
 #include "ahtsim/numerics/butterworth_lowpass.h"
@@ -50,9 +52,18 @@ std::vector<double> solve_times(const PreparedCoordinates& p, const std::optiona
 
 struct Exclusions {
   bool all = false;
-  std::vector<int> laws;  // indices into model.laws whose torque is removed
+  std::vector<int> laws;         // indices into model.laws whose torque is removed
+  std::vector<int> expressions;  // into model.expression_forces
+  std::vector<int> limits;       // into model.limit_forces
   std::vector<std::string> notes;
 };
+
+template <class T>
+int index_named(const std::vector<T>& items, const std::string& name) {
+  for (size_t i = 0; i < items.size(); ++i)
+    if (items[i].name == name) return static_cast<int>(i);
+  return -1;
+}
 
 Exclusions exclusions(const Model& model, const std::vector<std::string>& names) {
   Exclusions e;
@@ -60,14 +71,34 @@ Exclusions exclusions(const Model& model, const std::vector<std::string>& names)
     std::string upper = n;
     std::transform(upper.begin(), upper.end(), upper.begin(), ::toupper);
     if (upper == "ALL") { e.all = true; continue; }
-    const auto law = std::find_if(model.laws.begin(), model.laws.end(), [&](const JointLaw& l) { return l.name == n; });
-    if (law != model.laws.end()) { e.laws.push_back(static_cast<int>(law - model.laws.begin())); continue; }
-    for (const auto& p : model.pairs)
-      if (p.name == n)
-        throw Error(fmt::format("inverse dynamics: excluding the contact force '{}' alone is not supported (exclude All)", n));
+    if (const int i = index_named(model.laws, n); i >= 0) { e.laws.push_back(i); continue; }
+    if (const int i = index_named(model.expression_forces, n); i >= 0) { e.expressions.push_back(i); continue; }
+    if (const int i = index_named(model.limit_forces, n); i >= 0) { e.limits.push_back(i); continue; }
+    if (index_named(model.pairs, n) >= 0 || index_named(model.bushings, n) >= 0)
+      throw Error(fmt::format("inverse dynamics: excluding the force '{}' alone is not supported (contact and bushing "
+                              "forces act on bodies; exclude All)", n));
     e.notes.push_back(fmt::format("forces_to_exclude '{}' matches no force of the model (nothing excluded)", n));
   }
   return e;
+}
+
+// The generalized force the excluded coordinate forces apply to coordinate c (the residual
+// counts them as applied, so the actuators need that much more without them).
+double excluded_force(const Model& model, const Exclusions& ex,
+                      const std::vector<std::unique_ptr<laws::CompiledExpression>>& compiled, const CoordinateSlot& c,
+                      double q, double u) {
+  double f = 0;
+  auto on = [&](int joint, int index) { return joint == c.joint && index == c.index; };
+  for (int i : ex.laws)
+    if (on(model.laws[i].joint_index, model.laws[i].coordinate_index)) f += laws::joint_torque(model.laws[i], q, u);
+  for (size_t k = 0; k < ex.expressions.size(); ++k) {
+    const ExpressionForce& e = model.expression_forces[ex.expressions[k]];
+    if (on(e.joint_index, e.coordinate_index)) f += (*compiled[k])(q, u);
+  }
+  for (int i : ex.limits)
+    if (on(model.limit_forces[i].joint_index, model.limit_forces[i].coordinate_index))
+      f += laws::coordinate_limit_force(model.limit_forces[i], q, u);
+  return f;
 }
 
 }  // namespace
@@ -124,6 +155,10 @@ IdSolution solve_inverse_dynamics(const Model& model, const TimeSeries& coordina
   for (const auto& c : coords)
     out.generalized_forces.columns.push_back({c.name + (c.rotational ? "_moment" : "_force"), c.rotational ? "N·m" : "N", {}});
 
+  std::vector<std::unique_ptr<laws::CompiledExpression>> compiled;
+  for (int i : ex.expressions)
+    compiled.push_back(std::make_unique<laws::CompiledExpression>(model.expression_forces[i].expression,
+                                                                  "expression_forces." + model.expression_forces[i].name));
   State s = sys.make_state(model, 0.0);
   if (ex.all)
     for (ForceIndex fx(0); fx < sys.forces.getNumForces(); ++fx)
@@ -150,11 +185,7 @@ IdSolution solve_inverse_dynamics(const Model& model, const TimeSeries& coordina
     for (size_t i = 0; i < coords.size(); ++i) {
       const MobilizedBody& mb = sys.joint_mobods[coords[i].joint];
       double tau = residual[mb.getFirstUIndex(s) + coords[i].index];
-      for (int li : ex.laws) {
-        const JointLaw& law = model.laws[li];
-        if (!ex.all && law.joint_index == coords[i].joint && law.coordinate_index == coords[i].index)
-          tau += laws::joint_torque(law, mb.getOneQ(s, coords[i].index), mb.getOneU(s, coords[i].index));
-      }
+      if (!ex.all) tau += excluded_force(model, ex, compiled, coords[i], mb.getOneQ(s, coords[i].index), mb.getOneU(s, coords[i].index));
       out.generalized_forces.columns[i].values.push_back(tau);
     }
     if (progress) progress(k + 1, times.size());

@@ -35,9 +35,9 @@ struct TrackedMarker {
 
 class Tracker {
  public:
-  Tracker(const Model& model, const io::MarkerTrajectories& data, const IkProblem& p)
+  Tracker(const Model& model, const io::MarkerTrajectories& data, const IkProblem& p, double first_time_s)
       : model_(model), data_(data), sys_(model, base_), coords_(model_coordinates(model)) {
-    state_ = sys_.make_state(model, 0.0);
+    state_ = sys_.make_state(model, first_time_s);
     sys_.system.realize(state_, Stage::Time);
     sys_.system.prescribe(state_);
     assembler_ = std::make_unique<Assembler>(sys_.system);
@@ -105,10 +105,12 @@ class Tracker {
   }
 
   void add_coordinate_goals(const IkProblem& p) {
-    for (const auto& c : coords_) {
-      const MobilizedBodyIndex mbx = sys_.joint_mobods[c.joint].getMobilizedBodyIndex();
-      (void)mbx;  // locked / clamped coordinates: see the osim importer's Coordinate fields
-    }
+    // OpenSim's AssemblySolver: a clamped coordinate stays within its range; a locked one is
+    // held by its constraint (the system's PrescribedMotion, enforced with the constraints).
+    for (const auto& c : coords_)
+      if (c.coordinate->clamped && !c.coordinate->locked)
+        assembler_->restrictQ(sys_.joint_mobods[c.joint].getMobilizedBodyIndex(), MobilizerQIndex(c.index),
+                              c.coordinate->range_min, c.coordinate->range_max);
     for (const auto& g : p.coordinate_goals) {
       const auto it = std::find_if(coords_.begin(), coords_.end(), [&](const CoordinateSlot& c) { return c.name == g.coordinate; });
       if (it == coords_.end())
@@ -156,7 +158,7 @@ class Tracker {
 IkSolution solve_inverse_kinematics(const Model& model, const io::MarkerTrajectories& data, const IkProblem& p,
                                     const std::function<void(size_t, size_t)>& progress) {
   const std::vector<size_t> frames = frames_in_range(data, p);
-  Tracker tracker(model, data, p);
+  Tracker tracker(model, data, p, data.time_s[frames.front()]);
   IkSolution out;
   out.markers_used = tracker.marker_names();
   for (const auto& c : tracker.coordinates())

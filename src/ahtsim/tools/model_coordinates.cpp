@@ -7,7 +7,7 @@ std::vector<CoordinateSlot> model_coordinates(const Model& model) {
   for (size_t j = 0; j < model.joints.size(); ++j)
     for (size_t i = 0; i < model.joints[j].coordinates.size(); ++i) {
       const Coordinate& c = model.joints[j].coordinates[i];
-      out.push_back({c.name, static_cast<int>(j), static_cast<int>(i), is_rotation(c.axis), &c});
+      out.push_back({c.name, static_cast<int>(j), static_cast<int>(i), coordinate_is_rotational(model.joints[j], i), &c});
     }
   return out;
 }
