@@ -94,3 +94,32 @@ TEST(InverseKinematics, TimeRangeSelectsFramesAndBadTasksAreErrors) {
   EXPECT_NE(error_of([&] { solve_inverse_kinematics(model, data, p); }).find("marker task 'nope' names no marker"),
             std::string::npos);
 }
+
+TEST(InverseKinematics, CoordinateTasksAndClampedRanges) {
+  auto model = chain_with_markers();
+  const auto data = synthetic_markers(model, 11, 10.0);
+  // Only link 1's markers: q2 is fixed by its coordinate task alone (ω (q2* − q2)²).
+  IkProblem p;
+  p.accuracy = 1e-10;
+  p.marker_weights = {{"m1a", 1.0}, {"m1b", 1.0}};
+  p.coordinate_goals = {{"q2", 1.0, [](double t) { return 0.25 + t; }}};
+  const auto sol = solve_inverse_kinematics(model, data, p);
+  for (size_t r = 0; r < sol.coordinates.rows(); ++r) {
+    EXPECT_NEAR(sol.coordinates.columns[0].values[r], known(sol.coordinates.time_s[r])[0], 1e-6);
+    EXPECT_NEAR(sol.coordinates.columns[1].values[r], 0.25 + sol.coordinates.time_s[r], 1e-6);
+  }
+  // A clamped coordinate stays within its range (OpenSim: only clamped ranges bind).
+  model.joints[0].coordinates[0].clamped = true;
+  model.joints[0].coordinates[0].range_min = -0.2;
+  model.joints[0].coordinates[0].range_max = 0.2;
+  p.coordinate_goals.clear();
+  p.marker_weights = {{"m1a", 1.0}, {"m1b", 1.0}, {"m2a", 1.0}, {"m2b", 1.0}};
+  const auto clamped = solve_inverse_kinematics(model, data, p);
+  bool bound_reached = false;
+  for (double q : clamped.coordinates.columns[0].values) {
+    EXPECT_GE(q, -0.2 - 1e-9);
+    EXPECT_LE(q, 0.2 + 1e-9);
+    bound_reached = bound_reached || std::abs(std::abs(q) - 0.2) < 1e-6;
+  }
+  EXPECT_TRUE(bound_reached);  // the known motion swings to ±0.8 rad
+}
