@@ -12,5 +12,7 @@ void add_study_command(CLI::App& app);
 void add_thresholds_command(CLI::App& app);
 void add_imu_command(CLI::App& app);
 void add_anatomy_command(CLI::App& app);
+void add_ik_command(CLI::App& app);
+void add_id_command(CLI::App& app);
 
 }  // namespace ahtsim::cli

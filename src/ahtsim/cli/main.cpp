@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   ahtsim::cli::add_thresholds_command(app);
   ahtsim::cli::add_imu_command(app);
   ahtsim::cli::add_anatomy_command(app);
+  ahtsim::cli::add_ik_command(app);
+  ahtsim::cli::add_id_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
