@@ -10,5 +10,7 @@ void add_model_command(CLI::App& app);
 void add_reference_shakes_command(CLI::App& app);
 void add_study_command(CLI::App& app);
 void add_thresholds_command(CLI::App& app);
+void add_identify_command(CLI::App& app);
+void add_sensitivity_command(CLI::App& app);
 
 }  // namespace ahtsim::cli

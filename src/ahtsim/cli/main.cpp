@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   ahtsim::cli::add_reference_shakes_command(app);
   ahtsim::cli::add_study_command(app);
   ahtsim::cli::add_thresholds_command(app);
+  ahtsim::cli::add_identify_command(app);
+  ahtsim::cli::add_sensitivity_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

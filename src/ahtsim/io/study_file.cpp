@@ -5,19 +5,12 @@
 
 #include "ahtsim/error.h"
 #include "ahtsim/io/atomic_file.h"
+#include "ahtsim/io/relative_path.h"
 #include "ahtsim/io/shaker_file.h"
 #include "ahtsim/io/toml_table.h"
 
 namespace ahtsim::io {
 namespace {
-
-// A model given as a path is resolved against the study file's folder.
-std::string resolve_relative(const std::string& ref, const std::string& origin) {
-  if (ref.find('/') == std::string::npos && ref.find(".toml") == std::string::npos) return ref;  // a shipped name
-  std::filesystem::path p(ref);
-  if (p.is_absolute()) return ref;
-  return (std::filesystem::path(origin).parent_path() / p).lexically_normal().string();
-}
 
 study::RandomVariable random_variable(TomlTable& t) {
   study::RandomVariable v;
@@ -62,8 +55,8 @@ study::Study parse_study(const std::string& text, const std::string& origin) {
   s.text = text;
   s.name = root.required_string("name");
   s.description = root.string("description").value_or("");
-  s.model = resolve_relative(root.string("model").value_or(s.model), origin);
-  s.shaker = resolve_relative(root.string("shaker").value_or(s.shaker), origin);
+  s.model = resolve_model_reference(root.string("model").value_or(s.model), origin);
+  s.shaker = resolve_model_reference(root.string("shaker").value_or(s.shaker), origin);
   const double trials = root.required_number("trials");
   if (!(trials >= 1) || trials != std::floor(trials) || trials > 1e9)
     root.fail("trials", "must be a whole number ≥ 1, not " + toml_number(trials));

@@ -86,6 +86,21 @@ std::optional<std::vector<std::string>> TomlTable::strings(const std::string& ke
   return out;
 }
 
+std::optional<std::vector<double>> TomlTable::numbers(const std::string& key) {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  auto value_of = [&](const toml::node& e) -> double {
+    if (e.is_floating_point()) return e.as_floating_point()->get();
+    if (e.is_integer()) return static_cast<double>(e.as_integer()->get());
+    fail(key, "must be a number or an array of numbers");
+  };
+  const toml::array* a = n->as_array();
+  if (!a) return std::vector<double>{value_of(*n)};
+  std::vector<double> out;
+  for (const auto& e : *a) out.push_back(value_of(e));
+  return out;
+}
+
 std::optional<TomlTable> TomlTable::table(const std::string& key) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;

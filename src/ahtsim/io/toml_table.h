@@ -30,6 +30,8 @@ class TomlTable {
   double required_number(const std::string& key);
   std::optional<bool> boolean(const std::string& key);
   std::optional<std::vector<std::string>> strings(const std::string& key);
+  /// An array of numbers (integers or floats), or a single number as a one-element array.
+  std::optional<std::vector<double>> numbers(const std::string& key);
   std::optional<TomlTable> table(const std::string& key);
   std::vector<TomlTable> tables(const std::string& key);  ///< array of tables
   /// Keys of this table, in file order as far as TOML keeps it.

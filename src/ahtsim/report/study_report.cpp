@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "ahtsim/report/chart_config.h"
 #include "ahtsim/report/html_page.h"
 
 namespace ahtsim::report {
@@ -13,34 +14,6 @@ namespace {
 
 using nlohmann::json;
 using study::StudySummary;
-
-json xy(double x, double y) { return json{{"x", x}, {"y", y}}; }
-
-json scatter_dataset(const std::string& label, const std::string& colour, json points, double radius = 2) {
-  return {{"label", label}, {"data", std::move(points)}, {"backgroundColor", colour}, {"borderColor", colour},
-          {"pointRadius", radius}, {"showLine", false}};
-}
-
-json line_dataset(const std::string& label, const std::string& colour, json points, bool dashed = false, bool step = false) {
-  json d = {{"label", label}, {"data", std::move(points)}, {"borderColor", colour}, {"backgroundColor", colour},
-            {"pointRadius", 0}, {"showLine", true}, {"fill", false}, {"borderWidth", 2}};
-  if (dashed) d["borderDash"] = {6, 4};
-  if (step) d["stepped"] = true;
-  return d;
-}
-
-json axes(const std::string& x, const std::string& y, const std::string& type = "linear") {
-  return {{"x", {{"type", type}, {"title", {{"display", true}, {"text", x}}}}},
-          {"y", {{"type", "linear"}, {"title", {{"display", true}, {"text", y}}}}}};
-}
-
-std::string config(const std::string& type, json datasets, json scales) {
-  return json{{"type", type},
-              {"data", {{"datasets", std::move(datasets)}}},
-              {"options", {{"responsive", true}, {"maintainAspectRatio", false}, {"scales", std::move(scales)},
-                           {"plugins", {{"legend", {{"position", "bottom"}}}}}}}}
-      .dump();
-}
 
 // A region boundary: the corner at the thresholds, extended to the plot's edges.
 json region(double omega_thr, double alpha_thr, double omega_max, double alpha_max) {
@@ -110,7 +83,7 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
   scatter.push_back(line_dataset("SDH region", "#d62728", region(th.sdh_omega_rad_per_s, th.sdh_alpha_rad_per_s2, omega_max, alpha_max)));
   page.heading("Peak head kinematics");
   page.chart({"scatter", "Peak angular acceleration against peak angular velocity", "(thesis Figs 6.7, 6.9, 6.14): each point a trial; the regions lie above and right of the corners.",
-              config("scatter", scatter, axes("peak |ω| (rad/s)", "peak |α| (rad/s²)"))});
+              chart_config("scatter", scatter, axes("peak |ω| (rad/s)", "peak |α| (rad/s²)"))});
 
   // 2–3. CDFs with threshold lines.
   auto cdf_chart = [&](const std::string& id, const std::string& what, const std::string& unit, auto ecdf_of, double conc, double sdh) {
@@ -119,7 +92,7 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
     ds.push_back(line_dataset("concussion threshold", "#e69500", vertical(conc), true));
     ds.push_back(line_dataset("SDH threshold", "#d62728", vertical(sdh), true));
     page.chart({id, "Cumulative distribution of peak " + what, "(thesis Figs 6.8, 6.10) with the scaled thresholds.",
-                config("scatter", ds, axes("peak " + what + " (" + unit + ")", "probability"))});
+                chart_config("scatter", ds, axes("peak " + what + " (" + unit + ")", "probability"))});
   };
   cdf_chart("cdf_alpha", "|α|", "rad/s²", [](const StudySummary::Block& b) -> const study::Ecdf& { return b.alpha; },
             th.concussion_alpha_rad_per_s2, th.sdh_alpha_rad_per_s2);
@@ -171,7 +144,7 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
                                         scatter_dataset(fmt::format("K_cont > {:.1f} MPa", k2 / 1e6), "#d62728", hi)});
     ds.push_back(line_dataset("SDH α threshold", "#d62728", json::array({xy(0, th.sdh_alpha_rad_per_s2), xy(8, th.sdh_alpha_rad_per_s2)}), true));
     page.chart({"split", "Peak |α| by shaking frequency and contact stiffness", "(thesis Fig 6.12): contact stiffness in terciles.",
-                config("scatter", ds, axes("shaking frequency (Hz)", "peak |α| (rad/s²)"))});
+                chart_config("scatter", ds, axes("shaking frequency (Hz)", "peak |α| (rad/s²)"))});
   }
 
   // 6. Convergence traces.
@@ -189,7 +162,7 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
                 fmt::format("(thesis Fig D.1): probability at the followed levels against the number of trials; thesis criterion "
                             "(change < 0.002 between N and N − 500) {}.",
                             c.converged ? "met" : "not met"),
-                config("scatter", ds, axes("trials", "probability at the level"))});
+                chart_config("scatter", ds, axes("trials", "probability at the level"))});
   };
   trace_chart("conv_alpha", "|α|", main.alpha_convergence);
   trace_chart("conv_omega", "|ω|", main.omega_convergence);

@@ -1,0 +1,70 @@
+// `ahtsim identify FILE`: parameter identification from sensor data (SPEC §9), and
+// `ahtsim identify FILE --synthesize`: write the synthetic data an example file describes.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "ahtsim/cli/commands.h"
+#include "ahtsim/identify/identify_tool.h"
+#include "ahtsim/identify/result_writer.h"
+#include "ahtsim/identify/synthetic.h"
+#include "ahtsim/io/atomic_file.h"
+#include "ahtsim/io/identification_file.h"
+#include "ahtsim/report/fit_report.h"
+
+namespace ahtsim::cli {
+namespace {
+
+struct IdentifyOptions {
+  std::string file;
+  std::string out;
+  int threads = 0;
+  bool synthesize = false;
+};
+
+std::string default_out(const std::string& file, const std::string& what) {
+  return "ahtsim-out/" + what + "/" + std::filesystem::path(file).stem().string();
+}
+
+void run(const IdentifyOptions& o) {
+  const identify::Identification id = io::read_identification_file(o.file);
+  if (o.synthesize) {
+    for (const std::string& p : identify::write_synthetic_data(id)) std::cout << "wrote " << p << " (synthetic)\n";
+    return;
+  }
+  std::cerr << fmt::format("identify '{}': {} parameters, {} starts\n", id.name, id.parameters.size(), id.starts());
+  const identify::IdentificationResult r = identify::run_identification(
+      id, [](int s, int it, double F) { std::cerr << fmt::format("\r  start {} iteration {:>3}: F = {:<14.8g}", s + 1, it, F) << std::flush; },
+      o.threads);
+  std::cerr << "\n";
+  identify::print_result_table(std::cout, r);
+  const std::string dir = o.out.empty() ? default_out(o.file, "identify") : o.out;
+  std::filesystem::create_directories(dir);
+  io::write_file_atomically(dir + "/result.json", identify::format_result_json(r));
+  io::write_file_atomically(dir + "/fit.html", report::format_fit_report(r));
+  io::write_file_atomically(dir + "/channels.csv", identify::format_channels_csv(r));
+  std::cout << "\nwrote " << dir << "/result.json, " << dir << "/fit.html, " << dir << "/channels.csv\n";
+}
+
+}  // namespace
+
+void add_identify_command(CLI::App& app) {
+  auto o = std::make_shared<IdentifyOptions>();
+  CLI::App* c = app.add_subcommand("identify", "Identify model parameters from measured base motion and IMU data (Ceres, multi-start)");
+  c->footer("Examples:\n"
+            "  ahtsim identify examples/identify/phantom-200g.toml --out out/phantom-200g\n"
+            "  ahtsim identify examples/identify/lamb1.toml --threads 2\n"
+            "  ahtsim identify examples/identify/phantom-200g.toml --synthesize   # rewrite its synthetic data\n"
+            "Outputs: DIR/result.json (fit, spread over starts, metrics, identifiability, CIs), DIR/fit.html, DIR/channels.csv\n"
+            "The identification file format: docs/identification.md.");
+  c->add_option("file", o->file, "Identification file (.toml)")->required()->check(CLI::ExistingFile);
+  c->add_option("--out", o->out, "Output directory (default ahtsim-out/identify/<file stem>)");
+  c->add_option("--threads", o->threads, "Threads (default: the file's fit.threads, 0 = every core)")->check(CLI::Range(0, 1024));
+  c->add_flag("--synthesize", o->synthesize,
+              "Write the synthetic base motion and recording of the file's [synthetic] recipe (to the files it names) and stop");
+  c->callback([o] { run(*o); });
+}
+
+}  // namespace ahtsim::cli

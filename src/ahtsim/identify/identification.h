@@ -1,0 +1,114 @@
+#pragma once
+// An identification problem as plain, validated data (SPEC §9; thesis §2.4.2, §3.2.2, §5.4):
+// which model, which measured base (torso) motion drives it, which measured sensor channels
+// it must reproduce, which parameters are free (bounds, starting values), the objective and
+// the window. Read from an identification file by io/identification_file.h; consumed by
+// identify/simulation_objective.h (residuals), identify/fit.h (the Ceres fit) and
+// identify/sensitivity.h (one-at-a-time sweeps).
+//
+// Time: the IMU recording and the base-motion file share one clock. Shaking time t = 0 is
+// the base motion's first sample (the simulation starts at the onset of shaking, SPEC §9);
+// the window and every reported time are in the recording's clock.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ahtsim::identify {
+
+/// The objective functions of SPEC §9.
+enum class ObjectiveKind {
+  kWeightedChannels,       ///< Eq. 3.2: Σ_t Σ_ch (y_sim − y_exp)² / σ_ch² (the phantom)
+  kAccelerationMagnitude,  ///< Eq. 5.2: (1/n) Σ_t (|a|_sim − |a|_exp)² over the period with the largest |a| (the lamb)
+};
+std::string to_string(ObjectiveKind kind);
+
+/// One measured channel and the simulated output it is compared with.
+struct Channel {
+  std::string name;            ///< label in reports, e.g. "a_x"
+  std::string simulated;       ///< column of the simulated time series, e.g. "head_imu_accel_x"
+  std::string file_column;     ///< column of the measured CSV
+  std::string unit;            ///< unit of the file's numbers (empty: the CSV header's)
+  double sigma = 1.0;          ///< weight σ of Eq. 3.2, in SI units of the channel
+};
+
+/// A free parameter: a model parameter name or a field path (model/fields.h).
+struct FreeParameter {
+  std::string name;
+  double lower = 0.0;
+  double upper = 0.0;
+  std::vector<double> starts;  ///< one per start (or one value used by every start)
+  std::optional<double> sd;    ///< σ for standard-score sweeps (default: the model parameter's sd)
+};
+
+/// Settings of the least-squares solver and its finite-difference Jacobian.
+struct FitSettings {
+  int max_iterations = 100;
+  double function_tolerance = 1e-6;    ///< Ceres: |ΔF| / F below this stops (above the simulation's noise in F)
+  double parameter_tolerance = 1e-6;   ///< Ceres: |Δθ| / (|θ| + tol) below this stops
+  double gradient_tolerance = 1e-12;
+  bool central_differences = false;    ///< forward differences (one simulation per parameter), or central (two)
+  double relative_step = 1e-3;         ///< FD step h_i = relative_step · max(|θ_i|, 1e-3 (upper − lower))
+  int threads = 0;                     ///< 0 = every core
+};
+
+/// One-at-a-time sweeps (SPEC §9).
+enum class SweepKind { kStandardScore, kPercent };
+struct SensitivitySettings {
+  SweepKind kind = SweepKind::kStandardScore;
+  std::vector<double> steps = {-2, -1, 0, 1, 2};  ///< standard scores z, or percent changes
+  std::vector<std::string> parameters;           ///< default: the free parameters
+};
+
+/// How to make the synthetic data an example ships (documented in the file, SPEC-free:
+/// `ahtsim identify FILE --synthesize`). Nothing here is measured.
+struct SyntheticRecipe {
+  bool present = false;
+  std::vector<std::pair<std::string, double>> truth;  ///< parameter values of the "truth"
+  double rate_hz = 250.0;          ///< sample rate of the synthetic recording
+  unsigned long long seed = 1;     ///< Gaussian noise seed
+  std::vector<double> noise_sd;    ///< per channel (SI); default: each channel's σ
+  // Base motion: x(t) = A r(t) [sin(2π f t) + h₂ sin(4π f t + 0.7)], pitch = P r(t) sin(2π f t + 0.4),
+  // r(t) a raised-cosine ramp over ramp_s; sampled at rate_hz with Gaussian marker noise.
+  double frequency_hz = 2.5;
+  double amplitude_m = 0.02;
+  double second_harmonic = 0.15;
+  double pitch_amplitude_rad = 0.02;
+  double ramp_s = 0.5;
+  double duration_s = 6.0;
+  double base_noise_m = 0.0002;
+};
+
+struct Identification {
+  std::string name;
+  std::string origin;              ///< the file it was read from
+  std::string model;               ///< reference model name or model file path
+  std::vector<std::pair<std::string, double>> sets;  ///< fixed changes to the model, in order
+  std::string engine = "auto";
+  double accuracy = 1e-7;          ///< integrator relative tolerance
+  double output_step_s = 1e-3;     ///< simulation output grid (interpolated to the data times)
+  // Measured base motion (SPEC §5.1): planar pose CSV smoothed by the spline.
+  std::string base_motion_file;
+  std::optional<double> base_cutoff_hz;
+  std::optional<double> base_smoothing_lambda;
+  // Measured IMU channels.
+  std::string data_file;
+  std::string time_column = "time";
+  std::string time_unit = "s";
+  std::optional<double> resample_hz;  ///< anti-aliased resampling before fitting (250 → 100 Hz)
+  std::vector<Channel> channels;
+  double window_start_s = 0.0;
+  double window_end_s = 0.0;
+  ObjectiveKind objective = ObjectiveKind::kWeightedChannels;
+  std::optional<double> shake_frequency_hz;  ///< Eq. 5.2's period; default: from the base motion
+  std::vector<FreeParameter> parameters;
+  FitSettings fit;
+  SensitivitySettings sensitivity;
+  SyntheticRecipe synthetic;
+
+  int starts() const;  ///< number of starts (the longest `starts` list)
+  /// Start s of every parameter (a one-value list is used by every start).
+  std::vector<double> start(int s) const;
+};
+
+}  // namespace ahtsim::identify

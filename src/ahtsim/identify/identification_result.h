@@ -1,0 +1,51 @@
+#pragma once
+// Everything one identification produced, as plain data (written by identify/result_writer.h,
+// drawn by report/fit_report.h): the fit from every start, the spread over starts, the fit
+// metrics per channel (Eqs. 3.3–3.5), the identifiability at the optimum (Eq. 5.3) with the
+// approximate confidence intervals and correlations, and the simulated channels at the first
+// start and at the optimum beside the measured ones.
+#include <string>
+#include <vector>
+
+#include "ahtsim/identify/fit.h"
+#include "ahtsim/identify/fit_metrics.h"
+#include "ahtsim/identify/identifiability.h"
+#include "ahtsim/identify/identification.h"
+
+namespace ahtsim::identify {
+
+struct ParameterSpread {
+  double min = 0.0, max = 0.0;
+  double spread_percent = 0.0;  ///< (max − min) / |best| × 100 over the converged starts
+};
+
+struct ChannelFit {
+  std::string name;
+  std::string unit;
+  ChannelMetrics first;  ///< at the first start
+  ChannelMetrics final;  ///< at the optimum
+};
+
+struct IdentificationResult {
+  std::string name;
+  std::string origin;
+  std::string model;
+  std::string engine_note;
+  std::string objective;
+  std::string base_motion;            ///< the spline's description (cutoff / λ)
+  std::string resampling;
+  double period_frequency_hz = 0.0;   ///< Eq. 5.2 only
+  double period_start_s = 0.0, period_end_s = 0.0;
+  std::vector<std::string> parameters;
+  std::vector<double> lower, upper;
+  FitResult fit;
+  std::vector<ParameterSpread> spread;
+  std::vector<ChannelFit> channels;   ///< per channel; for Eq. 5.2 also "|a|"
+  Identifiability identifiability;
+  // Curves for the overlay: measured and simulated at the first start and the optimum.
+  std::vector<double> time_s;
+  std::vector<std::vector<double>> measured, simulated_first, simulated_final;
+  int residual_count = 0;
+};
+
+}  // namespace ahtsim::identify

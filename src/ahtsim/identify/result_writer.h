@@ -1,0 +1,19 @@
+#pragma once
+// Outputs of an identification: the result as JSON (fit per start, spread, metrics,
+// identifiability, CIs, correlations, provenance), the human-readable table, and the files
+// of `ahtsim identify` (result.json, fit.html via report/fit_report.h, channels.csv), each
+// written atomically.
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "ahtsim/identify/identification_result.h"
+
+namespace ahtsim::identify {
+
+std::string format_result_json(const IdentificationResult& r);
+void print_result_table(std::ostream& out, const IdentificationResult& r);
+/// measured and simulated (first start, optimum) channels on the data times, as CSV.
+std::string format_channels_csv(const IdentificationResult& r);
+
+}  // namespace ahtsim::identify

@@ -1,0 +1,106 @@
+#pragma once
+// The identification objective as a ResidualFunction (SPEC §9): θ → set the free parameters in
+// the model → one forward simulation driven by the measured base motion → the simulated
+// channels at the measured sample times → residuals.
+//   weighted channels (Eq. 3.2, the phantom): r = (y_sim − y_exp)/σ_ch for every sample of every
+//     channel in the window, so F = Σ r² is the thesis's weighted sum;
+//   acceleration magnitude (Eq. 5.2, the lamb): |a| = √(Σ_ch y_ch²) over the accelerometer
+//     channels listed; r = (|a|_sim − |a|_exp)/√n over the n samples of the one shaking period
+//     with the largest measured |a| (T = 1/f, centred on the sample of largest |a|, clipped to
+//     the window), so F = (1/n) Σ (|a|_sim − |a|_exp)².
+// The period's frequency f is the file's shake_frequency_hz, or else the mean frequency of the
+// measured base motion's fore-aft position over the window (its upward mean crossings).
+//
+// prepare_objective() loads and checks everything (model, parameter names, base motion, data
+// file, columns, window) and runs one simulation at the first start, so that a bad file fails
+// before any fitting starts or any output is written.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ahtsim/engine/engine.h"
+#include "ahtsim/identify/identification.h"
+#include "ahtsim/identify/residual_function.h"
+#include "ahtsim/model/model.h"
+#include "ahtsim/motion/spline_base_motion.h"
+#include "ahtsim/numerics/time_series.h"
+
+namespace ahtsim::identify {
+
+/// The measured channels in the window (SI units, after resampling), on the recording's clock.
+struct MeasuredData {
+  std::vector<double> time_s;
+  std::vector<std::vector<double>> channels;  ///< one per Identification::channels entry
+  std::vector<std::string> units;             ///< SI unit per channel
+  double sample_rate_hz = 0.0;                ///< after resampling
+  double original_rate_hz = 0.0;
+  std::string resampling;                     ///< what was done, for the report
+};
+
+/// The simulated channels at the measured times.
+struct SimulatedChannels {
+  bool ok = true;
+  std::string failure;
+  std::vector<std::vector<double>> channels;
+  RunResult run;  ///< the whole run (peaks, solver statistics)
+};
+
+class SimulationObjective final : public ResidualFunction {
+ public:
+  int parameter_count() const override { return static_cast<int>(fields_.size()); }
+  int residual_count() const override;
+  bool evaluate(const std::vector<double>& theta, std::vector<double>& residuals) const override;
+
+  /// A model with θ applied (the identification's fixed `set` values included).
+  Model model_with(const std::vector<double>& theta) const;
+  /// The residuals of simulated channels; false when a value is not finite.
+  bool residuals_of(const SimulatedChannels& sim, std::vector<double>& residuals) const;
+  /// One simulation with θ (or with extra assignments by name) sampled at the data times.
+  SimulatedChannels simulate(const std::vector<double>& theta) const;
+  SimulatedChannels simulate_model(const Model& model) const;
+
+  const Identification& identification() const { return id_; }
+  const Model& base_model() const { return model_; }
+  const MeasuredData& data() const { return data_; }
+  const SplineBaseMotion& base_motion() const { return *base_; }
+  const std::string& engine_note() const { return engine_note_; }
+  /// Measured |a| (Eq. 5.2) or nothing (Eq. 3.2).
+  const std::vector<double>& measured_magnitude() const { return measured_magnitude_; }
+  /// Sample range [begin, end) of the objective's period (Eq. 5.2) or the whole window.
+  std::pair<int, int> objective_samples() const { return objective_samples_; }
+  double period_frequency_hz() const { return period_frequency_hz_; }
+  /// |a| of simulated channels (Eq. 5.2), over every sample.
+  static std::vector<double> magnitude(const std::vector<std::vector<double>>& channels);
+
+  friend SimulationObjective prepare_objective(const Identification& id);
+
+ private:
+  SimulationObjective() = default;
+  Identification id_;
+  Model model_;                                  ///< with the fixed sets applied
+  std::vector<std::vector<int>> fields_;         ///< field positions per free parameter
+  std::shared_ptr<const SplineBaseMotion> base_;
+  std::shared_ptr<const Engine> engine_;
+  std::string engine_note_;
+  SolverOptions solver_;
+  Protocol protocol_;
+  MeasuredData data_;
+  std::vector<double> measured_magnitude_;
+  std::pair<int, int> objective_samples_{0, 0};
+  double period_frequency_hz_ = 0.0;
+};
+
+/// Loads and checks everything; throws ahtsim::Error naming the file and field.
+SimulationObjective prepare_objective(const Identification& id);
+
+/// The measured base motion of an identification (the spline of SPEC §5.1).
+std::shared_ptr<const SplineBaseMotion> load_base_motion(const Identification& id);
+
+/// Mean frequency (Hz) of a signal from its upward crossings of its mean; 0 when it
+/// crosses fewer than twice.
+double mean_crossing_frequency_hz(const std::vector<double>& time_s, const std::vector<double>& values);
+
+/// Linear interpolation of `values` on `grid` (increasing) at t; clamped at the ends.
+double interpolate(const std::vector<double>& grid, const std::vector<double>& values, double t);
+
+}  // namespace ahtsim::identify

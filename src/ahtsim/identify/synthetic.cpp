@@ -1,0 +1,113 @@
+#include "ahtsim/identify/synthetic.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "ahtsim/error.h"
+#include "ahtsim/io/atomic_file.h"
+#include "ahtsim/io/csv_file.h"
+#include "ahtsim/io/model_file.h"
+#include "ahtsim/identify/simulation_objective.h"
+#include "ahtsim/model/fields.h"
+#include "ahtsim/study/sampling.h"
+
+namespace ahtsim::identify {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string header(const Identification& id, const std::string& what) {
+  std::string truth;
+  for (const auto& [n, v] : id.synthetic.truth) truth += fmt::format(" {}={}", n, v);
+  return fmt::format("# SYNTHETIC {} (not a measurement), made by `ahtsim identify {} --synthesize`\n"
+                     "# from the [synthetic] recipe of that file: model {}, truth{}, seed {}, {} Hz.\n",
+                     what, std::filesystem::path(id.origin).filename().string(), id.model, truth.empty() ? " (model values)" : truth,
+                     id.synthetic.seed, id.synthetic.rate_hz);
+}
+
+}  // namespace
+
+std::vector<double> gaussian_noise(unsigned long long seed, unsigned long long stream, size_t count, double sd) {
+  const std::vector<double> u = study::trial_uniforms(seed, stream, static_cast<int>(2 * ((count + 1) / 2)));
+  std::vector<double> out(count);
+  for (size_t i = 0; i < count; i += 2) {
+    const double r = std::sqrt(-2.0 * std::log(u[i])), a = 2 * kPi * u[i + 1];
+    out[i] = sd * r * std::cos(a);
+    if (i + 1 < count) out[i + 1] = sd * r * std::sin(a);
+  }
+  return out;
+}
+
+TimeSeries synthetic_base_pose(const SyntheticRecipe& r) {
+  TimeSeries s;
+  const size_t n = static_cast<size_t>(std::floor(r.duration_s * r.rate_hz)) + 1;
+  s.columns = {{"x", "m", {}}, {"y", "m", {}}, {"pitch", "rad", {}}};
+  const std::vector<double> nx = gaussian_noise(r.seed, 1000, n, r.base_noise_m);
+  const std::vector<double> ny = gaussian_noise(r.seed, 1001, n, r.base_noise_m);
+  for (size_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / r.rate_hz;
+    const double ramp = t < r.ramp_s ? 0.5 * (1 - std::cos(kPi * t / r.ramp_s)) : 1.0;
+    const double w = 2 * kPi * r.frequency_hz;
+    s.time_s.push_back(t);
+    s.columns[0].values.push_back(r.amplitude_m * ramp * (std::sin(w * t) + r.second_harmonic * std::sin(2 * w * t + 0.7)) + nx[i]);
+    s.columns[1].values.push_back(0.1 * r.amplitude_m * ramp * std::sin(2 * w * t) + ny[i]);
+    s.columns[2].values.push_back(r.pitch_amplitude_rad * ramp * std::sin(w * t + 0.4));
+  }
+  return s;
+}
+
+TimeSeries synthetic_recording(const Identification& id) {
+  if (!id.synthetic.present) throw Error(id.origin + ": no [synthetic] section: this file's data are not synthetic");
+  // The objective's machinery, pointed at the truth: model, sets, engine, base spline.
+  Identification truth = id;
+  for (const auto& a : id.synthetic.truth) truth.sets.push_back(a);
+  Model model = io::load_model(truth.model);
+  for (const auto& [n, v] : truth.sets) {
+    try {
+      set_value(model, n, v);
+    } catch (const Error& e) {
+      throw Error(id.origin + ": synthetic.truth / set: " + e.what());
+    }
+  }
+  const auto base = load_base_motion(truth);
+  EngineChoice choice = choose_engine(id.engine, model, IntegratorKind::kCpodes);
+  Protocol protocol;
+  protocol.settle_duration_s = model.initial_state.settle_duration_s;
+  protocol.duration_s = id.synthetic.duration_s;
+  protocol.output_step_s = id.output_step_s;
+  protocol.window_end_s = protocol.duration_s;
+  SolverOptions solver;
+  solver.accuracy = id.accuracy;
+  const RunResult run = choice.engine->run(model, *base, protocol, solver);
+  if (!run.ok) throw Error(id.origin + ": the synthetic-truth simulation failed: " + run.failure);
+  TimeSeries out;
+  const double t0 = base->start_time_s();
+  const size_t n = static_cast<size_t>(std::floor(id.synthetic.duration_s * id.synthetic.rate_hz)) + 1;
+  for (size_t i = 0; i < n; ++i) out.time_s.push_back(t0 + static_cast<double>(i) / id.synthetic.rate_hz);
+  for (size_t c = 0; c < id.channels.size(); ++c) {
+    const Channel& ch = id.channels[c];
+    const int k = run.series.find(ch.simulated);
+    if (k < 0) throw Error(id.origin + ": data.channels (" + ch.name + "): simulated output '" + ch.simulated + "' does not exist");
+    const double sd = id.synthetic.noise_sd.empty() ? ch.sigma : id.synthetic.noise_sd[c];
+    const std::vector<double> noise = gaussian_noise(id.synthetic.seed, c, n, sd);
+    std::vector<double> v(n);
+    for (size_t i = 0; i < n; ++i) v[i] = interpolate(run.series.time_s, run.series.columns[k].values, out.time_s[i] - t0) + noise[i];
+    out.columns.push_back({ch.file_column, run.series.columns[k].unit == "m/s^2" ? "m/s^2" : run.series.columns[k].unit, v});
+  }
+  return out;
+}
+
+std::vector<std::string> write_synthetic_data(const Identification& id) {
+  if (!id.synthetic.present) throw Error(id.origin + ": no [synthetic] section: nothing to synthesize");
+  for (const std::string& p : {id.base_motion_file, id.data_file})
+    std::filesystem::create_directories(std::filesystem::absolute(p).parent_path());
+  const TimeSeries pose = synthetic_base_pose(id.synthetic);
+  io::write_file_atomically(id.base_motion_file, header(id, "base (torso) pose") + io::format_csv(pose));
+  const TimeSeries rec = synthetic_recording(id);
+  io::write_file_atomically(id.data_file, header(id, "IMU recording") + io::format_csv(rec));
+  return {id.base_motion_file, id.data_file};
+}
+
+}  // namespace ahtsim::identify

@@ -1,0 +1,203 @@
+#include "ahtsim/io/identification_file.h"
+
+#include <cmath>
+
+#include "ahtsim/error.h"
+#include "ahtsim/io/atomic_file.h"
+#include "ahtsim/io/relative_path.h"
+#include "ahtsim/io/toml_table.h"
+
+namespace ahtsim::io {
+namespace {
+
+using identify::Identification;
+
+double positive(TomlTable& t, const std::string& key, double fallback) {
+  const double v = t.number(key).value_or(fallback);
+  if (!(v > 0) || !std::isfinite(v)) t.fail(key, "must be a positive number, not " + toml_number(v));
+  return v;
+}
+
+// `{ name = value, ... }` in file order.
+std::vector<std::pair<std::string, double>> assignments(TomlTable& t, const std::string& key) {
+  std::vector<std::pair<std::string, double>> out;
+  auto sub = t.table(key);
+  if (!sub) return out;
+  for (const std::string& k : sub->keys()) out.emplace_back(k, sub->required_number(k));
+  return out;
+}
+
+void read_solver(TomlTable& t, Identification& id) {
+  id.engine = t.string("engine").value_or(id.engine);
+  if (id.engine != "auto" && id.engine != "chain" && id.engine != "simbody")
+    t.fail("engine", "\"" + id.engine + "\" is not auto, chain or simbody");
+  id.accuracy = t.number("accuracy").value_or(id.accuracy);
+  if (!(id.accuracy > 0 && id.accuracy < 0.1)) t.fail("accuracy", "must lie in (0, 0.1)");
+  id.output_step_s = positive(t, "output_step_s", id.output_step_s);
+  t.reject_unknown_keys();
+}
+
+void read_base_motion(TomlTable& t, Identification& id) {
+  id.base_motion_file = resolve_against_file(t.required_string("file"), id.origin);
+  if (t.has("cutoff_hz")) id.base_cutoff_hz = positive(t, "cutoff_hz", 0);
+  if (t.has("smoothing_lambda")) {
+    const double l = t.required_number("smoothing_lambda");
+    if (!(l >= 0) || !std::isfinite(l)) t.fail("smoothing_lambda", "must be ≥ 0");
+    id.base_smoothing_lambda = l;
+  }
+  if (id.base_cutoff_hz && id.base_smoothing_lambda) t.fail("smoothing_lambda", "give cutoff_hz or smoothing_lambda, not both");
+  if (!id.base_cutoff_hz && !id.base_smoothing_lambda) t.fail("cutoff_hz", "is required (or smoothing_lambda): the smoothing of SPEC §5.1");
+  t.reject_unknown_keys();
+}
+
+void read_data(TomlTable& t, Identification& id) {
+  id.data_file = resolve_against_file(t.required_string("file"), id.origin);
+  id.time_column = t.string("time_column").value_or(id.time_column);
+  id.time_unit = t.string("time_unit").value_or(id.time_unit);
+  if (id.time_unit != "s" && id.time_unit != "ms") t.fail("time_unit", "\"" + id.time_unit + "\" is not s or ms");
+  if (t.has("resample_hz")) id.resample_hz = positive(t, "resample_hz", 0);
+  for (TomlTable& c : t.tables("channels")) {
+    identify::Channel ch;
+    ch.name = c.required_string("name");
+    ch.file_column = c.string("column").value_or(ch.name);
+    ch.unit = c.string("unit").value_or("");
+    ch.simulated = c.required_string("simulated");
+    ch.sigma = positive(c, "sigma", 1.0);
+    c.reject_unknown_keys();
+    for (const auto& other : id.channels)
+      if (other.name == ch.name) c.fail("name", "channel '" + ch.name + "' is declared twice");
+    id.channels.push_back(ch);
+  }
+  if (id.channels.empty()) t.fail("channels", "at least one [[data.channels]] is required");
+  t.reject_unknown_keys();
+}
+
+void read_objective(TomlTable& t, Identification& id) {
+  const std::string type = t.string("type").value_or("weighted");
+  if (type == "weighted") id.objective = identify::ObjectiveKind::kWeightedChannels;
+  else if (type == "acceleration_magnitude") id.objective = identify::ObjectiveKind::kAccelerationMagnitude;
+  else t.fail("type", "\"" + type + "\" is not weighted (Eq. 3.2) or acceleration_magnitude (Eq. 5.2)");
+  if (t.has("shake_frequency_hz")) id.shake_frequency_hz = positive(t, "shake_frequency_hz", 0);
+  t.reject_unknown_keys();
+}
+
+identify::FreeParameter read_parameter(TomlTable& t) {
+  identify::FreeParameter p;
+  p.name = t.required_string("name");
+  p.lower = t.required_number("lower");
+  p.upper = t.required_number("upper");
+  if (!std::isfinite(p.lower) || !std::isfinite(p.upper) || !(p.lower < p.upper))
+    t.fail("upper", "lower (" + toml_number(p.lower) + ") must be below upper (" + toml_number(p.upper) + ")");
+  p.starts = t.numbers("starts").value_or(std::vector<double>{});
+  if (p.starts.empty()) t.fail("starts", "is required: one or more starting values");
+  for (double s : p.starts)
+    if (!(s >= p.lower && s <= p.upper))
+      t.fail("starts", "start " + toml_number(s) + " lies outside the bounds [" + toml_number(p.lower) + ", " +
+                           toml_number(p.upper) + "]");
+  if (t.has("sd")) p.sd = positive(t, "sd", 0);
+  t.reject_unknown_keys();
+  return p;
+}
+
+void read_fit(TomlTable& t, Identification& id) {
+  identify::FitSettings& f = id.fit;
+  f.max_iterations = static_cast<int>(positive(t, "max_iterations", f.max_iterations));
+  f.function_tolerance = positive(t, "function_tolerance", f.function_tolerance);
+  f.parameter_tolerance = positive(t, "parameter_tolerance", f.parameter_tolerance);
+  f.gradient_tolerance = positive(t, "gradient_tolerance", f.gradient_tolerance);
+  f.central_differences = t.boolean("central_differences").value_or(f.central_differences);
+  f.relative_step = positive(t, "relative_step", f.relative_step);
+  const double threads = t.number("threads").value_or(0);
+  if (!(threads >= 0) || threads != std::floor(threads)) t.fail("threads", "must be a whole number ≥ 0 (0 = every core)");
+  f.threads = static_cast<int>(threads);
+  t.reject_unknown_keys();
+}
+
+void read_sensitivity(TomlTable& t, Identification& id) {
+  identify::SensitivitySettings& s = id.sensitivity;
+  const std::string kind = t.string("kind").value_or("standard_score");
+  if (kind == "standard_score") s.kind = identify::SweepKind::kStandardScore;
+  else if (kind == "percent") s.kind = identify::SweepKind::kPercent, s.steps = {-20, -10, 0, 10, 20};
+  else t.fail("kind", "\"" + kind + "\" is not standard_score (μ ± 2σ) or percent (±10 %, ±20 %)");
+  if (auto st = t.numbers("steps")) s.steps = *st;
+  if (s.steps.empty()) t.fail("steps", "must not be empty");
+  s.parameters = t.strings("parameters").value_or(std::vector<std::string>{});
+  t.reject_unknown_keys();
+}
+
+void read_synthetic(TomlTable& t, Identification& id) {
+  identify::SyntheticRecipe& r = id.synthetic;
+  r.present = true;
+  r.truth = assignments(t, "truth");
+  r.rate_hz = positive(t, "rate_hz", r.rate_hz);
+  const double seed = t.number("seed").value_or(1);
+  if (!(seed >= 0) || seed != std::floor(seed) || seed > 9.007e15) t.fail("seed", "must be a whole number ≥ 0");
+  r.seed = static_cast<unsigned long long>(seed);
+  r.noise_sd = t.numbers("noise_sd").value_or(std::vector<double>{});
+  for (double s : r.noise_sd)
+    if (!(s >= 0)) t.fail("noise_sd", "must be ≥ 0");
+  if (!r.noise_sd.empty() && r.noise_sd.size() != id.channels.size())
+    t.fail("noise_sd", "needs one value per channel (" + std::to_string(id.channels.size()) + ")");
+  r.frequency_hz = positive(t, "frequency_hz", r.frequency_hz);
+  r.amplitude_m = positive(t, "amplitude_m", r.amplitude_m);
+  r.second_harmonic = t.number("second_harmonic").value_or(r.second_harmonic);
+  r.pitch_amplitude_rad = t.number("pitch_amplitude_rad").value_or(r.pitch_amplitude_rad);
+  r.ramp_s = positive(t, "ramp_s", r.ramp_s);
+  r.duration_s = positive(t, "duration_s", r.duration_s);
+  r.base_noise_m = t.number("base_noise_m").value_or(r.base_noise_m);
+  if (!(r.base_noise_m >= 0)) t.fail("base_noise_m", "must be ≥ 0");
+  t.string("note");
+  t.reject_unknown_keys();
+}
+
+}  // namespace
+
+Identification parse_identification(const std::string& text, const std::string& origin) {
+  toml::table doc = parse_toml(text, origin);
+  TomlTable root(doc, origin, "");
+  root.expect_format("ahtsim-identify/1");
+  Identification id;
+  id.origin = origin;
+  id.name = root.required_string("name");
+  root.string("description");
+  id.model = resolve_model_reference(root.required_string("model"), origin);
+  id.sets = assignments(root, "set");
+  if (auto t = root.table("solver")) read_solver(*t, id);
+  auto base = root.table("base_motion");
+  if (!base) root.fail("base_motion", "is required: the measured torso motion that drives the simulation");
+  read_base_motion(*base, id);
+  auto data = root.table("data");
+  if (!data) root.fail("data", "is required: the measured sensor channels");
+  read_data(*data, id);
+  auto window = root.table("window");
+  if (!window) root.fail("window", "is required ([window] start_s, end_s)");
+  id.window_start_s = window->required_number("start_s");
+  id.window_end_s = window->required_number("end_s");
+  if (!(id.window_end_s > id.window_start_s)) window->fail("end_s", "must be after start_s");
+  window->reject_unknown_keys();
+  if (auto t = root.table("objective")) read_objective(*t, id);
+  for (TomlTable& t : root.tables("parameters")) {
+    id.parameters.push_back(read_parameter(t));
+    for (size_t j = 0; j + 1 < id.parameters.size(); ++j)
+      if (id.parameters[j].name == id.parameters.back().name) t.fail("name", "parameter '" + id.parameters.back().name + "' is listed twice");
+  }
+  if (id.parameters.empty()) root.fail("parameters", "at least one [[parameters]] to fit is required");
+  const int starts = id.starts();
+  for (size_t i = 0; i < id.parameters.size(); ++i) {
+    const size_t n = id.parameters[i].starts.size();
+    if (n != 1 && static_cast<int>(n) != starts)
+      throw Error(origin + ": parameters[" + std::to_string(i) + "] (" + id.parameters[i].name + "): " + std::to_string(n) +
+                  " starts, but another parameter has " + std::to_string(starts) + " (give one value or as many as the others)");
+  }
+  if (auto t = root.table("fit")) read_fit(*t, id);
+  if (auto t = root.table("sensitivity")) read_sensitivity(*t, id);
+  if (auto t = root.table("synthetic")) read_synthetic(*t, id);
+  root.reject_unknown_keys();
+  return id;
+}
+
+Identification read_identification_file(const std::string& path) {
+  return parse_identification(read_text_file(path), path);
+}
+
+}  // namespace ahtsim::io

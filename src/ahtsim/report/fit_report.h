@@ -1,0 +1,17 @@
+#pragma once
+// The fit report (issue 5): one self-contained HTML page (report/html_page.h) per
+// identification — the fitted parameters with their spread over starts and 95 % intervals,
+// the fit metrics per channel, the identifiability measures and correlations, and, per
+// channel, the measured curve overlaid with the simulation at the first start and at the
+// optimum — and the sensitivity page: RMSE and peak change against each swept parameter.
+#include <string>
+
+#include "ahtsim/identify/identification_result.h"
+#include "ahtsim/identify/sensitivity.h"
+
+namespace ahtsim::report {
+
+std::string format_fit_report(const identify::IdentificationResult& result);
+std::string format_sensitivity_report(const identify::SensitivityResult& result);
+
+}  // namespace ahtsim::report
