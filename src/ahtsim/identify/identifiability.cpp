@@ -53,17 +53,20 @@ Identifiability assess_identifiability(const Eigen::MatrixXd& J, const std::vect
   double F = 0;
   for (double v : r) F += v * v;
   out.residual_variance = F / static_cast<double>(m - p);
-  // (JᵀJ)⁻¹ through the eigen-decomposition, so a rank-deficient JᵀJ shows as infinite
+  // (JᵀJ)⁻¹ through the eigen-decomposition of the relative-parameter matrix D JᵀJ D
+  // (D = diag |θ̂|), so that parameters of very different magnitude (K_cont ~ 1e5 Pa beside
+  // k ~ 0.3 N·m) do not look singular, and a truly rank-deficient JᵀJ shows as infinite
   // variance along its null direction instead of garbage.
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(JtJ);
-  const double tiny = es.eigenvalues().maxCoeff() * 1e-14;
-  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(p, p);
+  const Eigen::MatrixXd JtJs = scale.asDiagonal() * JtJ * scale.asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(JtJs);
+  const double tiny = es.eigenvalues().maxCoeff() * 1e-12;
+  Eigen::MatrixXd Cs = Eigen::MatrixXd::Zero(p, p);
   bool singular = false;
   for (long k = 0; k < p; ++k) {
     if (es.eigenvalues()(k) <= tiny) { singular = true; continue; }
-    C += es.eigenvectors().col(k) * es.eigenvectors().col(k).transpose() / es.eigenvalues()(k);
+    Cs += es.eigenvectors().col(k) * es.eigenvectors().col(k).transpose() / es.eigenvalues()(k);
   }
-  C *= out.residual_variance;
+  const Eigen::MatrixXd C = out.residual_variance * (scale.asDiagonal() * Cs * scale.asDiagonal());
   const double inf = std::numeric_limits<double>::infinity();
   out.correlation.resize(p, p);
   for (long j = 0; j < p; ++j) {
