@@ -1,0 +1,90 @@
+// The fit and sensitivity pages render in a real browser (headless Chromium, offline) with
+// every chart drawn, and show the numbers they are given.
+#include "ahtsim/report/fit_report.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "support/run_command.h"
+
+namespace ahtsim::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string attribute(const std::string& dom, const std::string& name) {
+  const std::string key = name + "=\"";
+  const auto at = dom.find(key);
+  if (at == std::string::npos) return "<missing>";
+  return dom.substr(at + key.size(), dom.find('"', at + key.size()) - at - key.size());
+}
+
+identify::IdentificationResult small_result() {
+  identify::IdentificationResult r;
+  r.name = "hand-made";
+  r.model = "phantom-200g";
+  r.objective = "weighted channels (Eq. 3.2)";
+  r.parameters = {"stiffness", "damping"};
+  r.lower = {0.5, 0.005};
+  r.upper = {20, 1};
+  identify::StartResult s;
+  s.start = {2, 0.025};
+  s.fitted = {3.8101, 0.07301};
+  s.converged = true;
+  r.fit.starts = {s};
+  r.spread = {{3.8101, 3.8101, 0}, {0.07301, 0.07301, 0}};
+  r.identifiability.standard_errors = {8.6e-5, 6.2e-6};
+  r.identifiability.ci95_lower = {3.8099, 0.07300};
+  r.identifiability.ci95_upper = {3.8103, 0.07302};
+  r.identifiability.m_optimality = 0.99987;
+  r.identifiability.correlation = Eigen::MatrixXd::Identity(2, 2);
+  r.channels = {{"a_x", "m/s^2", {1, 20, 5}, {0.1, 0.25, -0.3}}, {"omega_y", "rad/s", {1, 17, 3}, {0.003, 0.03, -0.06}}};
+  r.time_s = {0, 0.01, 0.02, 0.03};
+  r.measured = {{0, 1, 0, -1}, {0, 2, 0, -2}};
+  r.simulated_first = {{0, 2, 0, -2}, {0, 1, 0, -1}};
+  r.simulated_final = r.measured;
+  return r;
+}
+
+std::string render_in_browser(const std::string& html, const fs::path& dir) {
+  const fs::path page = dir / "page.html";
+  std::ofstream(page) << html;
+  return testing::run_command(std::string("/usr/bin/chromium") +
+                                  " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+                                  "--disable-background-networking --disable-component-update --disable-sync "
+                                  "--user-data-dir=" + (dir / "profile").string() +
+                                  " --virtual-time-budget=10000 --dump-dom file://" + page.string(),
+                              false)
+      .output;
+}
+
+TEST(FitReport, ShowsTheNumbersAndDrawsEveryChannel) {
+  const std::string html = format_fit_report(small_result());
+  EXPECT_NE(html.find("3.8101"), std::string::npos);
+  EXPECT_NE(html.find("0.9999"), std::string::npos);  // M-optimality
+  EXPECT_NE(html.find("omega_y"), std::string::npos);
+  EXPECT_EQ(html.find("https://cdn"), std::string::npos);
+  if (!fs::exists("/usr/bin/chromium")) GTEST_SKIP() << "Debian's chromium is not installed (scripts/test.sh installs it)";
+  const fs::path dir = fs::temp_directory_path() / ("ahtsim_fit_report_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string dom = render_in_browser(html, dir);
+  EXPECT_EQ(attribute(dom, "data-charts-expected"), "channel0,channel1");
+  EXPECT_EQ(attribute(dom, "data-charts-drawn"), "channel0,channel1") << attribute(dom, "data-chart-error");
+  identify::SensitivityResult s;
+  s.name = "sweeps";
+  s.channels = {"a_x"};
+  s.units = {"m/s^2"};
+  identify::ParameterSweep sw{"stiffness", 3.81, 0.38, {}};
+  for (double z : {-1.0, 0.0, 1.0}) sw.points.push_back({z, 3.81 + z * 0.38, true, "", 1.0, {0.1 + z * z}, {2.0}, {5 * z}});
+  s.sweeps = {sw};
+  const std::string dom2 = render_in_browser(format_sensitivity_report(s), dir);
+  EXPECT_EQ(attribute(dom2, "data-charts-drawn"), "rmse0,peak0") << attribute(dom2, "data-chart-error");
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace ahtsim::report
