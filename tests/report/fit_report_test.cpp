@@ -5,23 +5,15 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include <gtest/gtest.h>
 
-#include "support/run_command.h"
+#include "support/headless_browser.h"
 
 namespace ahtsim::report {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string attribute(const std::string& dom, const std::string& name) {
-  const std::string key = name + "=\"";
-  const auto at = dom.find(key);
-  if (at == std::string::npos) return "<missing>";
-  return dom.substr(at + key.size(), dom.find('"', at + key.size()) - at - key.size());
-}
 
 identify::IdentificationResult small_result() {
   identify::IdentificationResult r;
@@ -50,30 +42,18 @@ identify::IdentificationResult small_result() {
   return r;
 }
 
-std::string render_in_browser(const std::string& html, const fs::path& dir) {
-  const fs::path page = dir / "page.html";
-  std::ofstream(page) << html;
-  return testing::run_command(std::string("/usr/bin/chromium") +
-                                  " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
-                                  "--disable-background-networking --disable-component-update --disable-sync "
-                                  "--user-data-dir=" + (dir / "profile").string() +
-                                  " --virtual-time-budget=10000 --dump-dom file://" + page.string(),
-                              false)
-      .output;
-}
-
 TEST(FitReport, ShowsTheNumbersAndDrawsEveryChannel) {
   const std::string html = format_fit_report(small_result());
   EXPECT_NE(html.find("3.8101"), std::string::npos);
   EXPECT_NE(html.find("0.9999"), std::string::npos);  // M-optimality
   EXPECT_NE(html.find("omega_y"), std::string::npos);
   EXPECT_EQ(html.find("https://cdn"), std::string::npos);
-  if (!fs::exists("/usr/bin/chromium")) GTEST_SKIP() << "Debian's chromium is not installed (scripts/test.sh installs it)";
+  if (!fs::exists(testing::kChromium)) GTEST_SKIP() << "Debian's chromium is not installed (scripts/test.sh installs it)";
   const fs::path dir = fs::temp_directory_path() / ("ahtsim_fit_report_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const std::string dom = render_in_browser(html, dir);
-  EXPECT_EQ(attribute(dom, "data-charts-expected"), "channel0,channel1");
-  EXPECT_EQ(attribute(dom, "data-charts-drawn"), "channel0,channel1") << attribute(dom, "data-chart-error");
+  const std::string dom = testing::dump_dom_in_headless_chromium(html, dir);
+  EXPECT_EQ(testing::dom_attribute(dom, "data-charts-expected"), "channel0,channel1");
+  EXPECT_EQ(testing::dom_attribute(dom, "data-charts-drawn"), "channel0,channel1") << testing::dom_attribute(dom, "data-chart-error");
   identify::SensitivityResult s;
   s.name = "sweeps";
   s.channels = {"a_x"};
@@ -81,8 +61,8 @@ TEST(FitReport, ShowsTheNumbersAndDrawsEveryChannel) {
   identify::ParameterSweep sw{"stiffness", 3.81, 0.38, {}};
   for (double z : {-1.0, 0.0, 1.0}) sw.points.push_back({z, 3.81 + z * 0.38, true, "", 1.0, {0.1 + z * z}, {2.0}, {5 * z}});
   s.sweeps = {sw};
-  const std::string dom2 = render_in_browser(format_sensitivity_report(s), dir);
-  EXPECT_EQ(attribute(dom2, "data-charts-drawn"), "rmse0,peak0") << attribute(dom2, "data-chart-error");
+  const std::string dom2 = testing::dump_dom_in_headless_chromium(format_sensitivity_report(s), dir);
+  EXPECT_EQ(testing::dom_attribute(dom2, "data-charts-drawn"), "rmse0,peak0") << testing::dom_attribute(dom2, "data-chart-error");
   fs::remove_all(dir);
 }
 

@@ -6,14 +6,13 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include <gtest/gtest.h>
 
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/io/study_file.h"
 #include "ahtsim/study/runner.h"
-#include "support/run_command.h"
+#include "support/headless_browser.h"
 #include "support/small_study.h"
 
 namespace ahtsim::report {
@@ -21,16 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string attribute(const std::string& dom, const std::string& name) {
-  const std::string key = name + "=\"";
-  const auto at = dom.find(key);
-  if (at == std::string::npos) return "<missing>";
-  return dom.substr(at + key.size(), dom.find('"', at + key.size()) - at - key.size());
-}
-
 TEST(StudyReport, RendersInHeadlessChromiumWithEveryChartDrawn) {
-  const char* browser = "/usr/bin/chromium";
-  if (!fs::exists(browser)) GTEST_SKIP() << "Debian's chromium is not installed (scripts/test.sh installs it)";
+  if (!fs::exists(testing::kChromium)) GTEST_SKIP() << "Debian's chromium is not installed (scripts/test.sh installs it)";
   const fs::path dir = fs::temp_directory_path() / ("ahtsim_report_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -50,16 +41,10 @@ TEST(StudyReport, RendersInHeadlessChromiumWithEveryChartDrawn) {
   EXPECT_NE(html.find("not definitive injury metrics"), std::string::npos);  // the caveat (SPEC §7)
   EXPECT_EQ(html.find("http://"), std::string::npos);   // self-contained: nothing to fetch
   EXPECT_EQ(html.find("https://cdn"), std::string::npos);
-  const fs::path page = dir / "report.html";
-  std::ofstream(page) << html;
-  const std::string dom = testing::run_command(std::string(browser) +
-                                      " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
-                                      "--disable-background-networking --disable-component-update --disable-sync "
-                                      "--user-data-dir=" + (dir / "profile").string() +
-                                      " --virtual-time-budget=10000 --dump-dom file://" + page.string(), false).output;
-  const std::string expected = attribute(dom, "data-charts-expected");
+  const std::string dom = testing::dump_dom_in_headless_chromium(html, dir);
+  const std::string expected = testing::dom_attribute(dom, "data-charts-expected");
   EXPECT_EQ(expected, "scatter,cdf_alpha,cdf_omega,sensitivity,split,conv_alpha,conv_omega") << dom.substr(0, 500);
-  EXPECT_EQ(attribute(dom, "data-charts-drawn"), expected) << "chart errors: " << attribute(dom, "data-chart-error");
+  EXPECT_EQ(testing::dom_attribute(dom, "data-charts-drawn"), expected) << "chart errors: " << testing::dom_attribute(dom, "data-chart-error");
   fs::remove_all(dir);
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include <fmt/format.h>
+
 #include "ahtsim/error.h"
 #include "ahtsim/io/csv_file.h"
 #include "ahtsim/io/imu_csv.h"
@@ -30,10 +32,12 @@ MeasuredData load_data(const Identification& id) {
   d.original_rate_hz = series.rows() >= 2 ? (series.rows() - 1) / (series.time_s.back() - series.time_s.front()) : 0.0;
   d.resampling = "none";
   if (id.resample_hz) {
-    const ResampleDesign design = design_resampler(uniform_sample_rate_hz(series, id.data_file), *id.resample_hz);
-    series = resample(series, *id.resample_hz, id.data_file);
-    d.resampling = "anti-aliased to " + std::to_string(*id.resample_hz) + " Hz (Kaiser-windowed sinc, cutoff " +
-                   std::to_string(design.cutoff_hz) + " Hz)";
+    const double rate_in = uniform_sample_rate_hz(series, id.data_file);
+    const ResampleDesign design = design_resampler(rate_in, *id.resample_hz);
+    TimeSeries resampled = resample(series, *id.resample_hz, id.data_file);
+    d.resampling = fmt::format("{:g} -> {:g} Hz, anti-aliased (Kaiser-windowed sinc, cutoff {:g} Hz, {:g} dB)",
+                               rate_in, *id.resample_hz, design.cutoff_hz, design.stopband_attenuation_dB);
+    series = std::move(resampled);
   }
   series = io::select_time_window(series, id.window_start_s, id.window_end_s, id.data_file + " (window of " + id.origin + ")");
   d.time_s = series.time_s;
