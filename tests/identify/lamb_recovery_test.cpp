@@ -3,10 +3,11 @@
 // accelerometer's a_x, a_z with noise, fitted with the acceleration-magnitude objective of
 // Eq. 5.2 for k, B_f, B_e, c and K_cont. With contact the response is very sensitive to the
 // parameters (the thesis's lamb estimates varied widely, Table 5.4), so the fit starts 3 %
-// from the truth. B_f and K_cont are recovered; k, B_e and c are not recovered individually
-// (the fit ends in a nearby local minimum a few % away), and the identifiability measures
-// report the problem as poorly conditioned — unlike the phantom's k and c
-// (phantom_recovery_test.cpp, M-optimality > 0.9).
+// from the truth. All five are recovered (the data's noise is small), and yet the
+// identifiability measures report the problem as poorly conditioned — strongly interacting
+// parameters, unlike the phantom's k and c (phantom_recovery_test.cpp, M-optimality > 0.9).
+// The simulated channels pass through the same 250 → 100 Hz anti-aliasing filter as the
+// data; without that, the filtered contact peaks alone left F ≈ 2.9 at the truth.
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -21,7 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(LambRecovery, ContactParametersRecoveredAndPoorConditioningReported) {
+TEST(LambRecovery, RecoveredAndPoorConditioningReported) {
   const fs::path dir = fs::temp_directory_path() / ("ahtsim_lamb_recovery_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string copy = (dir / "lamb1.toml").string();
@@ -42,14 +43,13 @@ TEST(LambRecovery, ContactParametersRecoveredAndPoorConditioningReported) {
   write_synthetic_data(id);
   const IdentificationResult r = run_identification(id);
   const auto& best = r.fit.best_start();
-  EXPECT_LT(best.objective, 0.3 * best.initial_objective);
-  // Recovered: the flexion shape B_f and the contact stiffness K_cont, which shape the
-  // flexion-contact peak that dominates the period.
-  EXPECT_NEAR(best.fitted[1], 19.72, 0.03 * 19.72);
-  EXPECT_NEAR(best.fitted[4], 0.21e6, 0.03 * 0.21e6);
-  // Not recovered individually from one period: k, B_e and c trade off against each other
-  // (measured here: the fit stops in a nearby local minimum a few % from the truth).
+  EXPECT_LT(best.objective, 0.01 * best.initial_objective);
   const Identifiability& a = r.identifiability;
+  // Every parameter recovered, within 1 % and within 4 linearised standard errors.
+  for (size_t j = 0; j < truth.size(); ++j) {
+    EXPECT_NEAR(best.fitted[j], truth[j].second, 0.01 * truth[j].second) << truth[j].first;
+    EXPECT_LT(std::abs(best.fitted[j] - truth[j].second), 4 * a.standard_errors[j]) << truth[j].first;
+  }
   // Five parameters from one period of |a|: strongly interacting, poorly conditioned.
   EXPECT_LT(a.m_optimality, 0.01);
   EXPECT_LT(a.condition_relative, 1e-3);

@@ -73,20 +73,25 @@ TEST(PhantomObjective, JacobianMatchesACentralDifference) {
   const fs::path dir = fs::temp_directory_path() / ("ahtsim_phantom_jacobian_" + std::to_string(::getpid()));
   Identification id = synthetic_phantom("phantom-200g", dir);
   id.window_end_s = 2.0;  // 1 s of data is enough here
+  id.accuracy = 1e-9;     // differences of 1e-3 θ need the integrator's noise well below them
   const SimulationObjective o = prepare_objective(id);
   const std::vector<double> theta = {3.5, 0.08};
   std::vector<double> r0;
   ASSERT_TRUE(o.evaluate(theta, r0));
-  Eigen::MatrixXd J;
-  ASSERT_TRUE(finite_difference_jacobian(o, theta, r0, {false, id.fit.relative_step, {0.5, 0.005}, {20.0, 1.0}, 2}, J));
+  // The fit's Jacobians: forward differences (its default, error O(h)) and central ones.
+  Eigen::MatrixXd forward, central_fd;
+  ASSERT_TRUE(finite_difference_jacobian(o, theta, r0, {false, id.fit.relative_step, {0.5, 0.005}, {20.0, 1.0}, 2}, forward));
+  ASSERT_TRUE(finite_difference_jacobian(o, theta, r0, {true, id.fit.relative_step, {0.5, 0.005}, {20.0, 1.0}, 2}, central_fd));
   for (int j = 0; j < 2; ++j) {
-    const double h = 1e-3 * theta[j];
+    // An independent central difference with half the step.
+    const double h = 5e-4 * theta[j];
     std::vector<double> plus = theta, minus = theta, rp, rm;
     plus[j] += h, minus[j] -= h;
     ASSERT_TRUE(o.evaluate(plus, rp) && o.evaluate(minus, rm));
     Eigen::VectorXd central(rp.size());
     for (size_t i = 0; i < rp.size(); ++i) central(i) = (rp[i] - rm[i]) / (2 * h);
-    EXPECT_LT((J.col(j) - central).norm() / central.norm(), 0.01) << "parameter " << j;
+    EXPECT_LT((central_fd.col(j) - central).norm() / central.norm(), 0.002) << "parameter " << j;
+    EXPECT_LT((forward.col(j) - central).norm() / central.norm(), 0.03) << "parameter " << j;
   }
   fs::remove_all(dir);
 }

@@ -33,11 +33,13 @@ MeasuredData load_data(const Identification& id) {
   d.resampling = "none";
   if (id.resample_hz) {
     const double rate_in = uniform_sample_rate_hz(series, id.data_file);
+    const std::vector<double> recording_times = series.time_s;
     const ResampleDesign design = design_resampler(rate_in, *id.resample_hz);
     TimeSeries resampled = resample(series, *id.resample_hz, id.data_file);
     d.resampling = fmt::format("{:g} -> {:g} Hz, anti-aliased (Kaiser-windowed sinc, cutoff {:g} Hz, {:g} dB)",
                                rate_in, *id.resample_hz, design.cutoff_hz, design.stopband_attenuation_dB);
     series = std::move(resampled);
+    d.recording_time_s = recording_times;
   }
   series = io::select_time_window(series, id.window_start_s, id.window_end_s, id.data_file + " (window of " + id.origin + ")");
   d.time_s = series.time_s;
@@ -131,9 +133,24 @@ SimulatedChannels SimulationObjective::simulate_model(const Model& model) const 
       throw Error(id_.origin + ": data.channels (" + c.name + "): simulated output '" + c.simulated +
                   "' does not exist; the simulation writes: " + names);
     }
-    std::vector<double> v(data_.time_s.size());
-    for (size_t i = 0; i < v.size(); ++i) v[i] = interpolate(s.time_s, s.columns[k].values, data_.time_s[i] - t0);
-    out.channels.push_back(std::move(v));
+    if (data_.recording_time_s.empty()) {
+      std::vector<double> v(data_.time_s.size());
+      for (size_t i = 0; i < v.size(); ++i) v[i] = interpolate(s.time_s, s.columns[k].values, data_.time_s[i] - t0);
+      out.channels.push_back(std::move(v));
+      continue;
+    }
+    // The data's path: the recording's times, the same resampler, the same window.
+    TimeSeries rec;
+    rec.time_s = data_.recording_time_s;
+    rec.columns.push_back({c.name, "", std::vector<double>(rec.time_s.size())});
+    for (size_t i = 0; i < rec.time_s.size(); ++i)
+      rec.columns[0].values[i] = interpolate(s.time_s, s.columns[k].values, rec.time_s[i] - t0);
+    const TimeSeries resampled = io::select_time_window(resample(rec, *id_.resample_hz, id_.data_file), id_.window_start_s,
+                                                        id_.window_end_s, id_.data_file);
+    if (resampled.rows() != data_.time_s.size())
+      throw Error(id_.origin + ": internal: resampled simulation has " + std::to_string(resampled.rows()) + " samples, data " +
+                  std::to_string(data_.time_s.size()));
+    out.channels.push_back(resampled.columns[0].values);
   }
   return out;
 }
@@ -195,7 +212,10 @@ SimulationObjective prepare_objective(const Identification& id) {
   o.solver_.accuracy = id.accuracy;
   o.solver_.validate();
   o.protocol_.settle_duration_s = o.model_.initial_state.settle_duration_s;
-  o.protocol_.duration_s = id.window_end_s - t0 + id.output_step_s;
+  // Beyond the window by the resampler's half-length (plus a step), so that resampling the
+  // simulated channels sees simulated values on both sides of every window sample.
+  const double tail_s = id.resample_hz ? design_resampler(o.data_.original_rate_hz, *id.resample_hz).half_length_s : 0.0;
+  o.protocol_.duration_s = id.window_end_s - t0 + tail_s + id.output_step_s;
   o.protocol_.output_step_s = id.output_step_s;
   o.protocol_.window_start_s = 0.0;
   o.protocol_.window_end_s = o.protocol_.duration_s;

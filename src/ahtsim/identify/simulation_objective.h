@@ -8,6 +8,9 @@
 //     channels listed; r = (|a|_sim − |a|_exp)/√n over the n samples of the one shaking period
 //     with the largest measured |a| (T = 1/f, centred on the sample of largest |a|, clipped to
 //     the window), so F = (1/n) Σ (|a|_sim − |a|_exp)².
+// With `resample_hz`, the simulated channels are first sampled at the recording's own times
+// and resampled by the same anti-aliasing filter as the data, so contact peaks sharper than
+// the filter are compared like with like.
 // The period's frequency f is the file's shake_frequency_hz, or else the mean frequency of the
 // measured base motion's fore-aft position over the window (its upward mean crossings).
 //
@@ -34,6 +37,10 @@ struct MeasuredData {
   std::vector<std::string> units;             ///< SI unit per channel
   double sample_rate_hz = 0.0;                ///< after resampling
   double original_rate_hz = 0.0;
+  /// The recording's own sample times (before resampling), when it was resampled: the
+  /// simulated channels are sampled there and resampled the same way, so that both sides of
+  /// the objective went through the same anti-aliasing filter.
+  std::vector<double> recording_time_s;
   std::string resampling;                     ///< what was done, for the report
 };
 
