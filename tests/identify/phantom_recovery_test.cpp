@@ -55,6 +55,7 @@ TEST_P(PhantomRecovery, EveryStartReachesTheTruth) {
     EXPECT_NEAR(s.fitted[0], kTrueStiffness, 0.005 * kTrueStiffness);
     EXPECT_NEAR(s.fitted[1], kTrueDamping, 0.02 * kTrueDamping);
   }
+  EXPECT_EQ(r.starts_at_optimum, 3);
   EXPECT_LT(r.spread[0].spread_percent, 0.1);
   EXPECT_LT(r.spread[1].spread_percent, 0.3);
   for (const auto& c : r.channels) EXPECT_LT(c.final.nrmse_percent, 5.0) << c.name;

@@ -16,7 +16,7 @@ namespace ahtsim::identify {
 
 struct ParameterSpread {
   double min = 0.0, max = 0.0;
-  double spread_percent = 0.0;  ///< (max − min) / |best| × 100 over the converged starts
+  double spread_percent = 0.0;  ///< (max − min) / |best| × 100 over the starts at the optimum
 };
 
 struct ChannelFit {
@@ -39,7 +39,8 @@ struct IdentificationResult {
   std::vector<std::string> parameters;
   std::vector<double> lower, upper;
   FitResult fit;
-  std::vector<ParameterSpread> spread;
+  std::vector<ParameterSpread> spread;  ///< over the starts that reached the optimum
+  int starts_at_optimum = 0;            ///< F within 1 % of the best start's
   std::vector<ChannelFit> channels;   ///< per channel; for Eq. 5.2 also "|a|"
   Identifiability identifiability;
   // Curves for the overlay: measured and simulated at the first start and the optimum.

@@ -36,15 +36,17 @@ std::vector<ChannelFit> channel_fits(const SimulationObjective& o, const Simulat
 
 }  // namespace
 
+bool reached_optimum(const FitResult& fit, const StartResult& s) {
+  return s.objective <= fit.best_start().objective * (1 + kOptimumTolerance);
+}
+
 std::vector<ParameterSpread> spread_over_starts(const FitResult& fit) {
   const size_t p = fit.best_start().fitted.size();
-  bool any_converged = false;
-  for (const auto& s : fit.starts) any_converged |= s.converged;
   std::vector<ParameterSpread> out(p);
   for (size_t j = 0; j < p; ++j) {
     double lo = INFINITY, hi = -INFINITY;
     for (const auto& s : fit.starts) {
-      if (any_converged && !s.converged) continue;
+      if (!reached_optimum(fit, s)) continue;
       lo = std::min(lo, s.fitted[j]);
       hi = std::max(hi, s.fitted[j]);
     }
@@ -69,6 +71,7 @@ IdentificationResult identify_with(const SimulationObjective& o, const FitSettin
   for (const auto& p : id.parameters) r.parameters.push_back(p.name), r.lower.push_back(p.lower), r.upper.push_back(p.upper);
   r.fit = fit_least_squares(o, starts, r.lower, r.upper, settings, progress);
   r.spread = spread_over_starts(r.fit);
+  for (const auto& s : r.fit.starts) r.starts_at_optimum += reached_optimum(r.fit, s) ? 1 : 0;
   r.identifiability = assess_identifiability(r.fit.jacobian, r.fit.residuals, r.fit.best_start().fitted);
   r.residual_count = o.residual_count();
   const SimulatedChannels first = o.simulate(starts[0]);

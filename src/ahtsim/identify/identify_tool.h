@@ -18,7 +18,12 @@ IdentificationResult run_identification(const Identification& id, const FitProgr
 IdentificationResult identify_with(const SimulationObjective& objective, const FitSettings& settings,
                                    const FitProgress& progress = nullptr);
 
-/// Spread of each parameter over the starts (those that converged, or all when none did).
+/// A start reached the optimum when its F is within this fraction of the best start's F
+/// (starts that stop in another, worse minimum are listed but left out of the spread).
+inline constexpr double kOptimumTolerance = 0.01;
+bool reached_optimum(const FitResult& fit, const StartResult& start);
+
+/// Spread of each parameter over the starts that reached the optimum.
 std::vector<ParameterSpread> spread_over_starts(const FitResult& fit);
 
 }  // namespace ahtsim::identify

@@ -66,6 +66,7 @@ std::string format_result_json(const IdentificationResult& r) {
                       {"converged", s.converged}, {"termination", s.termination}, {"wall_time_s", s.wall_time_s}});
   j["starts"] = starts;
   j["best_start"] = r.fit.best;
+  j["starts_at_optimum"] = r.starts_at_optimum;  // F within 1 % of the best; the spread is over these
   j["objective_value"] = best.objective;
   json ch = json::array();
   for (const auto& c : r.channels)
@@ -98,8 +99,10 @@ void print_result_table(std::ostream& out, const IdentificationResult& r) {
   if (r.period_frequency_hz > 0)
     out << fmt::format("  objective period: f = {:.3f} Hz, t = [{:.3f}, {:.3f}] s\n", r.period_frequency_hz, r.period_start_s,
                        r.period_end_s);
-  out << fmt::format("  {} residuals, {} starts on {} threads, {:.2f} s; best start {} with F = {:.6g}\n\n", r.residual_count,
-                     r.fit.starts.size(), r.fit.threads, r.fit.wall_time_s, r.fit.best + 1, best.objective);
+  out << fmt::format("  {} residuals, {} starts on {} threads, {:.2f} s; best start {} with F = {:.6g}; {} of {} starts reached it "
+                     "(F within 1 %: the spread is over these)\n\n",
+                     r.residual_count, r.fit.starts.size(), r.fit.threads, r.fit.wall_time_s, r.fit.best + 1, best.objective,
+                     r.starts_at_optimum, r.fit.starts.size());
   out << fmt::format("  {:<22} {:>13} {:>13} {:>27} {:>11}   bounds\n", "parameter", "fitted", "std. error", "95 % CI",
                      "spread %");
   for (size_t k = 0; k < r.parameters.size(); ++k)

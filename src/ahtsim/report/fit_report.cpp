@@ -41,7 +41,10 @@ std::string format_fit_report(const identify::IdentificationResult& r) {
                     "[" + g(id.ci95_lower[k], 6) + ", " + g(id.ci95_upper[k], 6) + "]",
                     "[" + g(r.spread[k].min, 6) + ", " + g(r.spread[k].max, 6) + "]", g(r.spread[k].spread_percent, 3),
                     "[" + g(r.lower[k]) + ", " + g(r.upper[k]) + "]"});
-  page.table({"parameter", "fitted", "std. error", "95 % CI (linearised)", "range over starts", "spread %", "bounds"}, rows);
+  page.table({"parameter", "fitted", "std. error", "95 % CI (linearised)", "range over starts at the optimum", "spread %", "bounds"},
+             rows);
+  page.paragraph(fmt::format("{} of {} starts reached the optimum (F within 1 % of the best start's).", r.starts_at_optimum,
+                             r.fit.starts.size()));
   rows.clear();
   for (size_t s = 0; s < r.fit.starts.size(); ++s) {
     const auto& st = r.fit.starts[s];
