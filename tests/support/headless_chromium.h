@@ -2,6 +2,7 @@
 // Loads a self-contained HTML page in Debian's headless Chromium (offline) and returns the DOM
 // after its scripts ran, for tests that check that every chart drew (report/html_page.h).
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "support/run_command.h"
@@ -19,6 +20,13 @@ inline std::string render_dom(const std::filesystem::path& page, const std::file
                          " --virtual-time-budget=10000 --dump-dom file://" + page.string(),
                      false)
       .output;
+}
+
+/// Writes `html` to DIR/page.html and returns its DOM after the scripts ran (profile in DIR).
+inline std::string dump_dom_in_headless_chromium(const std::string& html, const std::filesystem::path& dir) {
+  const std::filesystem::path page = dir / "page.html";
+  std::ofstream(page) << html;
+  return render_dom(page, dir / "profile");
 }
 
 /// The value of the first attribute `name="…"` in `dom`, or "<missing>".

@@ -14,5 +14,7 @@ void add_imu_command(CLI::App& app);
 void add_anatomy_command(CLI::App& app);
 void add_ik_command(CLI::App& app);
 void add_id_command(CLI::App& app);
+void add_identify_command(CLI::App& app);
+void add_sensitivity_command(CLI::App& app);
 
 }  // namespace ahtsim::cli

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   ahtsim::cli::add_anatomy_command(app);
   ahtsim::cli::add_ik_command(app);
   ahtsim::cli::add_id_command(app);
+  ahtsim::cli::add_identify_command(app);
+  ahtsim::cli::add_sensitivity_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
