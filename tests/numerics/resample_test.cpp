@@ -112,3 +112,28 @@ TEST(Resample, BadArgumentsAreErrors) {
   EXPECT_NE(error_of([&] { resample({1, 2, 3}, 250, 100, o); }).find("passband"), std::string::npos);
   EXPECT_NE(error_of([] { resample({1, NAN, 3}, 250, 100); }).find("sample 2"), std::string::npos);
 }
+
+// The phase table (Resampler) against the direct evaluation of every kernel value: the same
+// filter, so the outputs agree to rounding (1e-12 of the signal's scale) for rational ratios
+// (tabulated, including upsampling and ratios with Q up to 7) and for a ratio with no small
+// P/Q (evaluated directly), on a random signal with the odd-reflection ends included.
+TEST(Resample, PhaseTableEqualsDirectEvaluation) {
+  std::vector<double> x(1500);
+  unsigned long long state = 12345;
+  for (double& v : x) {  // a fixed linear congruential sequence in [−1, 1)
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    v = static_cast<double>(state >> 11) / 9007199254740992.0 * 2 - 1;
+  }
+  struct Rates { double in, out; size_t phases; };
+  for (const Rates r : {Rates{250, 100, 2}, Rates{250, 125, 1}, Rates{100, 250, 5}, Rates{250, 70, 7},
+                        Rates{1000, 300, 3}, Rates{250, 99.7, 997}, Rates{250, 100 * std::sqrt(2.0), 0}}) {
+    const ahtsim::Resampler resampler(r.in, r.out);
+    EXPECT_EQ(resampler.phases(), r.phases) << r.in << " -> " << r.out;
+    const auto fast = resampler(x);
+    const auto direct = ahtsim::resample_by_direct_evaluation(x, r.in, r.out);
+    ASSERT_EQ(fast.size(), direct.size());
+    double worst = 0;
+    for (size_t k = 0; k < fast.size(); ++k) worst = std::max(worst, std::fabs(fast[k] - direct[k]));
+    EXPECT_LT(worst, 1e-12) << r.in << " -> " << r.out;
+  }
+}

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "ahtsim/error.h"
 
@@ -58,30 +59,122 @@ ResampleDesign design_resampler(double rate_in_hz, double rate_out_hz, const Res
   return d;
 }
 
-std::vector<double> resample(const std::vector<double>& x, double rate_in_hz, double rate_out_hz,
-                             const ResampleOptions& options) {
-  const ResampleDesign d = design_resampler(rate_in_hz, rate_out_hz, options);
+namespace {
+
+constexpr long kMaxPhases = 1000;            // largest Q of a tabulated ratio P/Q
+constexpr double kRatioTolerance = 1e-13;    // |f_in/f_out − P/Q| / (P/Q) accepted as rational
+constexpr double kMaxDriftSamples = 1e-10;   // largest offset of u_k from k P/Q over the outputs
+
+void check_samples(const std::vector<double>& x) {
   if (x.size() < 2) throw Error(fmt::format("resample: {} sample(s), need at least 2", x.size()));
   for (size_t i = 0; i < x.size(); ++i)
     if (!std::isfinite(x[i])) throw Error(fmt::format("resample: sample {} is {}", i + 1, x[i]));
-  const double span_s = static_cast<double>(x.size() - 1) / rate_in_hz;
-  const size_t outputs = static_cast<size_t>(std::floor(span_s * rate_out_hz * (1 + 1e-12) + 1e-9)) + 1;
+}
+
+size_t output_count(size_t samples, double rate_in_hz, double rate_out_hz) {
+  const double span_s = static_cast<double>(samples - 1) / rate_in_hz;
+  return static_cast<size_t>(std::floor(span_s * rate_out_hz * (1 + 1e-12) + 1e-9)) + 1;
+}
+
+// The kernel taps of the output at input position u (in input samples): calls
+// tap(n, h(u − n)) for every n with |u − n| ≤ T. The one definition of the filter, used by
+// the direct evaluation and to fill the phase table.
+template <class Tap>
+void for_each_tap(double u, const ResampleDesign& d, double rate_in_hz, Tap tap) {
   const double half_samples = d.half_length_s * rate_in_hz;
   const double i0_beta = std::cyl_bessel_i(0.0, d.kaiser_beta);
-  std::vector<double> y(outputs);
-  for (size_t k = 0; k < outputs; ++k) {
+  for (long n = static_cast<long>(std::ceil(u - half_samples)); n <= static_cast<long>(std::floor(u + half_samples)); ++n) {
+    const double r = (u - static_cast<double>(n)) / half_samples;
+    const double window = std::cyl_bessel_i(0.0, d.kaiser_beta * std::sqrt(std::max(0.0, 1 - r * r))) / i0_beta;
+    tap(n, sinc(2 * d.cutoff_hz * (u - static_cast<double>(n)) / rate_in_hz) * window);
+  }
+}
+
+// Smallest Q ≤ kMaxPhases with ratio ≈ P/Q (relative kRatioTolerance); {0, 0} if none.
+std::pair<long, long> rational_ratio(double ratio) {
+  for (long q = 1; q <= kMaxPhases; ++q) {
+    const double p = std::round(ratio * static_cast<double>(q));
+    if (p >= 1 && std::fabs(ratio * static_cast<double>(q) - p) <= kRatioTolerance * p)
+      return {static_cast<long>(p), q};
+  }
+  return {0, 0};
+}
+
+}  // namespace
+
+std::vector<double> resample_by_direct_evaluation(const std::vector<double>& x, double rate_in_hz, double rate_out_hz,
+                                                  const ResampleOptions& options) {
+  const ResampleDesign d = design_resampler(rate_in_hz, rate_out_hz, options);
+  check_samples(x);
+  std::vector<double> y(output_count(x.size(), rate_in_hz, rate_out_hz));
+  for (size_t k = 0; k < y.size(); ++k) {
     const double u = static_cast<double>(k) * rate_in_hz / rate_out_hz;  // in input samples
     double sum = 0, weight = 0;
-    for (long n = static_cast<long>(std::ceil(u - half_samples)); n <= static_cast<long>(std::floor(u + half_samples)); ++n) {
-      const double r = (u - static_cast<double>(n)) / half_samples;
-      const double window = std::cyl_bessel_i(0.0, d.kaiser_beta * std::sqrt(std::max(0.0, 1 - r * r))) / i0_beta;
-      const double h = sinc(2 * d.cutoff_hz * (u - static_cast<double>(n)) / rate_in_hz) * window;
+    for_each_tap(u, d, rate_in_hz, [&](long n, double h) {
       sum += h * extended(x, n);
       weight += h;
-    }
+    });
     y[k] = sum / weight;
   }
   return y;
+}
+
+Resampler::Resampler(double rate_in_hz, double rate_out_hz, const ResampleOptions& options)
+    : rate_in_hz_(rate_in_hz),
+      rate_out_hz_(rate_out_hz),
+      options_(options),
+      design_(design_resampler(rate_in_hz, rate_out_hz, options)) {
+  const auto [p, q] = rational_ratio(rate_in_hz / rate_out_hz);
+  if (q == 0) return;
+  ratio_p_ = p;
+  phase_offset_.push_back(0);
+  for (long k = 0; k < q; ++k) {
+    // Output k's position, computed as the direct evaluation computes it.
+    const double u = static_cast<double>(k) * rate_in_hz / rate_out_hz;
+    bool first = true;
+    double weight = 0;
+    for_each_tap(u, design_, rate_in_hz, [&](long n, double h) {
+      if (first) phase_first_tap_.push_back(n);
+      first = false;
+      weights_.push_back(h);
+      weight += h;
+    });
+    phase_weight_sum_.push_back(weight);
+    phase_offset_.push_back(weights_.size());
+  }
+}
+
+std::vector<double> Resampler::operator()(const std::vector<double>& x) const {
+  check_samples(x);
+  const size_t outputs = output_count(x.size(), rate_in_hz_, rate_out_hz_);
+  const size_t q = phases();
+  const double ratio = rate_in_hz_ / rate_out_hz_;
+  const double drift_samples =
+      q == 0 ? 0.0 : static_cast<double>(outputs) * std::fabs(ratio - static_cast<double>(ratio_p_) / static_cast<double>(q));
+  if (q == 0 || drift_samples > kMaxDriftSamples)
+    return resample_by_direct_evaluation(x, rate_in_hz_, rate_out_hz_, options_);
+  const long last = static_cast<long>(x.size()) - 1;
+  std::vector<double> y(outputs);
+  for (size_t k = 0; k < outputs; ++k) {
+    const size_t phase = k % q;
+    const long first_tap = phase_first_tap_[phase] + static_cast<long>(k / q) * ratio_p_;
+    const double* h = weights_.data() + phase_offset_[phase];
+    const long taps = static_cast<long>(phase_offset_[phase + 1] - phase_offset_[phase]);
+    double sum = 0;
+    if (first_tap >= 0 && first_tap + taps - 1 <= last) {
+      const double* xs = x.data() + first_tap;
+      for (long i = 0; i < taps; ++i) sum += h[i] * xs[i];
+    } else {
+      for (long i = 0; i < taps; ++i) sum += h[i] * extended(x, first_tap + i);
+    }
+    y[k] = sum / phase_weight_sum_[phase];
+  }
+  return y;
+}
+
+std::vector<double> resample(const std::vector<double>& x, double rate_in_hz, double rate_out_hz,
+                             const ResampleOptions& options) {
+  return Resampler(rate_in_hz, rate_out_hz, options)(x);
 }
 
 double uniform_sample_rate_hz(const TimeSeries& series, const std::string& origin) {
@@ -102,14 +195,15 @@ double uniform_sample_rate_hz(const TimeSeries& series, const std::string& origi
 TimeSeries resample(const TimeSeries& series, double rate_out_hz, const std::string& origin,
                     const ResampleOptions& options) {
   const double rate_in_hz = uniform_sample_rate_hz(series, origin);
+  const Resampler resampler(rate_in_hz, rate_out_hz, options);
   TimeSeries out;
   for (const auto& c : series.columns) {
     if (c.values.size() != series.rows())
       throw Error(fmt::format("{}: column '{}': {} values for {} times", origin, c.name, c.values.size(), series.rows()));
-    out.columns.push_back({c.name, c.unit, resample(c.values, rate_in_hz, rate_out_hz, options)});
+    out.columns.push_back({c.name, c.unit, resampler(c.values)});
   }
   const size_t outputs = out.columns.empty()
-                             ? resample(std::vector<double>(series.rows(), 0.0), rate_in_hz, rate_out_hz, options).size()
+                             ? resampler(std::vector<double>(series.rows(), 0.0)).size()
                              : out.columns.front().values.size();
   for (size_t k = 0; k < outputs; ++k) out.time_s.push_back(series.time_s.front() + static_cast<double>(k) / rate_out_hz);
   return out;

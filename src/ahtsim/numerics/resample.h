@@ -29,6 +29,17 @@
 //
 // The output grid starts at the first input time and steps 1/f_out up to the last input
 // time. The input must be uniformly sampled: every step within 1 % of the mean step.
+//
+// Speed (Resampler): when f_in / f_out is a ratio P/Q of small integers (250 → 100 Hz:
+// 5/2), output k sits at input position u_k = k P / Q, so the fractional offsets u_k − n —
+// and hence the kernel weights h and their sum — repeat with period Q in k. A Resampler
+// evaluates h (sinc × Kaiser window, the Bessel I0 being the expensive part) once per output
+// phase, Q × (2T + 1) kernel values instead of one set per output sample, and then each output
+// is a dot product. The weights are the same formula at the same offsets, so the result equals
+// the direct evaluation (resample_by_direct_evaluation) up to rounding. Other ratios, or
+// ratios whose Q exceeds 1000, are evaluated directly. The table belongs to the object (no
+// shared state): a const Resampler may be used from several threads.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -53,10 +64,43 @@ struct ResampleDesign {
 
 ResampleDesign design_resampler(double rate_in_hz, double rate_out_hz, const ResampleOptions& options = {});
 
-/// Resamples samples x (rate_in_hz, the first at time 0) to rate_out_hz. Throws ahtsim::Error
-/// for non-positive or non-finite rates, bad options, or fewer than 2 samples.
+/// A resampler for one pair of rates: the design and, for a rational ratio, the table of
+/// kernel weights per output phase (see the header comment). Throws ahtsim::Error for
+/// non-positive or non-finite rates or bad options.
+class Resampler {
+ public:
+  Resampler(double rate_in_hz, double rate_out_hz, const ResampleOptions& options = {});
+
+  const ResampleDesign& design() const { return design_; }
+  /// Q of the rate ratio P/Q when the phase table is used, 0 when evaluated directly.
+  size_t phases() const { return phase_first_tap_.size(); }
+
+  /// Resamples samples x (rate_in_hz, the first at time 0) to rate_out_hz. Throws
+  /// ahtsim::Error for fewer than 2 samples or a non-finite sample.
+  std::vector<double> operator()(const std::vector<double>& x) const;
+
+ private:
+  double rate_in_hz_, rate_out_hz_;
+  ResampleOptions options_;
+  ResampleDesign design_;
+  long ratio_p_ = 0;                       ///< f_in / f_out = P / Q
+  std::vector<long> phase_first_tap_;      ///< per phase k < Q: first tap n for output k
+  std::vector<size_t> phase_offset_;       ///< per phase: index of its first weight (Q + 1 entries)
+  std::vector<double> weights_;            ///< h(u_k − n) for the phase's taps, phase by phase
+  std::vector<double> phase_weight_sum_;   ///< per phase: Σ_n h(u_k − n)
+};
+
+/// Resamples samples x (rate_in_hz, the first at time 0) to rate_out_hz (a Resampler built for
+/// this call). Throws ahtsim::Error for non-positive or non-finite rates, bad options, or fewer
+/// than 2 samples.
 std::vector<double> resample(const std::vector<double>& x, double rate_in_hz, double rate_out_hz,
                              const ResampleOptions& options = {});
+
+/// The reference evaluation: every kernel value computed at every output sample. Same
+/// result as resample() up to rounding, many times slower; kept as the definition the table
+/// is tested against.
+std::vector<double> resample_by_direct_evaluation(const std::vector<double>& x, double rate_in_hz, double rate_out_hz,
+                                                  const ResampleOptions& options = {});
 
 /// Resamples every column of a uniformly sampled series; throws ahtsim::Error (naming
 /// `origin` and the row) when a time step differs from the mean step by more than 1 %.
