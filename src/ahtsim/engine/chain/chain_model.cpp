@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "ahtsim/error.h"
+#include "ahtsim/numerics/euler_xyz.h"
 
 namespace ahtsim::chain {
 namespace {
@@ -11,14 +12,10 @@ bool in_plane(const FrameOffset& f) {
   return f.position_m[2] == 0.0 && f.orientation_rad[0] == 0.0 && f.orientation_rad[1] == 0.0;
 }
 
+// The IMU frame's orientation: body-fixed X-Y-Z angles, R = Rx·Ry·Rz (SPEC §1), the one
+// convention numerics/euler_xyz implements for the whole library.
 Eigen::Matrix3d rotation_xyz(const Vec3& a) {
-  auto R = [](int axis, double t) {
-    Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
-    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
-    m(i, i) = std::cos(t), m(i, j) = -std::sin(t), m(j, i) = std::sin(t), m(j, j) = std::cos(t);
-    return m;
-  };
-  return R(0, a[0]) * R(1, a[1]) * R(2, a[2]);
+  return numerics::rotation_from_xyz_body_fixed(Eigen::Vector3d(a[0], a[1], a[2]));
 }
 
 }  // namespace
