@@ -24,13 +24,17 @@ Eigen::Matrix3Xd vertex_normals(const TriangleMesh& mesh) {
   return n;
 }
 
+std::map<std::pair<int, int>, int> directed_edge_counts(const TriangleMesh& mesh) {
+  std::map<std::pair<int, int>, int> count;
+  for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k) ++count[{mesh.triangles(k, t), mesh.triangles((k + 1) % 3, t)}];
+  return count;
+}
+
 Eigen::Index edges_not_shared_by_two_triangles(const TriangleMesh& mesh) {
   std::map<std::pair<int, int>, int> uses;
-  for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      const int a = mesh.triangles(k, t), b = mesh.triangles((k + 1) % 3, t);
-      ++uses[{std::min(a, b), std::max(a, b)}];
-    }
+  for (const auto& [edge, n] : directed_edge_counts(mesh))
+    uses[{std::min(edge.first, edge.second), std::max(edge.first, edge.second)}] += n;
   return std::count_if(uses.begin(), uses.end(), [](const auto& e) { return e.second != 2; });
 }
 

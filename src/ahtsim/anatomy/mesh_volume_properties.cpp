@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include "ahtsim/anatomy/mesh_geometry.h"
 #include "ahtsim/error.h"
 
 namespace ahtsim::anatomy {
@@ -69,9 +70,7 @@ void check_indices(const TriangleMesh& mesh) {
 }  // namespace
 
 MeshClosure check_closure(const TriangleMesh& mesh) {
-  std::map<std::pair<int, int>, int> count;
-  for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
-    for (int k = 0; k < 3; ++k) ++count[{mesh.triangles(k, t), mesh.triangles((k + 1) % 3, t)}];
+  const std::map<std::pair<int, int>, int> count = directed_edge_counts(mesh);
   MeshClosure out;
   for (const auto& [edge, n] : count) {
     const auto reverse = count.find({edge.second, edge.first});
