@@ -1,12 +1,12 @@
 // `ahtsim identify FILE`: parameter identification from sensor data (SPEC §9), and
 // `ahtsim identify FILE --synthesize`: write the synthetic data an example file describes.
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include <fmt/format.h>
 
 #include "ahtsim/cli/commands.h"
+#include "ahtsim/cli/identification_options.h"
 #include "ahtsim/identify/identify_tool.h"
 #include "ahtsim/identify/result_writer.h"
 #include "ahtsim/identify/synthetic.h"
@@ -17,16 +17,9 @@
 namespace ahtsim::cli {
 namespace {
 
-struct IdentifyOptions {
-  std::string file;
-  std::string out;
-  int threads = 0;
+struct IdentifyOptions : IdentificationFileOptions {
   bool synthesize = false;
 };
-
-std::string default_out(const std::string& file, const std::string& what) {
-  return "ahtsim-out/" + what + "/" + std::filesystem::path(file).stem().string();
-}
 
 void run(const IdentifyOptions& o) {
   const identify::Identification id = io::read_identification_file(o.file);
@@ -40,8 +33,7 @@ void run(const IdentifyOptions& o) {
       o.threads);
   std::cerr << "\n";
   identify::print_result_table(std::cout, r);
-  const std::string dir = o.out.empty() ? default_out(o.file, "identify") : o.out;
-  std::filesystem::create_directories(dir);
+  const std::string dir = make_output_directory(o, "identify");
   io::write_file_atomically(dir + "/result.json", identify::format_result_json(r));
   io::write_file_atomically(dir + "/fit.html", report::format_fit_report(r));
   io::write_file_atomically(dir + "/channels.csv", identify::format_channels_csv(r));
@@ -59,9 +51,7 @@ void add_identify_command(CLI::App& app) {
             "  ahtsim identify examples/identify/phantom-200g.toml --synthesize   # rewrite its synthetic data\n"
             "Outputs: DIR/result.json (fit, spread over starts, metrics, identifiability, CIs), DIR/fit.html, DIR/channels.csv\n"
             "The identification file format: docs/identification.md.");
-  c->add_option("file", o->file, "Identification file (.toml)")->required()->check(CLI::ExistingFile);
-  c->add_option("--out", o->out, "Output directory (default ahtsim-out/identify/<file stem>)");
-  c->add_option("--threads", o->threads, "Threads (default: the file's fit.threads, 0 = every core)")->check(CLI::Range(0, 1024));
+  add_identification_file_options(*c, *o, "identify");
   c->add_flag("--synthesize", o->synthesize,
               "Write the synthetic base motion and recording of the file's [synthetic] recipe (to the files it names) and stop");
   c->callback([o] { run(*o); });

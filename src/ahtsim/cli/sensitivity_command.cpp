@@ -1,9 +1,9 @@
 // `ahtsim sensitivity FILE`: one-at-a-time parameter sweeps against measured data (SPEC §9).
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "ahtsim/cli/commands.h"
+#include "ahtsim/cli/identification_options.h"
 #include "ahtsim/identify/sensitivity.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/identification_file.h"
@@ -12,20 +12,13 @@
 namespace ahtsim::cli {
 namespace {
 
-struct SensitivityOptions {
-  std::string file;
-  std::string out;
-  int threads = 0;
-};
-
-void run(const SensitivityOptions& o) {
+void run(const IdentificationFileOptions& o) {
   const identify::Identification id = io::read_identification_file(o.file);
   const identify::SimulationObjective objective = identify::prepare_objective(id);
   std::cerr << "sensitivity '" << id.name << "': running the sweeps...\n";
   const identify::SensitivityResult r = identify::run_sensitivity(objective, o.threads);
   identify::print_sensitivity_table(std::cout, r);
-  const std::string dir = o.out.empty() ? "ahtsim-out/sensitivity/" + std::filesystem::path(o.file).stem().string() : o.out;
-  std::filesystem::create_directories(dir);
+  const std::string dir = make_output_directory(o, "sensitivity");
   io::write_file_atomically(dir + "/sensitivity.json", identify::format_sensitivity_json(r));
   io::write_file_atomically(dir + "/sensitivity.html", report::format_sensitivity_report(r));
   std::cout << "\nwrote " << dir << "/sensitivity.json, " << dir << "/sensitivity.html\n";
@@ -34,16 +27,14 @@ void run(const SensitivityOptions& o) {
 }  // namespace
 
 void add_sensitivity_command(CLI::App& app) {
-  auto o = std::make_shared<SensitivityOptions>();
+  auto o = std::make_shared<IdentificationFileOptions>();
   CLI::App* c = app.add_subcommand("sensitivity", "One-at-a-time parameter sweeps (μ ± 2σ or ±10 %, ±20 %) against measured data");
   c->footer("Examples:\n"
             "  ahtsim sensitivity examples/identify/phantom-200g.toml          # the file's [sensitivity] settings\n"
             "  ahtsim sensitivity examples/identify/lamb1.toml --out out/lamb1-sweeps --threads 2\n"
             "Sweeps the [sensitivity] parameters (default: the [[parameters]] to fit) about the model's values.\n"
             "Outputs: DIR/sensitivity.json, DIR/sensitivity.html (RMSE and peak change per channel)");
-  c->add_option("file", o->file, "Identification file (.toml)")->required()->check(CLI::ExistingFile);
-  c->add_option("--out", o->out, "Output directory (default ahtsim-out/sensitivity/<file stem>)");
-  c->add_option("--threads", o->threads, "Threads (default: the file's fit.threads, 0 = every core)")->check(CLI::Range(0, 1024));
+  add_identification_file_options(*c, *o, "sensitivity");
   c->callback([o] { run(*o); });
 }
 
