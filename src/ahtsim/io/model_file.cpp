@@ -28,6 +28,15 @@ struct Reader {
     if (auto s = t.string("source")) m.sources[path] = *s;
   }
 
+  // An element of the array of tables `section`: reads its name and source; returns its path
+  // `section.name`.
+  std::string named(TomlTable& t, const std::string& section, std::string& name) {
+    name = t.required_string("name");
+    const std::string path = section + "." + name;
+    note_source(t, path);
+    return path;
+  }
+
   // One scalar element: number, parameter name, or {value, source}.
   void element(TomlTable& t, const std::string& key, const toml::node& n,
                const std::string& path, double& out) {
@@ -52,6 +61,11 @@ struct Reader {
 
   void scalar(TomlTable& t, const std::string& key, const std::string& path, double& out) {
     if (const toml::node* n = t.node(key)) element(t, key, *n, path, out);
+  }
+
+  // The scalar `key` of table t, whose field path is `prefix.key` (the usual case).
+  void field(TomlTable& t, const std::string& prefix, const char* key, double& out) {
+    scalar(t, key, prefix + "." + key, out);
   }
 
   void vec(TomlTable& t, const std::string& key, const std::string& path, Vec3& out) {
@@ -106,11 +120,9 @@ struct Reader {
   void bodies(TomlTable& root) {
     for (auto& t : root.tables("bodies")) {
       Body b;
-      b.name = t.required_string("name");
-      const std::string p = "bodies." + b.name;
-      note_source(t, p);
+      const std::string p = named(t, "bodies", b.name);
       if (!t.has("mass_kg")) t.fail("mass_kg", "is required");
-      scalar(t, "mass_kg", p + ".mass_kg", b.mass_kg);
+      field(t, p, "mass_kg", b.mass_kg);
       vec(t, "com_m", p + ".com_m", b.com_m);
       auto in = t.table("inertia_kgm2");
       if (!in) t.fail("inertia_kgm2", "is required: { Ixx = ..., Iyy = ..., Izz = ... }");
@@ -129,9 +141,7 @@ struct Reader {
   void joints(TomlTable& root) {
     for (auto& t : root.tables("joints")) {
       Joint j;
-      j.name = t.required_string("name");
-      const std::string p = "joints." + j.name;
-      note_source(t, p);
+      const std::string p = named(t, "joints", j.name);
       j.parent = t.required_string("parent");
       j.child = t.required_string("child");
       frame(t, "frame_in_parent", p + ".frame_in_parent", j.frame_in_parent);
@@ -147,10 +157,10 @@ struct Reader {
         q.axis = *axis;
         const std::string qp = p + ".coordinates." + q.name;
         note_source(c, qp);
-        scalar(c, "default_value", qp + ".default_value", q.default_value);
-        scalar(c, "default_speed", qp + ".default_speed", q.default_speed);
-        scalar(c, "range_min", qp + ".range_min", q.range_min);
-        scalar(c, "range_max", qp + ".range_max", q.range_max);
+        field(c, qp, "default_value", q.default_value);
+        field(c, qp, "default_speed", q.default_speed);
+        field(c, qp, "range_min", q.range_min);
+        field(c, qp, "range_max", q.range_max);
         c.reject_unknown_keys();
         j.coordinates.push_back(std::move(q));
       }
@@ -162,9 +172,7 @@ struct Reader {
   void laws(TomlTable& root) {
     for (auto& t : root.tables("laws")) {
       JointLaw l;
-      l.name = t.required_string("name");
-      const std::string p = "laws." + l.name;
-      note_source(t, p);
+      const std::string p = named(t, "laws", l.name);
       l.coordinate = t.required_string("coordinate");
       const std::string type = t.required_string("type");
       if (type == "exponential") {
@@ -172,20 +180,20 @@ struct Reader {
         const char* req[] = {"k_extension_Nm", "B_extension_per_rad", "k_flexion_Nm", "B_flexion_per_rad"};
         for (const char* k : req)
           if (!t.has(k)) t.fail(k, "is required for an exponential law");
-        scalar(t, "k_extension_Nm", p + ".k_extension_Nm", e.k_extension_Nm);
-        scalar(t, "B_extension_per_rad", p + ".B_extension_per_rad", e.B_extension_per_rad);
-        scalar(t, "k_flexion_Nm", p + ".k_flexion_Nm", e.k_flexion_Nm);
-        scalar(t, "B_flexion_per_rad", p + ".B_flexion_per_rad", e.B_flexion_per_rad);
-        scalar(t, "zero_angle_rad", p + ".zero_angle_rad", e.zero_angle_rad);
-        scalar(t, "blend_half_width_rad", p + ".blend_half_width_rad", e.blend_half_width_rad);
-        scalar(t, "damping_Nms_per_rad", p + ".damping_Nms_per_rad", e.damping_Nms_per_rad);
+        field(t, p, "k_extension_Nm", e.k_extension_Nm);
+        field(t, p, "B_extension_per_rad", e.B_extension_per_rad);
+        field(t, p, "k_flexion_Nm", e.k_flexion_Nm);
+        field(t, p, "B_flexion_per_rad", e.B_flexion_per_rad);
+        field(t, p, "zero_angle_rad", e.zero_angle_rad);
+        field(t, p, "blend_half_width_rad", e.blend_half_width_rad);
+        field(t, p, "damping_Nms_per_rad", e.damping_Nms_per_rad);
         l.law = e;
       } else if (type == "linear") {
         LinearLaw lin;
         if (!t.has("stiffness_Nm_per_rad")) t.fail("stiffness_Nm_per_rad", "is required for a linear law");
-        scalar(t, "stiffness_Nm_per_rad", p + ".stiffness_Nm_per_rad", lin.stiffness_Nm_per_rad);
-        scalar(t, "zero_angle_rad", p + ".zero_angle_rad", lin.zero_angle_rad);
-        scalar(t, "damping_Nms_per_rad", p + ".damping_Nms_per_rad", lin.damping_Nms_per_rad);
+        field(t, p, "stiffness_Nm_per_rad", lin.stiffness_Nm_per_rad);
+        field(t, p, "zero_angle_rad", lin.zero_angle_rad);
+        field(t, p, "damping_Nms_per_rad", lin.damping_Nms_per_rad);
         l.law = lin;
       } else {
         t.fail("type", "\"" + type + "\" is not a joint law (exponential, linear)");
@@ -198,9 +206,7 @@ struct Reader {
   void surfaces(TomlTable& root) {
     for (auto& t : root.tables("surfaces")) {
       ContactSurface s;
-      s.name = t.required_string("name");
-      const std::string p = "surfaces." + s.name;
-      note_source(t, p);
+      const std::string p = named(t, "surfaces", s.name);
       s.body = t.required_string("body");
       const std::string shape = t.required_string("shape");
       if (shape == "sphere") {
@@ -211,14 +217,14 @@ struct Reader {
       } else {
         t.fail("shape", "\"" + shape + "\" is not a contact shape (sphere, half_space)");
       }
-      scalar(t, "radius_m", p + ".radius_m", s.radius_m);
+      field(t, p, "radius_m", s.radius_m);
       frame(t, "frame", p + ".frame", s.frame);
       if (!t.has("stiffness_Pa")) t.fail("stiffness_Pa", "is required");
-      scalar(t, "stiffness_Pa", p + ".stiffness_Pa", s.stiffness_Pa);
-      scalar(t, "dissipation_s_per_m", p + ".dissipation_s_per_m", s.dissipation_s_per_m);
-      scalar(t, "static_friction", p + ".static_friction", s.static_friction);
-      scalar(t, "dynamic_friction", p + ".dynamic_friction", s.dynamic_friction);
-      scalar(t, "viscous_friction_s_per_m", p + ".viscous_friction_s_per_m", s.viscous_friction_s_per_m);
+      field(t, p, "stiffness_Pa", s.stiffness_Pa);
+      field(t, p, "dissipation_s_per_m", s.dissipation_s_per_m);
+      field(t, p, "static_friction", s.static_friction);
+      field(t, p, "dynamic_friction", s.dynamic_friction);
+      field(t, p, "viscous_friction_s_per_m", s.viscous_friction_s_per_m);
       t.reject_unknown_keys();
       m.surfaces.push_back(std::move(s));
     }
@@ -227,8 +233,7 @@ struct Reader {
   void pairs(TomlTable& root) {
     for (auto& t : root.tables("pairs")) {
       ContactPair pr;
-      pr.name = t.required_string("name");
-      note_source(t, "pairs." + pr.name);
+      named(t, "pairs", pr.name);
       auto s = t.strings("surfaces");
       if (!s || s->size() != 2) t.fail("surfaces", "must name exactly two contact surfaces");
       pr.surface1 = (*s)[0];
@@ -241,20 +246,16 @@ struct Reader {
   void sensors(TomlTable& root) {
     for (auto& t : root.tables("imus")) {
       Imu s;
-      s.name = t.required_string("name");
-      const std::string p = "imus." + s.name;
-      note_source(t, p);
+      const std::string p = named(t, "imus", s.name);
       s.body = t.required_string("body");
       frame(t, "frame", p + ".frame", s.frame);
-      scalar(t, "accelerometer_range_mps2", p + ".accelerometer_range_mps2", s.accelerometer_range_mps2);
+      field(t, p, "accelerometer_range_mps2", s.accelerometer_range_mps2);
       t.reject_unknown_keys();
       m.imus.push_back(std::move(s));
     }
     for (auto& t : root.tables("markers")) {
       Marker k;
-      k.name = t.required_string("name");
-      const std::string p = "markers." + k.name;
-      note_source(t, p);
+      const std::string p = named(t, "markers", k.name);
       k.body = t.required_string("body");
       vec(t, "position_m", p + ".position_m", k.position_m);
       t.reject_unknown_keys();
@@ -303,7 +304,13 @@ struct Writer {
     return !binding_of(m, path) && !m.sources.count(path);
   }
   void line(const std::string& key, const std::string& value) { out << key << " = " << value << "\n"; }
-  void opt_scalar(const std::string& key, const std::string& path, double v, double dflt) {
+  // The line `key = value` of the field at path `prefix.key`; opt_field leaves it out when it
+  // holds its default, unbound and without a source.
+  void field_line(const std::string& prefix, const std::string& key, double v) {
+    line(key, scalar(prefix + "." + key, v));
+  }
+  void opt_field(const std::string& prefix, const std::string& key, double v, double dflt) {
+    const std::string path = prefix + "." + key;
     if (v != dflt || !is_plain(path)) line(key, scalar(path, v));
   }
   void source_of(const std::string& path) {
@@ -346,7 +353,7 @@ struct Writer {
       out << "\n[[bodies]]\n";
       line("name", toml_string(b.name));
       source_of(p);
-      line("mass_kg", scalar(p + ".mass_kg", b.mass_kg));
+      field_line(p, "mass_kg", b.mass_kg);
       line("com_m", vec(p + ".com_m", b.com_m));
       static const char* kKeys[6] = {"Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz"};
       std::string in = "{ ";
@@ -374,10 +381,10 @@ struct Writer {
         line("name", toml_string(c.name));
         line("axis", toml_string(to_string(c.axis)));
         source_of(q);
-        opt_scalar("default_value", q + ".default_value", c.default_value, 0.0);
-        opt_scalar("default_speed", q + ".default_speed", c.default_speed, 0.0);
-        opt_scalar("range_min", q + ".range_min", c.range_min, Coordinate{}.range_min);
-        opt_scalar("range_max", q + ".range_max", c.range_max, Coordinate{}.range_max);
+        opt_field(q, "default_value", c.default_value, 0.0);
+        opt_field(q, "default_speed", c.default_speed, 0.0);
+        opt_field(q, "range_min", c.range_min, Coordinate{}.range_min);
+        opt_field(q, "range_max", c.range_max, Coordinate{}.range_max);
       }
     }
     for (const auto& l : m.laws) {
@@ -388,19 +395,19 @@ struct Writer {
       line("coordinate", toml_string(l.coordinate));
       if (auto* e = std::get_if<ExponentialLaw>(&l.law)) {
         line("type", toml_string("exponential"));
-        line("k_extension_Nm", scalar(p + ".k_extension_Nm", e->k_extension_Nm));
-        line("B_extension_per_rad", scalar(p + ".B_extension_per_rad", e->B_extension_per_rad));
-        line("k_flexion_Nm", scalar(p + ".k_flexion_Nm", e->k_flexion_Nm));
-        line("B_flexion_per_rad", scalar(p + ".B_flexion_per_rad", e->B_flexion_per_rad));
-        line("zero_angle_rad", scalar(p + ".zero_angle_rad", e->zero_angle_rad));
-        line("blend_half_width_rad", scalar(p + ".blend_half_width_rad", e->blend_half_width_rad));
-        line("damping_Nms_per_rad", scalar(p + ".damping_Nms_per_rad", e->damping_Nms_per_rad));
+        field_line(p, "k_extension_Nm", e->k_extension_Nm);
+        field_line(p, "B_extension_per_rad", e->B_extension_per_rad);
+        field_line(p, "k_flexion_Nm", e->k_flexion_Nm);
+        field_line(p, "B_flexion_per_rad", e->B_flexion_per_rad);
+        field_line(p, "zero_angle_rad", e->zero_angle_rad);
+        field_line(p, "blend_half_width_rad", e->blend_half_width_rad);
+        field_line(p, "damping_Nms_per_rad", e->damping_Nms_per_rad);
       } else {
         const auto& lin = std::get<LinearLaw>(l.law);
         line("type", toml_string("linear"));
-        line("stiffness_Nm_per_rad", scalar(p + ".stiffness_Nm_per_rad", lin.stiffness_Nm_per_rad));
-        line("zero_angle_rad", scalar(p + ".zero_angle_rad", lin.zero_angle_rad));
-        line("damping_Nms_per_rad", scalar(p + ".damping_Nms_per_rad", lin.damping_Nms_per_rad));
+        field_line(p, "stiffness_Nm_per_rad", lin.stiffness_Nm_per_rad);
+        field_line(p, "zero_angle_rad", lin.zero_angle_rad);
+        field_line(p, "damping_Nms_per_rad", lin.damping_Nms_per_rad);
       }
     }
     for (const auto& s : m.surfaces) {
@@ -410,13 +417,13 @@ struct Writer {
       source_of(p);
       line("body", toml_string(s.body));
       line("shape", toml_string(s.shape == ShapeKind::kSphere ? "sphere" : "half_space"));
-      if (s.shape == ShapeKind::kSphere) line("radius_m", scalar(p + ".radius_m", s.radius_m));
+      if (s.shape == ShapeKind::kSphere) field_line(p, "radius_m", s.radius_m);
       line("frame", frame(p + ".frame", s.frame));
-      line("stiffness_Pa", scalar(p + ".stiffness_Pa", s.stiffness_Pa));
-      line("dissipation_s_per_m", scalar(p + ".dissipation_s_per_m", s.dissipation_s_per_m));
-      opt_scalar("static_friction", p + ".static_friction", s.static_friction, 0.0);
-      opt_scalar("dynamic_friction", p + ".dynamic_friction", s.dynamic_friction, 0.0);
-      opt_scalar("viscous_friction_s_per_m", p + ".viscous_friction_s_per_m", s.viscous_friction_s_per_m, 0.0);
+      field_line(p, "stiffness_Pa", s.stiffness_Pa);
+      field_line(p, "dissipation_s_per_m", s.dissipation_s_per_m);
+      opt_field(p, "static_friction", s.static_friction, 0.0);
+      opt_field(p, "dynamic_friction", s.dynamic_friction, 0.0);
+      opt_field(p, "viscous_friction_s_per_m", s.viscous_friction_s_per_m, 0.0);
     }
     for (const auto& pr : m.pairs) {
       out << "\n[[pairs]]\n";
@@ -431,7 +438,7 @@ struct Writer {
       source_of(p);
       line("body", toml_string(s.body));
       line("frame", frame(p + ".frame", s.frame));
-      opt_scalar("accelerometer_range_mps2", p + ".accelerometer_range_mps2", s.accelerometer_range_mps2, 0.0);
+      opt_field(p, "accelerometer_range_mps2", s.accelerometer_range_mps2, 0.0);
     }
     for (const auto& k : m.markers) {
       const std::string p = "markers." + k.name;
