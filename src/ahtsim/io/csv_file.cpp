@@ -9,6 +9,7 @@
 #include "ahtsim/error.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/text_fields.h"
+#include "ahtsim/io/time_series_rows.h"
 
 namespace ahtsim::io {
 namespace {
@@ -183,13 +184,6 @@ void check_writable(const TimeSeries& series) {
   }
 }
 
-void append_number(std::string& out, double value, const std::string& column, size_t row) {
-  if (!std::isfinite(value))
-    throw Error(fmt::format("CSV column '{}': row {} is {}, which cannot be read back", column,
-                            row + 1, value));
-  fmt::format_to(std::back_inserter(out), "{}", value);
-}
-
 }  // namespace
 
 TimeSeries parse_csv_time_series(const std::string& text, const std::string& origin,
@@ -208,14 +202,7 @@ std::string format_csv(const TimeSeries& series) {
   for (const auto& c : series.columns)
     out += c.unit.empty() ? "," + c.name : fmt::format(",{} [{}]", c.name, c.unit);
   out += '\n';
-  for (size_t r = 0; r < series.rows(); ++r) {
-    append_number(out, series.time_s[r], "time", r);
-    for (const auto& c : series.columns) {
-      out += ',';
-      append_number(out, c.values[r], c.name, r);
-    }
-    out += '\n';
-  }
+  append_time_series_rows(out, series, ',', "CSV");
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include "ahtsim/error.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/text_fields.h"
+#include "ahtsim/io/time_series_rows.h"
 
 namespace ahtsim::io {
 namespace {
@@ -173,13 +174,6 @@ void check_writable(const TimeSeries& ts, const std::string& name, bool in_degre
   }
 }
 
-void append_number(std::string& out, double value, const std::string& column, size_t row) {
-  if (!std::isfinite(value))
-    throw Error(fmt::format("Storage column '{}': row {} is {}, which cannot be read back", column,
-                            row + 1, value));
-  fmt::format_to(std::back_inserter(out), "{}", value);
-}
-
 }  // namespace
 
 StorageFile parse_storage(const std::string& text, const std::string& origin) {
@@ -217,14 +211,7 @@ std::string format_sto(const TimeSeries& series, const std::string& name, bool i
   out += "time";
   for (const auto& c : series.columns) out += "\t" + c.name;
   out += '\n';
-  for (size_t r = 0; r < series.rows(); ++r) {
-    append_number(out, series.time_s[r], "time", r);
-    for (const auto& c : series.columns) {
-      out += '\t';
-      append_number(out, c.values[r], c.name, r);
-    }
-    out += '\n';
-  }
+  append_time_series_rows(out, series, '\t', "Storage");
   return out;
 }
 
