@@ -16,9 +16,7 @@ IdSetup read_id_setup(const std::string& path) {
   IdSetup out;
   out.setup_path = path;
   out.tool_name = d.tool.attribute("name").value();
-  const auto model = d.text_of(d.tool, "model_file");
-  if (!model) throw Error(fmt::format("{}: <model_file> is missing or Unassigned", d.where(d.tool)));
-  out.model_file = d.resolve(*model);
+  out.model_file = d.required_file("model_file");
   if (const auto c = d.text_of(d.tool, "coordinates_file")) out.coordinates_file = d.resolve(*c);
   if (d.text_of(d.tool, "coordinates_in_degrees"))
     out.coordinates_in_degrees = d.flag(d.tool, "coordinates_in_degrees", true);
@@ -29,10 +27,7 @@ IdSetup read_id_setup(const std::string& path) {
   out.time_range_s = d.range(d.tool, "time_range");
   out.forces_to_exclude = d.words(d.tool, "forces_to_exclude");
   if (const auto e = d.text_of(d.tool, "external_loads_file")) out.external_loads_file = d.resolve(*e);
-  if (const auto o = d.text_of(d.tool, "output_gen_force_file")) {
-    const auto dir = d.text_of(d.tool, "results_directory");
-    out.output_gen_force_file = d.resolve((std::filesystem::path(dir.value_or(".")) / *o).string());
-  }
+  out.output_gen_force_file = d.output_file("output_gen_force_file");
   return out;
 }
 

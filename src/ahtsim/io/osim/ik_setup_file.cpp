@@ -12,12 +12,6 @@
 namespace ahtsim::io::osim {
 namespace {
 
-std::string required_file(const SetupDocument& d, const char* name) {
-  const auto t = d.text_of(d.tool, name);
-  if (!t) throw Error(fmt::format("{}: <{}> is missing or Unassigned", d.where(d.tool), name));
-  return d.resolve(*t);
-}
-
 IkCoordinateTask::ValueType value_type(const SetupDocument& d, const pugi::xml_node& task) {
   const auto t = d.text_of(task, "value_type");
   if (!t || *t == "default_value") return IkCoordinateTask::ValueType::kDefaultValue;
@@ -55,8 +49,8 @@ IkSetup read_ik_setup(const std::string& path) {
   IkSetup out;
   out.setup_path = path;
   out.tool_name = d.tool.attribute("name").value();
-  out.model_file = required_file(d, "model_file");
-  out.marker_file = required_file(d, "marker_file");
+  out.model_file = d.required_file("model_file");
+  out.marker_file = d.required_file("marker_file");
   if (const auto c = d.text_of(d.tool, "coordinate_file")) out.coordinate_file = d.resolve(*c);
   read_tasks(d, out);
   out.time_range_s = d.range(d.tool, "time_range");
@@ -65,10 +59,7 @@ IkSetup read_ik_setup(const std::string& path) {
     throw Error(fmt::format("{}: accuracy {} must be positive", d.where(d.tool.child("accuracy")), out.accuracy));
   out.constraint_weight = d.number(d.tool, "constraint_weight", INFINITY);
   out.report_errors = d.flag(d.tool, "report_errors", true);
-  if (const auto o = d.text_of(d.tool, "output_motion_file")) {
-    const auto dir = d.text_of(d.tool, "results_directory");
-    out.output_motion_file = d.resolve((std::filesystem::path(dir.value_or(".")) / *o).string());
-  }
+  out.output_motion_file = d.output_file("output_motion_file");
   return out;
 }
 

@@ -78,6 +78,19 @@ std::string SetupDocument::resolve(const std::string& file) const {
   return (std::filesystem::path(folder) / p).lexically_normal().string();
 }
 
+std::string SetupDocument::required_file(const char* name) const {
+  const auto t = text_of(tool, name);
+  if (!t) throw Error(fmt::format("{}: <{}> is missing or Unassigned", where(tool), name));
+  return resolve(*t);
+}
+
+std::string SetupDocument::output_file(const char* name) const {
+  const auto o = text_of(tool, name);
+  if (!o) return "";
+  const auto dir = text_of(tool, "results_directory");
+  return resolve((std::filesystem::path(dir.value_or(".")) / *o).string());
+}
+
 void load_setup(const std::string& path, const char* tool_tag, SetupDocument& out) {
   out.path = path;
   out.folder = std::filesystem::path(path).parent_path().string();

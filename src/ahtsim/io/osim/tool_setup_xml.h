@@ -32,6 +32,12 @@ struct SetupDocument {
   std::vector<std::string> words(const pugi::xml_node& parent, const char* name) const;
   /// `file` resolved against `folder` unless absolute.
   std::string resolve(const std::string& file) const;
+  /// The tool's property `name` (a file), resolved; throws ahtsim::Error when it is missing
+  /// or Unassigned.
+  std::string required_file(const char* name) const;
+  /// The tool's output file property `name` joined to its results_directory (default "."),
+  /// resolved; empty when the property is not given.
+  std::string output_file(const char* name) const;
 };
 
 /// Reads `path` and finds the tool element `tool_tag` (under <OpenSimDocument> or as root).
