@@ -62,10 +62,7 @@ std::string format_id_report_json(const IdToolRun& run) {
 }
 
 std::vector<std::string> write_id_outputs(const IdToolRun& run) {
-  for (const auto& p : {run.forces_path, run.report_path}) {
-    const auto dir = std::filesystem::path(p).parent_path();
-    if (!dir.empty()) std::filesystem::create_directories(dir);
-  }
+  for (const auto& p : {run.forces_path, run.report_path}) io::create_parent_directories(p);
   io::write_sto(run.solution.generalized_forces, run.forces_path, "Inverse Dynamics Generalized Forces", false);
   io::write_file_atomically(run.report_path, format_id_report_json(run));
   return {run.forces_path, run.report_path};

@@ -113,10 +113,7 @@ std::string format_ik_report_json(const IkToolRun& run) {
 }
 
 std::vector<std::string> write_ik_outputs(const IkToolRun& run) {
-  for (const auto& p : {run.motion_path, run.report_path}) {
-    const auto dir = std::filesystem::path(p).parent_path();
-    if (!dir.empty()) std::filesystem::create_directories(dir);
-  }
+  for (const auto& p : {run.motion_path, run.report_path}) io::create_parent_directories(p);
   write_coordinates_mot(run.solution.coordinates, run.model, run.motion_path);
   io::write_file_atomically(run.report_path, format_ik_report_json(run));
   return {run.motion_path, run.report_path};
