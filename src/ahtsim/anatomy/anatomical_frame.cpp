@@ -2,13 +2,14 @@
 
 #include <Eigen/Geometry>
 
+#include "ahtsim/anatomy/name_table.h"
 #include "ahtsim/error.h"
 
 namespace ahtsim::anatomy {
 namespace {
 
-const std::vector<std::pair<FrameRule, std::string>>& rule_names() {
-  static const std::vector<std::pair<FrameRule, std::string>> names{
+const NameTable<FrameRule>& rule_names() {
+  static const NameTable<FrameRule> names{
       {FrameRule::kVertebra, "vertebra"},
       {FrameRule::kAtlas, "atlas"},
       {FrameRule::kAtlasInfant, "atlas_infant"},
@@ -61,15 +62,11 @@ Eigen::Matrix3d axes_from_z(const Points& P, const Eigen::Vector3d& z_raw, const
 }  // namespace
 
 std::string to_string(FrameRule rule) {
-  for (const auto& [r, n] : rule_names())
-    if (r == rule) return n;
-  return "?";
+  return name_in(rule_names(), rule);
 }
 
 std::optional<FrameRule> frame_rule_from_string(const std::string& text) {
-  for (const auto& [r, n] : rule_names())
-    if (n == text) return r;
-  return std::nullopt;
+  return value_named(rule_names(), text);
 }
 
 std::vector<std::string> required_landmarks(FrameRule rule) {

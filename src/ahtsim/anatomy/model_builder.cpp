@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include "ahtsim/anatomy/mesh_volume_properties.h"
+#include "ahtsim/anatomy/name_table.h"
 #include "ahtsim/anatomy/point_cloud_inertia.h"
 #include "ahtsim/anatomy/solid_shapes.h"
 #include "ahtsim/error.h"
@@ -10,8 +11,8 @@
 namespace ahtsim::anatomy {
 namespace {
 
-const std::vector<std::pair<InertiaMethod, std::string>>& method_names() {
-  static const std::vector<std::pair<InertiaMethod, std::string>> names{
+const NameTable<InertiaMethod>& method_names() {
+  static const NameTable<InertiaMethod> names{
       {InertiaMethod::kMeshVolume, "mesh_volume"},
       {InertiaMethod::kPointCloud, "point_cloud"},
       {InertiaMethod::kEllipticCylinder, "elliptic_cylinder"},
@@ -71,15 +72,11 @@ MassProperties in_bone(const MassProperties& p, const RigidTransform& frame) {
 }  // namespace
 
 std::string to_string(InertiaMethod method) {
-  for (const auto& [m, n] : method_names())
-    if (m == method) return n;
-  return "?";
+  return name_in(method_names(), method);
 }
 
 std::optional<InertiaMethod> inertia_method_from_string(const std::string& text) {
-  for (const auto& [m, n] : method_names())
-    if (n == text) return m;
-  return std::nullopt;
+  return value_named(method_names(), text);
 }
 
 MassProperties bone_mass_properties(const BoneSpec& b, const RigidTransform& frame) {
