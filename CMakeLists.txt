@@ -64,6 +64,12 @@ configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/ahtsim/version.h
 file(GLOB_RECURSE AHTSIM_LIB_SOURCES CONFIGURE_DEPENDS src/ahtsim/*.cpp)
 list(FILTER AHTSIM_LIB_SOURCES EXCLUDE REGEX "/cli/")
 add_library(ahtsim_lib ${AHTSIM_LIB_SOURCES} ${AHTSIM_EMBEDDED_CPP})
+# The chain engine's integration loop (issue 3) runs Eigen on fixed-capacity storage whose
+# sizes compile_chain() checks once; Eigen's per-coefficient debug assertions (on, since the
+# build has no NDEBUG, SPEC §13) cost about a third of each evaluation there. EIGEN_NO_DEBUG
+# switches off only Eigen's assertions (no layout change); everywhere else they stay on.
+file(GLOB AHTSIM_CHAIN_SOURCES CONFIGURE_DEPENDS src/ahtsim/engine/chain/*.cpp)
+set_source_files_properties(${AHTSIM_CHAIN_SOURCES} PROPERTIES COMPILE_DEFINITIONS EIGEN_NO_DEBUG)
 set_target_properties(ahtsim_lib PROPERTIES OUTPUT_NAME ahtsim)
 target_include_directories(ahtsim_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ahtsim_lib PUBLIC SimTKsimbody SimTKmath SimTKcommon Eigen3::Eigen

@@ -76,7 +76,7 @@ void Recorder::observe(const Observation& o, bool on_grid) {
       if (f <= 0) open = -1;
     }
   }
-  if (o.time_s < protocol_.window_start_s - 1e-12 || o.time_s > protocol_.window_end_s + 1e-12) return;
+  if (!in_window(o.time_s)) return;
   auto peak = [&](double v, double& best, double& when) {
     if (v > best) best = v, when = o.time_s;
   };
@@ -91,6 +91,10 @@ void Recorder::observe(const Observation& o, bool on_grid) {
   peak(norm(o.head_angular_acceleration), peaks_.angular_acceleration_rad_per_s2, peaks_.angular_acceleration_time_s);
   peak(norm(o.head_linear_acceleration), peaks_.linear_acceleration_mps2, peaks_.linear_acceleration_time_s);
   for (double f : o.contact_forces_N) peak(f, peaks_.contact_force_N, peaks_.contact_force_time_s);
+}
+
+bool Recorder::in_window(double t) const {
+  return t >= protocol_.window_start_s - 1e-12 && t <= protocol_.window_end_s + 1e-12;
 }
 
 void Recorder::finish(RunResult& r) {

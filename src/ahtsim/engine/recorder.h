@@ -45,6 +45,10 @@ class Recorder {
   void observe(const Observation& obs, bool on_grid);
   /// Moves the collected series, peaks and events into `result`.
   void finish(RunResult& result);
+  /// The peaks so far, and whether an observation at t would count toward them (the
+  /// analysis window): what an engine needs to decide that an instant cannot set a peak.
+  const Peaks& peaks() const { return peaks_; }
+  bool in_window(double t) const;
 
  private:
   const Model& model_;

@@ -42,6 +42,17 @@ laws::ContactHalfSpace half_space_state(const ChainSurface& s, const ChainWorksp
   return h;
 }
 
+// Where the pair's surfaces touch, from the bodies' current kinematics.
+laws::ContactKinematics pair_kinematics(const ChainPair& pr, const ChainWorkspace& w) {
+  const laws::ContactSphere s2 = sphere_state(pr.surface2, w);
+  return pr.surface1.half_space ? laws::half_space_sphere_contact(half_space_state(pr.surface1, w), s2, pr.parameters.stiffness_fraction)
+                                : laws::sphere_sphere_contact(sphere_state(pr.surface1, w), s2, pr.parameters.stiffness_fraction);
+}
+
+double contact_normal_force(const ChainPair& pr, const laws::ContactKinematics& k) {
+  return k.in_contact ? laws::hunt_crossley_normal_force(pr.parameters, k.effective_radius_m, k.penetration_m, k.penetration_rate_mps) : 0.0;
+}
+
 // Adds a force F (ground) applied at point p on body b to the body's force accumulators
 // (the base is prescribed: forces on it do no generalized work).
 void add_point_force(int b, const Vec2& p, const Vec2& F, ChainWorkspace& w) {
@@ -182,13 +193,9 @@ void compute_generalized_forces(const ChainModel& c, const double* q, const doub
   }
   for (int i = 0; i < c.pairs; ++i) {
     const ChainPair& pr = c.pair[i];
-    const laws::ContactSphere s2 = sphere_state(pr.surface2, w);
-    const laws::ContactKinematics k =
-        pr.surface1.half_space ? laws::half_space_sphere_contact(half_space_state(pr.surface1, w), s2, pr.parameters.stiffness_fraction)
-                               : laws::sphere_sphere_contact(sphere_state(pr.surface1, w), s2, pr.parameters.stiffness_fraction);
-    w.contact_force_N[i] = 0.0;
+    const laws::ContactKinematics k = pair_kinematics(pr, w);
+    w.contact_force_N[i] = contact_normal_force(pr, k);
     if (!k.in_contact) continue;
-    w.contact_force_N[i] = laws::hunt_crossley_normal_force(pr.parameters, k.effective_radius_m, k.penetration_m, k.penetration_rate_mps);
     const Eigen::Vector3d F = laws::hunt_crossley_force_on_surface2(pr.parameters, k);
     const Vec2 F2(F.x(), F.y()), p(k.point_m.x(), k.point_m.y());
     add_point_force(pr.surface2.body, p, F2, w);
@@ -204,6 +211,10 @@ void compute_generalized_forces(const ChainModel& c, const double* q, const doub
     if (const auto* e = std::get_if<ExponentialLaw>(&l.law)) Q[k] += laws::exponential_joint_torque(*e, q[k], qd[k]);
     else Q[k] += laws::linear_joint_torque(std::get<LinearLaw>(l.law), q[k], qd[k]);
   }
+}
+
+void compute_contact_forces(const ChainModel& c, ChainWorkspace& w) {
+  for (int i = 0; i < c.pairs; ++i) w.contact_force_N[i] = contact_normal_force(c.pair[i], pair_kinematics(c.pair[i], w));
 }
 
 void finish_accelerations(const ChainModel& c, ChainWorkspace& w) {

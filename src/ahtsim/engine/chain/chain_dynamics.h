@@ -55,6 +55,9 @@ void compute_mass_matrix(const ChainModel& c, ChainWorkspace& w);
 /// Q (joint laws, contact, gravity, inertial terms) into w.generalized_force and the
 /// contact normal forces into w.contact_force_N (after compute_kinematics).
 void compute_generalized_forces(const ChainModel& c, const double* q, const double* qd, ChainWorkspace& w);
+/// The contact normal forces alone into w.contact_force_N (after compute_kinematics; the
+/// same values compute_generalized_forces leaves there).
+void compute_contact_forces(const ChainModel& c, ChainWorkspace& w);
 /// Forward dynamics: all of the above, then q̈ = M⁻¹ Q into w.qdd, then the bodies' full
 /// accelerations (finish_accelerations). Afterwards w.mass_matrix holds M's Cholesky
 /// factor, not M.

@@ -21,11 +21,23 @@ class ChainOde final : public OdeSystem {
   bool is_second_order() const override { return true; }
   int rhs(double t, const double* y, double* ydot) override {
     evaluate(t, y);
+    last_rhs_time_ = t;
     for (int k = 0; k < c_.dof; ++k) ydot[k] = y[c_.dof + k], ydot[c_.dof + k] = w_.qdd[k];
     return std::isfinite(w_.qdd.sum()) ? 0 : 1;  // > 0: CVODE retries with a smaller step
   }
   /// Forward dynamics at (t, y), leaving everything in workspace().
-  void evaluate(double t, const double* y) { compute_forward_dynamics(c_, base_at(t), y, y + c_.dof, w_); }
+  void evaluate(double t, const double* y) {
+    compute_forward_dynamics(c_, base_at(t), y, y + c_.dof, w_);
+    last_rhs_time_ = std::nan("");
+  }
+  /// Positions, velocities and contact forces at (t, y) only (accelerations left stale).
+  void evaluate_kinematics(double t, const double* y) {
+    compute_kinematics(c_, base_at(t), y, y + c_.dof, w_);
+    compute_contact_forces(c_, w_);
+    last_rhs_time_ = std::nan("");
+  }
+  /// The time of the last rhs() call when workspace() still holds its results, else NaN.
+  double last_rhs_time() const { return last_rhs_time_; }
   /// The base's kinematics, cached for the last time asked: CVODE evaluates f many times at
   /// one t (Newton iterations, Jacobian columns).
   const BaseKinematics& base_at(double t) {
@@ -43,21 +55,25 @@ class ChainOde final : public OdeSystem {
   const BaseMotion& base_;
   ChainWorkspace w_;
   BaseKinematics cached_base_;
-  double cached_time_ = std::nan("");
+  double cached_time_ = std::nan(""), last_rhs_time_ = std::nan("");
   bool cached_shaking_ = false;
 };
 
-void observe(const ChainModel& c, ChainOde& ode, double t, const double* y, Observation& o) {
-  ode.evaluate(t, y);
-  const ChainWorkspace& w = ode.workspace();
+// What needs positions and velocities only (after ChainOde::evaluate or evaluate_kinematics).
+void observe_kinematics(const ChainModel& c, const ChainWorkspace& w, double t, const double* y, Observation& o) {
   o.time_s = t;
   o.base = {w.base_origin_m.x(), w.base_origin_m.y(), w.angle[0]};
   for (int k = 0; k < c.dof; ++k) o.coordinates[c.model_coordinate[k]] = y[k], o.coordinate_rates[c.model_coordinate[k]] = y[c.dof + k];
+  o.head_angular_velocity = {0.0, 0.0, w.omega[c.head]};
+  o.head_angle_rel_torso_rad = std::remainder(w.angle[c.head] - w.angle[0], 2 * M_PI);
+  for (int i = 0; i < c.pairs; ++i) o.contact_forces_N[i] = w.contact_force_N[i];
+}
+
+// What needs the accelerations (after ChainOde::evaluate).
+void observe_accelerations(const ChainModel& c, const ChainWorkspace& w, Observation& o) {
   const int h = c.head;
-  o.head_angular_velocity = {0.0, 0.0, w.omega[h]};
   o.head_angular_acceleration = {0.0, 0.0, w.alpha[h]};
   o.head_linear_acceleration = {w.a_com[h].x(), w.a_com[h].y(), 0.0};
-  o.head_angle_rel_torso_rad = std::remainder(w.angle[h] - w.angle[0], 2 * M_PI);
   for (int i = 0; i < c.imus; ++i) {
     const ChainImu& s = c.imu[i];
     const int b = s.body;
@@ -70,7 +86,6 @@ void observe(const ChainModel& c, ChainOde& ode, double t, const double* y, Obse
                                                   Eigen::Vector3d(0, 0, w.omega[b]), s.range_mps2);
     for (int a3 = 0; a3 < 3; ++a3) o.imus[i][a3] = rd.specific_force_mps2[a3], o.imus[i][3 + a3] = rd.angular_velocity_rad_per_s[a3];
   }
-  for (int i = 0; i < c.pairs; ++i) o.contact_forces_N[i] = w.contact_force_N[i];
   double fx = 0, fy = 0, mz = 0;  // positions are relative to the base origin already
   for (int b = 1; b < c.bodies; ++b) {
     const double m = c.body[b].mass_kg;
@@ -79,6 +94,49 @@ void observe(const ChainModel& c, ChainOde& ode, double t, const double* y, Obse
     mz -= w.com[b].x() * py - w.com[b].y() * px + c.body[b].inertia_zz_kgm2 * w.alpha[b];
   }
   o.load_on_base = {fx, fy, mz};
+}
+
+void observe(const ChainModel& c, ChainOde& ode, double t, const double* y, Observation& o) {
+  ode.evaluate(t, y);
+  observe_kinematics(c, ode.workspace(), t, y, o);
+  observe_accelerations(c, ode.workspace(), o);
+}
+
+// An integrator step end between output times matters only through the peaks and the
+// contact events (Recorder). Contact forces and ω need positions and velocities only; α and
+// the head's linear acceleration need q̈, i.e. a full forward-dynamics evaluation (the mass
+// matrix and its factorisation), which would be a fifth of the run. CVODE's last evaluation
+// of f in the step is at the same time t_n and at a Newton iterate within the corrector's
+// tolerance of y_n (usually the predictor), so its |α| and |a| estimate the step end's; the
+// exact evaluation is done only when an estimate comes within kScreenMargin of its running
+// peak, or when the last evaluation was not at t_n. A miss would need an estimate 25 % low
+// (a Newton correction of that size fails CVODE's convergence test): the recorded peaks are
+// those of evaluating every step end (test ChainStepEndScreen: identical with the screen off).
+constexpr double kScreenMargin = 0.25;
+
+void observe_step_end(const ChainModel& c, ChainOde& ode, const CvodeSolver& solver, const Recorder& rec, bool screen,
+                      Observation& o) {
+  const double t = solver.time();
+  const double* y = solver.state();
+  if (!screen || !rec.in_window(t)) {
+    if (screen) {  // outside the window only the contact forces count
+      ode.evaluate_kinematics(t, y);
+      observe_kinematics(c, ode.workspace(), t, y, o);
+      o.head_angular_acceleration = o.head_linear_acceleration = {0.0, 0.0, 0.0};
+      return;
+    }
+    return observe(c, ode, t, y, o);
+  }
+  const ChainWorkspace& w = ode.workspace();
+  const Peaks& p = rec.peaks();
+  const double keep = 1.0 - kScreenMargin;
+  if (!(ode.last_rhs_time() == t) || std::abs(w.alpha[c.head]) >= keep * p.angular_acceleration_rad_per_s2 ||
+      w.a_com[c.head].norm() >= keep * p.linear_acceleration_mps2)
+    return observe(c, ode, t, y, o);
+  ode.evaluate_kinematics(t, y);
+  observe_kinematics(c, w, t, y, o);
+  // Cannot set a peak: accelerations not evaluated.
+  o.head_angular_acceleration = o.head_linear_acceleration = {0.0, 0.0, 0.0};
 }
 
 }  // namespace
@@ -130,7 +188,7 @@ RunResult ChainEngine::run(const Model& m, const BaseMotion& base, const Protoco
         observe(c, ode, tk, yi.data(), obs);
         rec.observe(obs, true);
       }
-      observe(c, ode, t, solver.state(), obs);
+      observe_step_end(c, ode, solver, rec, screen_step_ends_, obs);
       rec.observe(obs, false);
     }
   } catch (const Error& e) {

@@ -3,9 +3,9 @@
 #include <dlfcn.h>
 
 #include <cfloat>
+#include <algorithm>
 #include <cmath>
 
-#include <Eigen/LU>
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -13,6 +13,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "ahtsim/engine/chain/cvode_vector_ops.h"
 #include "ahtsim/error.h"
 
 namespace ahtsim::chain {
@@ -36,7 +37,7 @@ struct CvodeApi {
   X(CVodeSetStopTime) X(CVode) X(CVodeGetDky) X(CVodeGetNumSteps) X(CVodeGetNumRhsEvals)        \
   X(CVodeGetNumJacEvals) X(CVodeGetNumLinRhsEvals) X(CVodeGetNumErrTestFails)                   \
   X(CVodeGetNumNonlinSolvConvFails) X(CVodeGetReturnFlagName) X(CVodeFree)                    \
-  X(CVodeSetJacFn) X(SUNLinSolNewEmpty) X(SUNLinSolFreeEmpty) X(N_VEnableFusedOps_Serial)
+  X(CVodeSetLinSysFn) X(SUNLinSolNewEmpty) X(SUNLinSolFreeEmpty) X(N_VEnableFusedOps_Serial)
 #define AHTSIM_DECLARE(f) decltype(&::f) f = nullptr;
   AHTSIM_CVODE_FUNCTIONS(AHTSIM_DECLARE)
 #undef AHTSIM_DECLARE
@@ -65,56 +66,84 @@ const CvodeApi& cvode() {
 }
 
 constexpr int kMaxHalf = 16;  // largest n of a second-order system with the structured solver
-using MatrixH = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxHalf, kMaxHalf>;
-using VectorH = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxHalf, 1>;
 
-// The Schur-complement linear solver of the header comment, as a SUNDIALS "direct" solver:
-// CVODE hands it the dense matrix I − γJ, from which setup() reads γ (= −A(0, n)) and the
-// block A₂₁ = −γA_q, A₂₂ = I − γA_v.
+// The structured Newton system of the header comment: A_q and A_v (kept between Jacobian
+// evaluations), γ, and the LU factors of S = I − γA_v − γ²A_q with partial pivoting.
+// The n × n LU and its triangular solves are written out (Golub & Van Loan Alg. 3.4.1 on
+// fixed-capacity row-major storage) rather than Eigen::PartialPivLU because at n ≈ 8
+// Eigen's dynamic-size solve path costs about 1.6 k instructions per solve (callgrind), and
+// CVODE solves once per Newton iteration.
+struct NewtonSystem {
+  int n = 0;
+  double gamma = 0.0;
+  double A_q[kMaxHalf * kMaxHalf], A_v[kMaxHalf * kMaxHalf];  // column-major, leading dim. kMaxHalf
+  double S[kMaxHalf][kMaxHalf];  // LU factors (unit lower L below the diagonal, U on and above)
+  int pivot[kMaxHalf];
+  double aq(int i, int j) const { return A_q[i + kMaxHalf * j]; }
+  double av(int i, int j) const { return A_v[i + kMaxHalf * j]; }
+
+  // S = I − γA_v − γ²A_q, factored in place. Returns > 0 when S is singular (CVODE then
+  // retries with a smaller step).
+  int factor(double g) {
+    gamma = g;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) S[i][j] = (i == j ? 1.0 : 0.0) - g * av(i, j) - g * g * aq(i, j);
+    for (int k = 0; k < n; ++k) {
+      int p = k;
+      for (int i = k + 1; i < n; ++i)
+        if (std::abs(S[i][k]) > std::abs(S[p][k])) p = i;
+      pivot[k] = p;
+      if (S[p][k] == 0.0) return 1;
+      if (p != k)
+        for (int j = 0; j < n; ++j) std::swap(S[k][j], S[p][j]);
+      const double inv = 1.0 / S[k][k];
+      for (int i = k + 1; i < n; ++i) {
+        const double l = S[i][k] * inv;
+        S[i][k] = l;
+        for (int j = k + 1; j < n; ++j) S[i][j] -= l * S[k][j];
+      }
+    }
+    return 0;
+  }
+  // x = (I − γJ)⁻¹ b for the 2n-vector b = (b_q, b_v); x and b may alias.
+  void solve(const double* b, double* x) const {
+    double r[kMaxHalf];
+    for (int i = 0; i < n; ++i) {  // r = b_v + γ A_q b_q
+      double s = b[n + i];
+      for (int j = 0; j < n; ++j) s += gamma * aq(i, j) * b[j];
+      r[i] = s;
+    }
+    for (int k = 0; k < n; ++k) std::swap(r[k], r[pivot[k]]);
+    for (int i = 1; i < n; ++i)
+      for (int j = 0; j < i; ++j) r[i] -= S[i][j] * r[j];
+    for (int i = n - 1; i >= 0; --i) {
+      for (int j = i + 1; j < n; ++j) r[i] -= S[i][j] * r[j];
+      r[i] /= S[i][i];
+    }
+    for (int i = 0; i < n; ++i) x[i] = b[i] + gamma * r[i], x[n + i] = r[i];
+  }
+};
+
+// NewtonSystem as a SUNDIALS linear solver: the matrix CVODE passes is unused (the
+// linear-system function below has already factored S).
 struct SchurSolver {
-  int n;
-  MatrixH A21;
-  Eigen::PartialPivLU<MatrixH> lu;
-  explicit SchurSolver(int half) : n(half), A21(half, half), lu(half) {}
-
-  static SchurSolver& of(SUNLinearSolver S) { return *static_cast<SchurSolver*>(S->content); }
+  static NewtonSystem& of(SUNLinearSolver S) { return *static_cast<NewtonSystem*>(S->content); }
   static SUNLinearSolver_Type type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
   static SUNLinearSolver_ID id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
-  static int setup(SUNLinearSolver S, SUNMatrix A) {
-    SchurSolver& me = of(S);
-    const int n = me.n;
-    const double gamma = -SM_ELEMENT_D(A, 0, n);
-    MatrixH schur(n, n);
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        me.A21(i, j) = SM_ELEMENT_D(A, n + i, j);
-        schur(i, j) = SM_ELEMENT_D(A, n + i, n + j) + gamma * me.A21(i, j);
-      }
-    me.lu.compute(schur);
-    return SUNLS_SUCCESS;
-  }
-  static int solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype) {
-    SchurSolver& me = of(S);
-    const int n = me.n;
-    const double gamma = -SM_ELEMENT_D(A, 0, n);
-    const double* bb = cvode().N_VGetArrayPointer(b);
-    double* xx = cvode().N_VGetArrayPointer(x);
-    const Eigen::Map<const VectorH> bq(bb, n), bv(bb + n, n);
-    const VectorH xv = me.lu.solve(VectorH(bv - me.A21 * bq));
-    for (int i = 0; i < n; ++i) xx[n + i] = xv[i], xx[i] = bb[i] + gamma * xv[i];
+  static int setup(SUNLinearSolver, SUNMatrix) { return SUNLS_SUCCESS; }
+  static int solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, realtype) {
+    of(S).solve(cvode().N_VGetArrayPointer(b), cvode().N_VGetArrayPointer(x));
     return SUNLS_SUCCESS;
   }
   static int free(SUNLinearSolver S) {
-    delete static_cast<SchurSolver*>(S->content);
-    S->content = nullptr;
+    S->content = nullptr;  // the NewtonSystem belongs to the CvodeSolver
     cvode().SUNLinSolFreeEmpty(S);
     return SUNLS_SUCCESS;
   }
-
-  static SUNLinearSolver create(int half, SUNContext ctx) {
+  static SUNLinearSolver create(NewtonSystem& system, SUNContext ctx) {
     SUNLinearSolver S = cvode().SUNLinSolNewEmpty(ctx);
     if (!S) throw Error("CVODE: SUNLinSolNewEmpty failed");
-    S->content = new SchurSolver(half);
+    S->content = &system;
     S->ops->gettype = &type;
     S->ops->getid = &id;
     S->ops->setup = &setup;
@@ -126,7 +155,24 @@ struct SchurSolver {
 
 }  // namespace
 
+int OdeSystem::acceleration_jacobian(double t, const double* y, const double* f, double* A_q, double* A_v, int ld,
+                                     double* yp, double* fp) {
+  const int N = dimension(), n = N / 2;
+  for (int i = 0; i < N; ++i) yp[i] = y[i];
+  for (int j = 0; j < N; ++j) {
+    const double h = std::sqrt(DBL_EPSILON) * std::max(std::abs(y[j]), 1.0);  // CVODE's increment
+    yp[j] = y[j] + h;
+    const int flag = rhs(t, yp, fp);
+    yp[j] = y[j];
+    if (flag != 0) return flag;
+    double* column = (j < n ? A_q + ld * j : A_v + ld * (j - n));
+    for (int i = 0; i < n; ++i) column[i] = (fp[n + i] - f[n + i]) / h;
+  }
+  return 0;
+}
+
 struct CvodeSolver::Impl {
+  Impl(OdeSystem& s, double a, long m) : system(s), accuracy(a), max_steps(m) {}
   OdeSystem& system;
   double accuracy;
   long max_steps;
@@ -137,30 +183,26 @@ struct CvodeSolver::Impl {
   void* mem = nullptr;
   CvodeStats total;  // of finished starts
   bool structured = false;
-  long structured_jacobians = 0, structured_jacobian_rhs = 0;  // CVODE does not count these
+  long structured_jacobian_rhs = 0;  // CVODE counts the evaluations (jcur), not their f calls
 
-  // Jacobian of a second-order system: [[0, I], [A_q, A_v]] with the lower half by forward
-  // differences of the accelerations (columns scaled like CVODE's own difference quotient).
-  static int jacobian(realtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void* user, N_Vector tmp1, N_Vector tmp2, N_Vector) {
+  NewtonSystem newton;
+
+  // CVODE's linear-system function for a second-order system: re-evaluates A_q, A_v when
+  // CVODE says the old ones may not be reused (jok false), then factors S for this γ.
+  static int linear_system(realtype t, N_Vector yv, N_Vector fy, SUNMatrix, booleantype jok, booleantype* jcur,
+                           realtype gamma, void* user, N_Vector tmp1, N_Vector tmp2, N_Vector) {
     auto* self = static_cast<Impl*>(user);
-    const int N = self->system.dimension(), n = N / 2;
-    ++self->structured_jacobians;
-    self->structured_jacobian_rhs += N;
-    const double* y = cvode().N_VGetArrayPointer(yv);
-    const double* f = cvode().N_VGetArrayPointer(fy);
-    double* yp = cvode().N_VGetArrayPointer(tmp1);
-    double* fp = cvode().N_VGetArrayPointer(tmp2);
-    for (int i = 0; i < N; ++i) yp[i] = y[i];
-    for (int j = 0; j < N; ++j) {
-      for (int i = 0; i < n; ++i) SM_ELEMENT_D(J, i, j) = (j == n + i) ? 1.0 : 0.0;
-      const double h = std::sqrt(DBL_EPSILON) * std::max(std::abs(y[j]), 1.0);
-      yp[j] = y[j] + h;
-      const int flag = self->system.rhs(t, yp, fp);
-      yp[j] = y[j];
+    NewtonSystem& ns = self->newton;
+    *jcur = SUNFALSE;
+    if (!jok) {
+      self->structured_jacobian_rhs += self->system.dimension();
+      const int flag = self->system.acceleration_jacobian(t, cvode().N_VGetArrayPointer(yv), cvode().N_VGetArrayPointer(fy),
+                                                          ns.A_q, ns.A_v, kMaxHalf, cvode().N_VGetArrayPointer(tmp1),
+                                                          cvode().N_VGetArrayPointer(tmp2));
       if (flag != 0) return flag;
-      for (int i = n; i < N; ++i) SM_ELEMENT_D(J, i, j) = (fp[i] - f[i]) / h;
+      *jcur = SUNTRUE;
     }
-    return 0;
+    return ns.factor(gamma);
   }
 
   static int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
@@ -185,16 +227,19 @@ struct CvodeSolver::Impl {
 };
 
 CvodeSolver::CvodeSolver(OdeSystem& system, double accuracy, long max_steps)
-    : impl_(new Impl{system, accuracy, max_steps}) {
+    : impl_(new Impl(system, accuracy, max_steps)) {
   const int n = system.dimension();
   if (cvode().SUNContext_Create(nullptr, &impl_->ctx) != 0) throw Error("CVODE: cannot create a SUNDIALS context");
   impl_->y = cvode().N_VNew_Serial(n, impl_->ctx);
   cvode().N_VEnableFusedOps_Serial(impl_->y, SUNTRUE);  // fewer passes over short vectors
+  use_eigen_vector_operations(impl_->y);                  // cvode_vector_ops.h: inherited by CVODE's clones
   impl_->work = cvode().N_VMake_Serial(n, cvode().N_VGetArrayPointer(impl_->y), impl_->ctx);  // re-pointed by interpolate()
-  impl_->A = cvode().SUNDenseMatrix(n, n, impl_->ctx);
   const bool structured = system.is_second_order() && n % 2 == 0 && n / 2 <= kMaxHalf;
   impl_->structured = structured;
-  impl_->LS = structured ? SchurSolver::create(n / 2, impl_->ctx) : cvode().SUNLinSol_Dense(impl_->y, impl_->A, impl_->ctx);
+  impl_->newton.n = n / 2;
+  // The structured solver never reads CVODE's matrix: give it a 1 × 1 placeholder.
+  impl_->A = structured ? cvode().SUNDenseMatrix(1, 1, impl_->ctx) : cvode().SUNDenseMatrix(n, n, impl_->ctx);
+  impl_->LS = structured ? SchurSolver::create(impl_->newton, impl_->ctx) : cvode().SUNLinSol_Dense(impl_->y, impl_->A, impl_->ctx);
 }
 
 CvodeSolver::~CvodeSolver() {
@@ -223,7 +268,7 @@ void CvodeSolver::start(double t0, const double* y0, double t_stop) {
     m.check(cvode().CVodeSetUserData(m.mem, &m), "CVodeSetUserData");
     m.check(cvode().CVodeSStolerances(m.mem, m.accuracy, m.accuracy), "CVodeSStolerances");
     m.check(cvode().CVodeSetLinearSolver(m.mem, m.LS, m.A), "CVodeSetLinearSolver");
-    if (m.structured) m.check(cvode().CVodeSetJacFn(m.mem, &Impl::jacobian), "CVodeSetJacFn");
+    if (m.structured) m.check(cvode().CVodeSetLinSysFn(m.mem, &Impl::linear_system), "CVodeSetLinSysFn");
     m.check(cvode().CVodeSetMaxNumSteps(m.mem, m.max_steps), "CVodeSetMaxNumSteps");
   }
   m.check(cvode().CVodeSetStopTime(m.mem, t_stop), "CVodeSetStopTime");
@@ -245,11 +290,16 @@ void CvodeSolver::interpolate(double t, double* out) const {
   impl_->check(cvode().CVodeGetDky(impl_->mem, t, 0, impl_->work), "CVodeGetDky");
 }
 
+void CvodeSolver::derivative(double t, double* out) const {
+  cvode().N_VSetArrayPointer(out, impl_->work);
+  impl_->check(cvode().CVodeGetDky(impl_->mem, t, 1, impl_->work), "CVodeGetDky");
+}
+
 const double* CvodeSolver::state() const { return cvode().N_VGetArrayPointer(impl_->y); }
 
 CvodeStats CvodeSolver::stats() const {
   CvodeStats s = impl_->current(), t = impl_->total;
-  if (impl_->structured) t.jacobian_rhs_evaluations += impl_->structured_jacobian_rhs;
+  if (impl_->structured) t.jacobian_rhs_evaluations += impl_->structured_jacobian_rhs;  // not counted by CVODE
   s.steps += t.steps, s.rhs_evaluations += t.rhs_evaluations, s.jacobian_evaluations += t.jacobian_evaluations;
   s.jacobian_rhs_evaluations += t.jacobian_rhs_evaluations, s.error_test_failures += t.error_test_failures;
   s.nonlinear_convergence_failures += t.nonlinear_convergence_failures;

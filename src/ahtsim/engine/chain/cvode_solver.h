@@ -8,10 +8,14 @@
 // relative-accuracy meaning as Simbody's setAccuracy().
 //
 // Second-order systems (q̇ = v, v̇ = a(t, q, v)): the Jacobian is J = [[0, I], [A_q, A_v]],
-// with its upper half exact and A_q, A_v by forward differences of a (2n evaluations, as
-// CVODE's own difference quotient would spend), and the Newton matrix I − γJ is solved by
-// its Schur complement S = I − γA_v − γ²A_q (an n × n LU instead of a 2n × 2n one):
+// with its upper half exact and A_q, A_v from the system (acceleration_jacobian(); by
+// default forward differences of a, 2n evaluations, as CVODE's own difference quotient
+// would spend), and the Newton matrix I − γJ is solved by its Schur complement
+// S = I − γA_v − γ²A_q (an n × n LU instead of a 2n × 2n one):
 //     S x_v = b_v + γ A_q b_q,   x_q = b_q + γ x_v.
+// The Newton system is formed by a CVODE linear-system function (CVodeSetLinSysFn), so
+// CVODE never copies or scales a 2n × 2n matrix; it still decides when A_q and A_v are
+// re-evaluated and when only γ changed.
 #include <memory>
 #include <string>
 
@@ -27,6 +31,12 @@ class OdeSystem {
   /// True when y = (q, v) with q̇ = v (a second-order system of dimension 2n). The solver
   /// then uses the structured Newton matrix below instead of a dense 2n × 2n one.
   virtual bool is_second_order() const { return false; }
+  /// Second-order systems: A_q = ∂a/∂q and A_v = ∂a/∂v (a the lower half of f) at (t, y),
+  /// column-major n × n with leading dimension `ld`; f = f(t, y). `y_work` and `f_work`
+  /// are scratch vectors of dimension(). The default is forward differences of rhs()
+  /// with CVODE's increments; a system may override it with something cheaper.
+  virtual int acceleration_jacobian(double t, const double* y, const double* f, double* A_q, double* A_v, int ld,
+                                    double* y_work, double* f_work);
 };
 
 struct CvodeStats {
@@ -47,6 +57,9 @@ class CvodeSolver {
   double step();
   /// The solution at t within the last step (CVODE's interpolant), into y.
   void interpolate(double t, double* y) const;
+  /// CVODE's interpolated derivative ẏ at t within the last step, into ydot. At a step end
+  /// it equals f(t, y) to within the Newton iteration's tolerance (not exactly).
+  void derivative(double t, double* ydot) const;
   /// The solution at the current time.
   const double* state() const;
   double time() const { return t_; }
