@@ -173,8 +173,8 @@ StateComparison compare_state(const Model& m, const ChainModel& c, SimbodySystem
     for (int j = 0; j < c.dof; ++j) M_ref(i, j) = Msb(ui[i], ui[j]);
   }
 
-  // M by compute_mass_matrix (compute_forward_dynamics leaves its Cholesky factor in
-  // w.mass_matrix), Q by compute_generalized_forces, q̈ by compute_forward_dynamics.
+  // M by compute_mass_matrix, Q by compute_generalized_forces (the composite-body path), q̈
+  // by compute_forward_dynamics (the articulated-body recursion, which forms neither).
   ChainWorkspace wm(c.dof), w(c.dof);
   compute_kinematics(c, k, q.data(), qd.data(), wm);
   compute_mass_matrix(c, wm);
@@ -183,8 +183,9 @@ StateComparison compare_state(const Model& m, const ChainModel& c, SimbodySystem
   const Eigen::VectorXd Q = wm.generalized_force;
   compute_forward_dynamics(c, k, q.data(), qd.data(), w);
   const Eigen::VectorXd qdd = w.qdd;
-  // The forward-dynamics path assembles the same Q, and q̈ solves M q̈ = Q.
-  EXPECT_EQ(max_abs(w.generalized_force - Q), 0.0);
+  // The two chain methods agree: the recursion's q̈ solves the composite path's M q̈ = Q.
+  const Eigen::VectorXd Mqdd = M * qdd;
+  EXPECT_LT(max_abs(Mqdd - Q) / std::max(max_abs(Q), max_abs(Mqdd)), 1e-9);  // rounding: ~1e-14
   StateComparison r;
   r.mass_matrix_rel = max_abs(M - M_ref) / max_abs(M_ref);
   r.qdd_rel = max_abs(qdd - udot) / max_abs(udot);

@@ -57,8 +57,8 @@ double contact_normal_force(const ChainPair& pr, const laws::ContactKinematics& 
 // (the base is prescribed: forces on it do no generalized work).
 void add_point_force(int b, const Vec2& p, const Vec2& F, ChainWorkspace& w) {
   if (b == 0) return;
-  w.sub_force[b - 1] += F;
-  w.sub_moment[b - 1] += cross(p, F);
+  w.body_force[b - 1] += F;
+  w.body_moment[b - 1] += cross(p, F);
 }
 
 // Adds each subtree's sums into its parent joint's (reverse topological order).
@@ -82,39 +82,6 @@ double exponential_energy(const ExponentialLaw& e, double phi) {
   const double u = std::abs(phi);
   const double k = phi > 0 ? e.k_extension_Nm : e.k_flexion_Nm, B = phi > 0 ? e.B_extension_per_rad : e.B_flexion_per_rad;
   return blend + k * ((std::exp(B * u) - std::exp(B * d)) / B - (u - d));
-}
-
-// q̈ = M⁻¹ Q by an in-place Cholesky factorisation M = L Lᵀ (M is symmetric positive
-// definite). Written out rather than Eigen::LLT because at n ≈ 8 Eigen's generic blocked
-// LLT and triangular solves cost about 0.13 µs of a 0.6 µs evaluation (perf, bench/
-// ChainForwardDynamics); these three loops are the textbook algorithm (Golub & Van Loan
-// Alg. 4.2.1) on the fixed-capacity storage.
-void solve_cholesky(ChainWorkspace& w, int n) {
-  MatrixN& L = w.mass_matrix;  // overwritten by its factor (lower triangle)
-  double inv_diag[kMaxDof];
-  for (int j = 0; j < n; ++j) {
-    double d = L(j, j);
-    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
-    const double r = std::sqrt(d), inv = 1.0 / r;
-    L(j, j) = r;
-    inv_diag[j] = inv;
-    for (int i = j + 1; i < n; ++i) {
-      double s = L(i, j);
-      for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
-      L(i, j) = s * inv;
-    }
-  }
-  VectorN& x = w.qdd;
-  for (int i = 0; i < n; ++i) {  // L z = Q
-    double s = w.generalized_force[i];
-    for (int k = 0; k < i; ++k) s -= L(i, k) * x[k];
-    x[i] = s * inv_diag[i];
-  }
-  for (int i = n - 1; i >= 0; --i) {  // Lᵀ x = z
-    double s = x[i];
-    for (int k = i + 1; k < n; ++k) s -= L(k, i) * x[k];
-    x[i] = s * inv_diag[i];
-  }
 }
 
 }  // namespace
@@ -183,13 +150,13 @@ void compute_mass_matrix(const ChainModel& c, ChainWorkspace& w) {
   }
 }
 
-void compute_generalized_forces(const ChainModel& c, const double* q, const double* qd, ChainWorkspace& w) {
+void compute_body_forces(const ChainModel& c, const double* q, const double* qd, ChainWorkspace& w) {
   // Body forces: gravity and the inertial terms with q̈ = 0 at each COM, then contact.
   for (int k = 0; k < c.dof; ++k) {
     const int b = k + 1;
     const Vec2 F = c.body[b].mass_kg * (c.gravity_mps2 - w.a_com[b]);
-    w.sub_force[k] = F;
-    w.sub_moment[k] = cross(w.com[b], F) - c.body[b].inertia_zz_kgm2 * w.alpha[b];
+    w.body_force[k] = F;
+    w.body_moment[k] = cross(w.com[b], F) - c.body[b].inertia_zz_kgm2 * w.alpha[b];
   }
   for (int i = 0; i < c.pairs; ++i) {
     const ChainPair& pr = c.pair[i];
@@ -201,15 +168,65 @@ void compute_generalized_forces(const ChainModel& c, const double* q, const doub
     add_point_force(pr.surface2.body, p, F2, w);
     add_point_force(pr.surface1.body, p, -F2, w);
   }
-  sweep_up(c, w.sub_force);
-  sweep_up(c, w.sub_moment);
-  VectorN& Q = w.generalized_force;
-  for (int k = 0; k < c.dof; ++k) Q[k] = w.sub_moment[k] - cross(w.joint_centre[k], w.sub_force[k]);
+  for (int k = 0; k < c.dof; ++k) w.joint_torque[k] = 0.0;
   for (int i = 0; i < c.laws; ++i) {
     const ChainLaw& l = c.law[i];
     const int k = l.joint;
-    if (const auto* e = std::get_if<ExponentialLaw>(&l.law)) Q[k] += laws::exponential_joint_torque(*e, q[k], qd[k]);
-    else Q[k] += laws::linear_joint_torque(std::get<LinearLaw>(l.law), q[k], qd[k]);
+    if (const auto* e = std::get_if<ExponentialLaw>(&l.law)) w.joint_torque[k] += laws::exponential_joint_torque(*e, q[k], qd[k]);
+    else w.joint_torque[k] += laws::linear_joint_torque(std::get<LinearLaw>(l.law), q[k], qd[k]);
+  }
+}
+
+void compute_generalized_forces(const ChainModel& c, const double* q, const double* qd, ChainWorkspace& w) {
+  compute_body_forces(c, q, qd, w);
+  w.sub_force = w.body_force;
+  w.sub_moment = w.body_moment;
+  sweep_up(c, w.sub_force);
+  sweep_up(c, w.sub_moment);
+  VectorN& Q = w.generalized_force;
+  for (int k = 0; k < c.dof; ++k) Q[k] = w.sub_moment[k] - cross(w.joint_centre[k], w.sub_force[k]) + w.joint_torque[k];
+}
+
+void solve_articulated_body(const ChainModel& c, ChainWorkspace& w) {
+  // Spatial (planar) vectors about the base origin P, ordered (rotation, x, y): a joint's
+  // motion s_k = (1, J_k.y, −J_k.x), i.e. q̇_k ẑ × (x − J_k) at a point x; a force (n_P, F);
+  // a body's inertia Î = [[I_c + m|c|², −m c_y, m c_x], [−m c_y, m, 0], [m c_x, 0, m]].
+  // All in one frame, so no spatial transforms. The bias (q̈ = 0) accelerations are in the
+  // body forces already: what remains is Σ_subtree s_kᵀ(Î Ã + b) = τ_k, with Ã the bodies'
+  // acceleration fields from q̈ alone and b = −(body moment, body force).
+  for (int k = 0; k < c.dof; ++k) {
+    const ChainBody& b = c.body[k + 1];
+    const Vec2& x = w.com[k + 1];
+    const double m = b.mass_kg;
+    w.art_inertia[k] = {b.inertia_zz_kgm2 + m * x.squaredNorm(), -m * x.y(), m * x.x(), m, 0.0, m};
+    w.art_bias[k] = {-w.body_moment[k], -w.body_force[k].x(), -w.body_force[k].y()};
+  }
+  for (int k = c.dof - 1; k >= 0; --k) {  // children before parents
+    const auto& I = w.art_inertia[k];     // I00 I01 I02 I11 I12 I22
+    const auto& p = w.art_bias[k];
+    const double s1 = w.joint_centre[k].y(), s2 = -w.joint_centre[k].x();
+    auto& U = w.art_U[k];
+    U = {I[0] + I[1] * s1 + I[2] * s2, I[1] + I[3] * s1 + I[4] * s2, I[2] + I[4] * s1 + I[5] * s2};
+    const double D = U[0] + s1 * U[1] + s2 * U[2];
+    w.art_inv_D[k] = 1.0 / D;
+    w.art_u[k] = w.joint_torque[k] - (p[0] + s1 * p[1] + s2 * p[2]);
+    const int parent = c.joint[k].parent;
+    if (parent == 0) continue;  // the base is prescribed
+    auto& Ip = w.art_inertia[parent - 1];
+    auto& pp = w.art_bias[parent - 1];
+    const double invD = w.art_inv_D[k], uD = w.art_u[k] * invD;
+    Ip[0] += I[0] - U[0] * U[0] * invD, Ip[1] += I[1] - U[0] * U[1] * invD, Ip[2] += I[2] - U[0] * U[2] * invD;
+    Ip[3] += I[3] - U[1] * U[1] * invD, Ip[4] += I[4] - U[1] * U[2] * invD, Ip[5] += I[5] - U[2] * U[2] * invD;
+    pp[0] += p[0] + U[0] * uD, pp[1] += p[1] + U[1] * uD, pp[2] += p[2] + U[2] * uD;
+  }
+  for (int k = 0; k < c.dof; ++k) {  // parents before children; the base's field is zero
+    const int parent = c.joint[k].parent;
+    static constexpr std::array<double, 3> kZero{0.0, 0.0, 0.0};
+    const auto& A = parent == 0 ? kZero : w.art_accel[parent - 1];
+    const auto& U = w.art_U[k];
+    const double qdd = (w.art_u[k] - (U[0] * A[0] + U[1] * A[1] + U[2] * A[2])) * w.art_inv_D[k];
+    w.qdd[k] = qdd;
+    w.art_accel[k] = {A[0] + qdd, A[1] + w.joint_centre[k].y() * qdd, A[2] - w.joint_centre[k].x() * qdd};
   }
 }
 
@@ -233,9 +250,8 @@ void finish_accelerations(const ChainModel& c, ChainWorkspace& w) {
 void compute_forward_dynamics(const ChainModel& c, const BaseKinematics& base, const double* q, const double* qd,
                               ChainWorkspace& w) {
   compute_kinematics(c, base, q, qd, w);
-  compute_mass_matrix(c, w);
-  compute_generalized_forces(c, q, qd, w);
-  solve_cholesky(w, c.dof);  // destroys w.mass_matrix (call compute_mass_matrix again to inspect M)
+  compute_body_forces(c, q, qd, w);
+  solve_articulated_body(c, w);
   finish_accelerations(c, w);
 }
 

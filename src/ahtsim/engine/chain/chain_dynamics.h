@@ -9,8 +9,11 @@
 // h_k = Σ m_i (c_i − J_k) and inertia Ī_k = Σ m_i |c_i − J_k|² + I_i about J_k (composite
 // rigid bodies), M_kl = Ī_k + (J_k − J_l)·h_k for l on k's path, and the generalized force
 // of the body forces is Q_k = Σ (c_i − J_k) × F_i + M_i = (moment about J_k of the subtree's
-// forces): both from one backward sweep, O(n). Then a Cholesky solve, in fixed-capacity Eigen
-// storage: no allocation.
+// forces): both from one backward sweep. Forward dynamics does not form M: it solves
+// M q̈ = Q by the articulated-body recursion (Featherstone 2008, §7.3) in planar spatial
+// vectors about the base origin, O(n) and about a quarter of the cost of forming and
+// factoring M at n = 8; M and Q stay available for inspection (and the tests check that
+// the recursion's q̈ solves M q̈ = Q). Fixed-capacity storage: no allocation.
 // These are pure functions of (model, base kinematics, q, q̇): no solver, no I/O.
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -44,6 +47,16 @@ struct ChainWorkspace {
   std::array<double, kMaxDof> sub_second_moment;  ///< Σ m |c|² + I
   std::array<Vec2, kMaxDof> sub_force;         ///< Σ F (N)
   std::array<double, kMaxDof> sub_moment;      ///< Σ (p × F + M) about the origin (N·m)
+  // Per moving body (index k for body k + 1): applied minus q̈ = 0 inertial forces, as a
+  // force (N) and a moment about the base origin (N·m); per joint: its laws' torque (N·m).
+  std::array<Vec2, kMaxDof> body_force;
+  std::array<double, kMaxDof> body_moment;
+  std::array<double, kMaxDof> joint_torque;
+  // Articulated-body recursion per joint (solve_articulated_body): inertia (6 entries of a
+  // symmetric 3 × 3), bias force, U = I s, 1 / sᵀU, u, and the child's acceleration field.
+  std::array<std::array<double, 6>, kMaxDof> art_inertia;
+  std::array<std::array<double, 3>, kMaxDof> art_bias, art_U, art_accel;
+  std::array<double, kMaxDof> art_inv_D, art_u;
   explicit ChainWorkspace(int dof);
 };
 
@@ -52,15 +65,20 @@ void compute_kinematics(const ChainModel& c, const BaseKinematics& base, const d
                         ChainWorkspace& w);
 /// M(q) into w.mass_matrix (after compute_kinematics).
 void compute_mass_matrix(const ChainModel& c, ChainWorkspace& w);
-/// Q (joint laws, contact, gravity, inertial terms) into w.generalized_force and the
+/// Per-body forces and joint-law torques (body_force, body_moment, joint_torque) and the
 /// contact normal forces into w.contact_force_N (after compute_kinematics).
+void compute_body_forces(const ChainModel& c, const double* q, const double* qd, ChainWorkspace& w);
+/// Q (joint laws, contact, gravity, inertial terms) into w.generalized_force, with
+/// compute_body_forces' results (after compute_kinematics).
 void compute_generalized_forces(const ChainModel& c, const double* q, const double* qd, ChainWorkspace& w);
+/// q̈ = M⁻¹ Q into w.qdd by the articulated-body recursion (after compute_body_forces).
+void solve_articulated_body(const ChainModel& c, ChainWorkspace& w);
 /// The contact normal forces alone into w.contact_force_N (after compute_kinematics; the
 /// same values compute_generalized_forces leaves there).
 void compute_contact_forces(const ChainModel& c, ChainWorkspace& w);
-/// Forward dynamics: all of the above, then q̈ = M⁻¹ Q into w.qdd, then the bodies' full
-/// accelerations (finish_accelerations). Afterwards w.mass_matrix holds M's Cholesky
-/// factor, not M.
+/// Forward dynamics: kinematics, body forces, q̈ = M⁻¹ Q into w.qdd (articulated body), then
+/// the bodies' full accelerations (finish_accelerations). Leaves w.mass_matrix and
+/// w.generalized_force untouched.
 void compute_forward_dynamics(const ChainModel& c, const BaseKinematics& base, const double* q, const double* qd,
                               ChainWorkspace& w);
 /// Adds the q̈ contributions to the bodies' accelerations (after w.qdd is set).
