@@ -34,7 +34,8 @@ void run_shake(benchmark::State& state, const char* engine_name, bool linear, bo
   }
   if (!r.ok) state.SkipWithError(r.failure.c_str());
   state.counters["steps"] = static_cast<double>(r.stats.steps_taken);
-  state.counters["realizations"] = static_cast<double>(r.stats.realizations);
+  state.counters["realizations"] = static_cast<double>(r.stats.realizations);  // every f / Simbody realization
+  state.counters["jacobians"] = static_cast<double>(r.stats.jacobian_evaluations);
   state.counters["peak_omega"] = r.peaks.angular_velocity_rad_per_s;
   state.counters["peak_alpha"] = r.peaks.angular_acceleration_rad_per_s2;
 }

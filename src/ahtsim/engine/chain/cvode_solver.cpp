@@ -78,6 +78,7 @@ struct NewtonSystem {
   double gamma = 0.0;
   double A_q[kMaxHalf * kMaxHalf], A_v[kMaxHalf * kMaxHalf];  // column-major, leading dim. kMaxHalf
   double S[kMaxHalf][kMaxHalf];  // LU factors (unit lower L below the diagonal, U on and above)
+  double G[kMaxHalf][kMaxHalf];  // γ A_q, row-major
   int pivot[kMaxHalf];
   double aq(int i, int j) const { return A_q[i + kMaxHalf * j]; }
   double av(int i, int j) const { return A_v[i + kMaxHalf * j]; }
@@ -87,7 +88,10 @@ struct NewtonSystem {
   int factor(double g) {
     gamma = g;
     for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) S[i][j] = (i == j ? 1.0 : 0.0) - g * av(i, j) - g * g * aq(i, j);
+      for (int j = 0; j < n; ++j) {
+        G[i][j] = g * aq(i, j);
+        S[i][j] = (i == j ? 1.0 : 0.0) - g * av(i, j) - g * G[i][j];
+      }
     for (int k = 0; k < n; ++k) {
       int p = k;
       for (int i = k + 1; i < n; ++i)
@@ -110,7 +114,7 @@ struct NewtonSystem {
     double r[kMaxHalf];
     for (int i = 0; i < n; ++i) {  // r = b_v + γ A_q b_q
       double s = b[n + i];
-      for (int j = 0; j < n; ++j) s += gamma * aq(i, j) * b[j];
+      for (int j = 0; j < n; ++j) s += G[i][j] * b[j];
       r[i] = s;
     }
     for (int k = 0; k < n; ++k) std::swap(r[k], r[pivot[k]]);
