@@ -82,6 +82,7 @@ ContactKinematics sphere_sphere_contact(const ContactSphere& sphere1, const Cont
   const Eigen::Vector3d delta = sphere2.centre_m - sphere1.centre_m;
   const double distance = delta.norm();
   const double depth = sphere1.radius_m + sphere2.radius_m - distance;
+  k.signed_penetration_m = depth;
   if (distance == 0 || !(depth > 0)) return k;
   k.in_contact = true;
   k.penetration_m = depth;
@@ -102,6 +103,7 @@ ContactKinematics half_space_sphere_contact(const ContactHalfSpace& half_space,
   ContactKinematics k;
   const Eigen::Vector3d n = half_space.outward_normal.normalized();
   const double depth = sphere.radius_m - (sphere.centre_m - half_space.point_m).dot(n);
+  k.signed_penetration_m = depth;
   if (!(depth > 0)) return k;
   k.in_contact = true;
   k.penetration_m = depth;

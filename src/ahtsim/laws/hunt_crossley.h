@@ -97,6 +97,8 @@ struct ContactHalfSpace {
 struct ContactKinematics {
   bool in_contact = false;           ///< penetration > 0 (Simbody's test); the rest is 0 if not
   double penetration_m = 0.0;        ///< x
+  /// x whether or not in contact (negative: the surfaces' gap), set in every case.
+  double signed_penetration_m = 0.0;
   double penetration_rate_mps = 0.0; ///< ẋ = (v₁ − v₂)·n at the contact point
   double effective_radius_m = 0.0;   ///< R
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();    ///< unit, from surface 1 into surface 2

@@ -88,17 +88,44 @@ double exponential_energy(const ExponentialLaw& e, double phi) {
 
 ChainWorkspace::ChainWorkspace(int dof) : mass_matrix(dof, dof), generalized_force(dof), qdd(dof) {
   contact_force_N.fill(0.0);
+  contact_depth_m.fill(0.0);
+}
+
+void compute_angles_and_rates(const ChainModel& c, const BaseKinematics& base, const double* q, const double* qd,
+                              ChainWorkspace& w) {
+  w.angle[0] = base.position.pitch_rad;
+  w.omega[0] = base.velocity.pitch_rad;
+  w.alpha[0] = base.acceleration.pitch_rad;
+  w.base_origin_m = Vec2(base.position.x_m, base.position.y_m);
+  for (int k = 0; k < c.dof; ++k) {
+    const ChainJoint& j = c.joint[k];
+    const int p = j.parent, b = k + 1;
+    w.angle[b] = w.angle[p] + j.parent_frame_angle_rad + q[k] - j.child_frame_angle_rad;
+    w.omega[b] = w.omega[p] + qd[k];
+    w.alpha[b] = w.alpha[p];
+  }
+}
+
+bool pairs_certainly_apart(const ChainModel& c, const ChainWorkspace& w, const double* dq) {
+  auto moved = [&](const ChainSurface& s) {
+    double d = 0.0;
+    for (int b = s.body; b > 0; b = c.joint[b - 1].parent) d += s.reach_m[b - 1] * std::abs(dq[b - 1]);
+    return d;
+  };
+  for (int i = 0; i < c.pairs; ++i) {
+    const ChainPair& pr = c.pair[i];
+    if (pr.surface1.half_space && pr.surface1.body != 0) return false;  // its normal turns too
+    if (!(w.contact_depth_m[i] + moved(pr.surface1) + moved(pr.surface2) < 0.0)) return false;
+  }
+  return true;
 }
 
 void compute_kinematics(const ChainModel& c, const BaseKinematics& base, const double* q, const double* qd,
                         ChainWorkspace& w) {
-  w.angle[0] = base.position.pitch_rad;
+  compute_angles_and_rates(c, base, q, qd, w);
   ::sincos(w.angle[0], &w.sin_angle[0], &w.cos_angle[0]);
-  w.omega[0] = base.velocity.pitch_rad;
-  w.alpha[0] = base.acceleration.pitch_rad;
   // Positions are kept relative to the base origin (the physics only sees differences), so
   // the composite-body sums about the origin lose no digits when the base is far from ground's.
-  w.base_origin_m = Vec2(base.position.x_m, base.position.y_m);
   w.origin[0] = Vec2::Zero();
   w.v_origin[0] = Vec2(base.velocity.x_m, base.velocity.y_m);
   w.a_origin[0] = Vec2(base.acceleration.x_m, base.acceleration.y_m);
@@ -108,10 +135,7 @@ void compute_kinematics(const ChainModel& c, const BaseKinematics& base, const d
     const Vec2 r1 = rotate(w, p, j.location_in_parent_m);  // parent origin → joint centre
     const Vec2 J = w.origin[p] + r1;
     w.joint_centre[k] = J;
-    w.angle[b] = w.angle[p] + j.parent_frame_angle_rad + q[k] - j.child_frame_angle_rad;
     ::sincos(w.angle[b], &w.sin_angle[b], &w.cos_angle[b]);
-    w.omega[b] = w.omega[p] + qd[k];
-    w.alpha[b] = w.alpha[p];
     const Vec2 r2 = -rotate(w, b, j.location_in_child_m);  // joint centre → child origin
     w.origin[b] = J + r2;
     const Vec2 vJ = w.v_origin[p] + w.omega[p] * perp(r1);
@@ -162,6 +186,7 @@ void compute_body_forces(const ChainModel& c, const double* q, const double* qd,
     const ChainPair& pr = c.pair[i];
     const laws::ContactKinematics k = pair_kinematics(pr, w);
     w.contact_force_N[i] = contact_normal_force(pr, k);
+    w.contact_depth_m[i] = k.signed_penetration_m;
     if (!k.in_contact) continue;
     const Eigen::Vector3d F = laws::hunt_crossley_force_on_surface2(pr.parameters, k);
     const Vec2 F2(F.x(), F.y()), p(k.point_m.x(), k.point_m.y());
@@ -231,7 +256,11 @@ void solve_articulated_body(const ChainModel& c, ChainWorkspace& w) {
 }
 
 void compute_contact_forces(const ChainModel& c, ChainWorkspace& w) {
-  for (int i = 0; i < c.pairs; ++i) w.contact_force_N[i] = contact_normal_force(c.pair[i], pair_kinematics(c.pair[i], w));
+  for (int i = 0; i < c.pairs; ++i) {
+    const laws::ContactKinematics k = pair_kinematics(c.pair[i], w);
+    w.contact_force_N[i] = contact_normal_force(c.pair[i], k);
+    w.contact_depth_m[i] = k.signed_penetration_m;
+  }
 }
 
 void finish_accelerations(const ChainModel& c, ChainWorkspace& w) {

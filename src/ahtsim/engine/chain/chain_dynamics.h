@@ -38,6 +38,7 @@ struct ChainWorkspace {
   std::array<Vec2, kMaxBodies> origin, v_origin, a_origin, com, v_com, a_com;
   std::array<Vec2, kMaxDof> joint_centre;
   std::array<double, kMaxPairs> contact_force_N;  ///< normal force per pair
+  std::array<double, kMaxPairs> contact_depth_m;  ///< signed penetration per pair (< 0: apart)
   MatrixN mass_matrix;
   VectorN generalized_force;  ///< right-hand side Q
   VectorN qdd;
@@ -60,6 +61,15 @@ struct ChainWorkspace {
   explicit ChainWorkspace(int dof);
 };
 
+/// Angles and angular rates of every body (angular accelerations with q̈ = 0) and the base
+/// origin: the part of compute_kinematics that needs no trigonometry.
+void compute_angles_and_rates(const ChainModel& c, const BaseKinematics& base, const double* q, const double* qd,
+                              ChainWorkspace& w);
+/// Whether every contact pair is certainly apart at configuration q + Δq, from a workspace
+/// evaluated at q with the same base pose: each pair's signed depth at q plus the most Δq
+/// can move its two surfaces (ChainSurface::reach_m) is negative. Pairs with a half-space
+/// on a moving body are never certain.
+bool pairs_certainly_apart(const ChainModel& c, const ChainWorkspace& at_q, const double* dq);
 /// Positions and velocities of every body, and accelerations with q̈ = 0.
 void compute_kinematics(const ChainModel& c, const BaseKinematics& base, const double* q, const double* qd,
                         ChainWorkspace& w);

@@ -1,5 +1,6 @@
 #include "ahtsim/engine/chain/chain_engine.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -22,6 +23,7 @@ class ChainOde final : public OdeSystem {
   int rhs(double t, const double* y, double* ydot) override {
     evaluate(t, y);
     last_rhs_time_ = t;
+    std::copy(y, y + c_.dof, last_rhs_q_.begin());
     for (int k = 0; k < c_.dof; ++k) ydot[k] = y[c_.dof + k], ydot[c_.dof + k] = w_.qdd[k];
     return std::isfinite(w_.qdd.sum()) ? 0 : 1;  // > 0: CVODE retries with a smaller step
   }
@@ -36,8 +38,17 @@ class ChainOde final : public OdeSystem {
     compute_contact_forces(c_, w_);
     last_rhs_time_ = std::nan("");
   }
-  /// The time of the last rhs() call when workspace() still holds its results, else NaN.
+  /// Angles and rates at (t, y) only, every contact force set to zero: for an instant where
+  /// pairs_certainly_apart() holds (positions, velocities and accelerations left stale).
+  void evaluate_apart(double t, const double* y) {
+    compute_angles_and_rates(c_, base_at(t), y, y + c_.dof, w_);
+    for (int i = 0; i < c_.pairs; ++i) w_.contact_force_N[i] = 0.0;
+    last_rhs_time_ = std::nan("");
+  }
+  /// The time of the last rhs() call when workspace() still holds its results, else NaN,
+  /// and the coordinates q it was evaluated at.
   double last_rhs_time() const { return last_rhs_time_; }
+  const double* last_rhs_q() const { return last_rhs_q_.data(); }
   /// The base's kinematics, cached for the last time asked: CVODE evaluates f many times at
   /// one t (Newton iterations, Jacobian columns).
   const BaseKinematics& base_at(double t) {
@@ -56,6 +67,7 @@ class ChainOde final : public OdeSystem {
   ChainWorkspace w_;
   BaseKinematics cached_base_;
   double cached_time_ = std::nan(""), last_rhs_time_ = std::nan("");
+  std::array<double, kMaxDof> last_rhs_q_{};
   bool cached_shaking_ = false;
 };
 
@@ -103,39 +115,39 @@ void observe(const ChainModel& c, ChainOde& ode, double t, const double* y, Obse
 }
 
 // An integrator step end between output times matters only through the peaks and the
-// contact events (Recorder). Contact forces and ω need positions and velocities only; α and
-// the head's linear acceleration need q̈, i.e. a full forward-dynamics evaluation (the mass
-// matrix and its factorisation), which would be a fifth of the run. CVODE's last evaluation
-// of f in the step is at the same time t_n and at a Newton iterate within the corrector's
-// tolerance of y_n (usually the predictor), so its |α| and |a| estimate the step end's; the
-// exact evaluation is done only when an estimate comes within kScreenMargin of its running
-// peak, or when the last evaluation was not at t_n. A miss would need an estimate 25 % low
-// (a Newton correction of that size fails CVODE's convergence test): the recorded peaks are
-// those of evaluating every step end (test ChainStepEndScreen: identical with the screen off).
+// contact events (Recorder). α and the head's linear acceleration need q̈, i.e. the full
+// forward dynamics; contact forces need the bodies' positions and velocities (trigonometry);
+// ω and the angles need neither. CVODE's last evaluation of f within the step is at the same
+// time t_n, at a Newton iterate y* (usually the predictor) within the corrector's tolerance
+// of y_n, and its results are still in the workspace. So:
+// - the exact forward dynamics is evaluated only when |α| or |a| at y* comes within
+//   kScreenMargin of its running peak (a miss would need y*'s estimate to be 25 % low,
+//   where CVODE's error and convergence tests bound y_n − y* by a few times the tolerance);
+// - the contact forces at y_n are known to be zero without evaluating them when every
+//   pair's depth at y* plus the most the actual y_n − y* can move its surfaces is negative
+//   (pairs_certainly_apart: a rigorous bound, not an estimate);
+// - otherwise positions, velocities and contact forces are evaluated exactly at y_n.
+// The recorded peaks, contact events and grid are then those of evaluating every step end
+// in full (test ChainStepEndScreen: identical with the screen off).
 constexpr double kScreenMargin = 0.25;
 
 void observe_step_end(const ChainModel& c, ChainOde& ode, const CvodeSolver& solver, const Recorder& rec, bool screen,
                       Observation& o) {
   const double t = solver.time();
   const double* y = solver.state();
-  if (!screen || !rec.in_window(t)) {
-    if (screen) {  // outside the window only the contact forces count
-      ode.evaluate_kinematics(t, y);
-      observe_kinematics(c, ode.workspace(), t, y, o);
-      o.head_angular_acceleration = o.head_linear_acceleration = {0.0, 0.0, 0.0};
-      return;
-    }
-    return observe(c, ode, t, y, o);
-  }
   const ChainWorkspace& w = ode.workspace();
+  if (!screen || !(ode.last_rhs_time() == t)) return observe(c, ode, t, y, o);
   const Peaks& p = rec.peaks();
   const double keep = 1.0 - kScreenMargin;
-  if (!(ode.last_rhs_time() == t) || std::abs(w.alpha[c.head]) >= keep * p.angular_acceleration_rad_per_s2 ||
-      w.a_com[c.head].norm() >= keep * p.linear_acceleration_mps2)
+  if (rec.in_window(t) && (std::abs(w.alpha[c.head]) >= keep * p.angular_acceleration_rad_per_s2 ||
+                           w.a_com[c.head].norm() >= keep * p.linear_acceleration_mps2))
     return observe(c, ode, t, y, o);
-  ode.evaluate_kinematics(t, y);
+  std::array<double, kMaxDof> dq;
+  for (int k = 0; k < c.dof; ++k) dq[k] = y[k] - ode.last_rhs_q()[k];
+  if (pairs_certainly_apart(c, w, dq.data())) ode.evaluate_apart(t, y);
+  else ode.evaluate_kinematics(t, y);
   observe_kinematics(c, w, t, y, o);
-  // Cannot set a peak: accelerations not evaluated.
+  // Cannot set a peak (or outside the window): accelerations not evaluated.
   o.head_angular_acceleration = o.head_linear_acceleration = {0.0, 0.0, 0.0};
 }
 

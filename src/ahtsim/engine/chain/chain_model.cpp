@@ -93,6 +93,14 @@ ChainModel compile_chain(const Model& m) {
     cs.radius_m = cs.half_space ? 0.0 : s.radius_m;
     const double a = s.frame.orientation_rad[2];
     cs.outward_normal = -Vec2(std::cos(a), std::sin(a));  // half-space occupies x > 0 of its frame
+    double reach = 0.0;
+    Vec2 from = cs.position_m;  // in the frame of body b
+    for (int b = cs.body; b > 0; b = c.joint[b - 1].parent) {
+      const ChainJoint& j = c.joint[b - 1];
+      reach += (from - j.location_in_child_m).norm();
+      cs.reach_m[b - 1] = reach;
+      from = j.location_in_parent_m;  // the joint centre, in the parent's frame
+    }
     return cs;
   };
   for (const auto& pr : m.pairs) {

@@ -56,6 +56,10 @@ struct ChainSurface {
   double radius_m = 0.0;
   bool half_space = false;
   Vec2 outward_normal = Vec2::Zero();
+  /// Per joint: an upper bound on the distance from the joint centre to position_m in any
+  /// configuration (the lengths of the rigid segments between them), 0 for joints that do
+  /// not move the surface. A change Δq moves position_m by at most Σ reach_m[k] |Δq_k|.
+  std::array<double, kMaxDof> reach_m{};
 };
 
 struct ChainPair {
