@@ -44,10 +44,11 @@ void run(const IdentifyOptions& o) {
 
 void add_identify_command(CLI::App& app) {
   auto o = std::make_shared<IdentifyOptions>();
-  CLI::App* c = app.add_subcommand("identify", "Identify model parameters from measured base motion and IMU data (Ceres, multi-start)");
+  CLI::App* c = app.add_subcommand("identify", "Identify model parameters from measured base motion and IMU data, or head markers under a measured head load (Ceres, multi-start)");
   c->footer("Examples:\n"
             "  ahtsim identify examples/identify/phantom-200g.toml --out out/phantom-200g\n"
             "  ahtsim identify examples/identify/lamb1.toml --threads 2\n"
+            "  ahtsim identify examples/identify/lamb-quasistatic.toml   # markers under a measured head load (Eq. 4.8)\n"
             "  ahtsim identify examples/identify/phantom-200g.toml --synthesize   # rewrite its synthetic data\n"
             "Outputs: DIR/result.json (fit, spread over starts, metrics, identifiability, CIs), DIR/fit.html, DIR/channels.csv\n"
             "The identification file format: docs/identification.md.");

@@ -29,6 +29,7 @@ void Protocol::validate() const {
   if (!(output_step_s > 0) || output_step_s > duration_s) bad("output_step_s", output_step_s, "must be positive and at most the duration");
   if (!(window_start_s >= 0) || window_start_s >= window_end_s) bad("window_start_s", window_start_s, "must be ≥ 0 and before window_end_s");
   if (window_end_s > duration_s + 1e-12) bad("window_end_s", window_end_s, "must not exceed the duration");
+  if (head_load) head_load->validate();
 }
 
 Protocol Protocol::for_model(const Model& model, double duration_s) {

@@ -10,6 +10,7 @@
 #include "ahtsim/engine/run_result.h"
 #include "ahtsim/model/model.h"
 #include "ahtsim/motion/base_motion.h"
+#include "ahtsim/motion/head_load.h"
 
 namespace ahtsim {
 
@@ -37,6 +38,9 @@ struct Protocol {
   double output_step_s = 1e-3;
   double window_start_s = 0.0;
   double window_end_s = 5.0;
+  /// An external load on the head (the quasi-static experiments, SPEC §9 Eq. 4.8), or none.
+  /// Both engines apply it; while settling it is held at its value at t = 0.
+  std::shared_ptr<const HeadLoad> head_load;
   void validate() const;
   /// The protocol of SPEC §11.1 for this model: its settling time, 5 s, window [0, 5] s.
   static Protocol for_model(const Model& model, double duration_s = 5.0);

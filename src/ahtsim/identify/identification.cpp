@@ -5,8 +5,12 @@
 namespace ahtsim::identify {
 
 std::string to_string(ObjectiveKind kind) {
-  return kind == ObjectiveKind::kWeightedChannels ? "weighted channels (Eq. 3.2)"
-                                                  : "acceleration magnitude over the largest period (Eq. 5.2)";
+  switch (kind) {
+    case ObjectiveKind::kWeightedChannels: return "weighted channels (Eq. 3.2)";
+    case ObjectiveKind::kAccelerationMagnitude: return "acceleration magnitude over the largest period (Eq. 5.2)";
+    case ObjectiveKind::kMarkerDistance: return "quasi-static marker distances under the measured head load (Eq. 4.8)";
+  }
+  return "?";
 }
 
 int Identification::starts() const {

@@ -9,6 +9,7 @@
 // Time: the IMU recording and the base-motion file share one clock. Shaking time t = 0 is
 // the base motion's first sample (the simulation starts at the onset of shaking, SPEC §9);
 // the window and every reported time are in the recording's clock.
+#include <array>
 #include <optional>
 #include <string>
 #include <utility>
@@ -20,6 +21,7 @@ namespace ahtsim::identify {
 enum class ObjectiveKind {
   kWeightedChannels,       ///< Eq. 3.2: Σ_t Σ_ch (y_sim − y_exp)² / σ_ch² (the phantom)
   kAccelerationMagnitude,  ///< Eq. 5.2: (1/n) Σ_t (|a|_sim − |a|_exp)² over the period with the largest |a| (the lamb)
+  kMarkerDistance,         ///< Eq. 4.8: Σ_t Σ_i d_{t,i}², measured vs model head markers under the measured head load
 };
 std::string to_string(ObjectiveKind kind);
 
@@ -30,6 +32,39 @@ struct Channel {
   std::string file_column;     ///< column of the measured CSV
   std::string unit;            ///< unit of the file's numbers (empty: the CSV header's)
   double sigma = 1.0;          ///< weight σ of Eq. 3.2, in SI units of the channel
+  /// Marker objective (Eq. 4.8): the channel is coordinate `marker_axis` (0 x, 1 y, 2 z, ground,
+  /// m) of the model marker `marker`, measured by the TRC trajectory `file_column`.
+  std::string marker;
+  int marker_axis = -1;
+};
+
+/// The quasi-static marker objective's inputs (SPEC §9, Eq. 4.8; thesis §4.4.2): measured
+/// head-marker trajectories (TRC) and the measured head load (CSV or .sto) applied to the
+/// head. The identification's `channels` are generated from `markers` (one per marker and
+/// axis, σ = 1 m so that F = Σ d²).
+struct QuasiStaticInputs {
+  /// One head marker: the model marker `name` (defined here when `body` is given — the
+  /// experiment's marker fixture, e.g. located from CT — else already in the model) and its
+  /// trajectory `trc` in the marker file.
+  struct MeasuredMarker {
+    std::string name;
+    std::string trc;
+    std::string body;                          ///< empty: the model has the marker
+    std::array<double, 3> position_m{0, 0, 0};  ///< in the body frame, when body is given
+  };
+  std::string marker_file;  ///< TRC
+  std::vector<MeasuredMarker> markers;
+  std::string axes = "xyz";                                  ///< which coordinates d includes
+  std::string load_file;                                     ///< CSV (units in the header) or .sto
+  std::string load_time_column = "time";
+  std::string force_x_column = "force_x", force_y_column = "force_y", torque_z_column = "torque_z";
+  std::string force_unit;   ///< N (default: the CSV header's, else N)
+  std::string torque_unit;  ///< N*m or N*mm (default: the CSV header's, else N*m)
+  std::string load_frame = "head";                           ///< "head" (load cell on the skull) or "ground"
+  std::array<double, 3> load_point_m{0, 0, 0};               ///< on the head body, head frame
+  /// The torso held still at this planar pose (x m, y m, pitch rad) in the marker lab frame,
+  /// when the file has no [base_motion].
+  std::array<double, 3> fixed_base_pose{0, 0, 0};
 };
 
 /// A free parameter: a model parameter name or a field path (model/fields.h).
@@ -77,6 +112,13 @@ struct SyntheticRecipe {
   double ramp_s = 0.5;
   double duration_s = 6.0;
   double base_noise_m = 0.0002;
+  // Quasi-static files (Eq. 4.8): the head load as knots (times and values, linear between
+  // them, every list as long as load_time_s; a missing force/torque list is zero), written
+  // at rate_hz; the model markers under that load get Gaussian noise marker_noise_m (m) on
+  // every coordinate. The base is the file's fixed pose (no base-motion file is written).
+  std::vector<double> load_time_s;
+  std::vector<double> load_force_x_N, load_force_y_N, load_torque_z_Nm;
+  double marker_noise_m = 0.0;
 };
 
 struct Identification {
@@ -101,6 +143,7 @@ struct Identification {
   double window_end_s = 0.0;
   ObjectiveKind objective = ObjectiveKind::kWeightedChannels;
   std::optional<double> shake_frequency_hz;  ///< Eq. 5.2's period; default: from the base motion
+  QuasiStaticInputs quasi_static;            ///< Eq. 4.8 only
   std::vector<FreeParameter> parameters;
   FitSettings fit;
   SensitivitySettings sensitivity;

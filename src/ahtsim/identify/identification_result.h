@@ -11,6 +11,7 @@
 #include "ahtsim/identify/fit_metrics.h"
 #include "ahtsim/identify/identifiability.h"
 #include "ahtsim/identify/identification.h"
+#include "ahtsim/identify/quasi_static.h"
 
 namespace ahtsim::identify {
 
@@ -47,6 +48,9 @@ struct IdentificationResult {
   std::vector<double> time_s;
   std::vector<std::vector<double>> measured, simulated_first, simulated_final;
   int residual_count = 0;
+  /// Eq. 4.9 marker RMSE per marker and over all, at the first start and the optimum (the
+  /// marker objective only; empty otherwise).
+  MarkerRmse markers_first, markers_final;
 };
 
 }  // namespace ahtsim::identify

@@ -66,7 +66,7 @@ IdentificationResult identify_with(const SimulationObjective& o, const FitSettin
   r.model = o.base_model().name;
   r.engine_note = o.engine_note();
   r.objective = to_string(id.objective);
-  r.base_motion = o.base_motion().describe();
+  r.base_motion = o.base_motion_description();
   r.resampling = o.data().resampling;
   for (const auto& p : id.parameters) r.parameters.push_back(p.name), r.lower.push_back(p.lower), r.upper.push_back(p.upper);
   r.fit = fit_least_squares(o, starts, r.lower, r.upper, settings, progress);
@@ -82,6 +82,10 @@ IdentificationResult identify_with(const SimulationObjective& o, const FitSettin
   r.measured = o.data().channels;
   r.simulated_first = first.channels;
   r.simulated_final = final.channels;
+  if (id.objective == ObjectiveKind::kMarkerDistance) {
+    r.markers_first = marker_rmse_of(id.channels, first.channels, o.data().channels);
+    r.markers_final = marker_rmse_of(id.channels, final.channels, o.data().channels);
+  }
   if (id.objective == ObjectiveKind::kAccelerationMagnitude) {
     r.measured.push_back(o.measured_magnitude());
     r.simulated_first.push_back(SimulationObjective::magnitude(first.channels));

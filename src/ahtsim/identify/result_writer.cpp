@@ -72,6 +72,17 @@ std::string format_result_json(const IdentificationResult& r) {
   for (const auto& c : r.channels)
     ch.push_back({{"name", c.name}, {"unit", c.unit}, {"first_start", metrics(c.first)}, {"optimum", metrics(c.final)}});
   j["channels"] = ch;
+  if (!r.markers_final.markers.empty()) {
+    json per = json::array();
+    for (size_t k = 0; k < r.markers_final.markers.size(); ++k)
+      per.push_back({{"marker", r.markers_final.markers[k]}, {"first_start_m", number(r.markers_first.rmse_m[k])},
+                     {"optimum_m", number(r.markers_final.rmse_m[k])}});
+    j["marker_rmse"] = {{"equation", "Eq. 4.9: RMSE = sqrt(F / (M n)), F = sum over frames and markers of d^2; per marker sqrt(sum_t d^2 / n)"},
+                        {"markers", r.markers_final.markers.size()},
+                        {"total_first_start_m", number(r.markers_first.total_m)},
+                        {"total_optimum_m", number(r.markers_final.total_m)},
+                        {"per_marker", per}};
+  }
   json corr = json::array();
   for (long a = 0; a < id.correlation.rows(); ++a) {
     std::vector<double> row(id.correlation.cols());
@@ -124,6 +135,13 @@ void print_result_table(std::ostream& out, const IdentificationResult& r) {
     out << fmt::format("  {:<24} {:>9} {:>12.4g} {:>10.3g} {:>12.3g}   {:>12.4g} {:>10.3g} {:>12.3g}\n", c.name, c.unit,
                        c.first.rmse, c.first.nrmse_percent, c.first.peak_difference_percent, c.final.rmse, c.final.nrmse_percent,
                        c.final.peak_difference_percent);
+  if (!r.markers_final.markers.empty()) {
+    out << fmt::format("\n  marker RMSE (Eq. 4.9, {} markers): first start {:.4g} mm → optimum {:.4g} mm\n", r.markers_final.markers.size(),
+                       1e3 * r.markers_first.total_m, 1e3 * r.markers_final.total_m);
+    for (size_t k = 0; k < r.markers_final.markers.size(); ++k)
+      out << fmt::format("    {:<22} {:>10.4g} mm → {:>10.4g} mm\n", r.markers_final.markers[k], 1e3 * r.markers_first.rmse_m[k],
+                         1e3 * r.markers_final.rmse_m[k]);
+  }
   out << fmt::format("\n  identifiability at the optimum (Eq. 5.3, H = 2 JᵀJ): D-optimality det H = {:.4g}, λmin/λmax = {:.4g}, "
                      "M-optimality = {:.4g}\n    relative parameters θ/θ̂: det H = {:.4g}, λmin/λmax = {:.4g}; residual variance s² = {:.4g}\n",
                      id.d_optimality, id.condition, id.m_optimality, id.d_optimality_relative, id.condition_relative,

@@ -10,6 +10,7 @@
 #include "ahtsim/io/csv_file.h"
 #include "ahtsim/io/imu_csv.h"
 #include "ahtsim/io/model_file.h"
+#include "ahtsim/identify/quasi_static.h"
 #include "ahtsim/model/fields.h"
 #include "ahtsim/numerics/resample.h"
 
@@ -112,7 +113,7 @@ Model SimulationObjective::model_with(const std::vector<double>& theta) const {
 SimulatedChannels SimulationObjective::simulate_model(const Model& model) const {
   SimulatedChannels out;
   try {
-    out.run = engine_->run(model, *base_, protocol_, solver_);
+    out.run = engine_->run(model, *drive_, protocol_, solver_);
   } catch (const Error& e) {  // e.g. a parameter value the model rejects
     out.ok = false;
     out.failure = e.what();
@@ -124,7 +125,13 @@ SimulatedChannels SimulationObjective::simulate_model(const Model& model) const 
     return out;
   }
   const TimeSeries& s = out.run.series;
-  const double t0 = base_->start_time_s();
+  const double t0 = t0_;
+  if (id_.objective == ObjectiveKind::kMarkerDistance) {
+    std::vector<double> times(data_.time_s.size());
+    for (size_t i = 0; i < times.size(); ++i) times[i] = data_.time_s[i] - t0;
+    out.channels = simulated_marker_channels(model, s, id_.channels, times);
+    return out;
+  }
   for (const Channel& c : id_.channels) {
     const int k = s.find(c.simulated);
     if (k < 0) {
@@ -200,12 +207,29 @@ SimulationObjective prepare_objective(const Identification& id) {
       throw Error(id.origin + ": parameters[" + std::to_string(j) + "] (" + id.parameters[j].name + "): " + e.what());
     }
   }
-  o.base_ = load_base_motion(id);
-  o.data_ = load_data(id);
-  const double t0 = o.base_->start_time_s();
+  if (id.objective == ObjectiveKind::kMarkerDistance) add_fixture_markers(id, o.model_);
+  if (!id.base_motion_file.empty() || id.objective != ObjectiveKind::kMarkerDistance) {
+    o.base_ = load_base_motion(id);
+    o.drive_ = o.base_;
+    o.t0_ = o.base_->start_time_s();
+    o.base_description_ = o.base_->describe();
+  } else {  // Eq. 4.8 with the torso fixed: t = 0 at the load's first sample
+    const auto& p = id.quasi_static.fixed_base_pose;
+    o.drive_ = std::make_shared<FixedBaseMotion>(PlanarPose{p[0], p[1], p[2]});
+    o.t0_ = fixed_base_start_time_s(id);
+    o.base_description_ = fmt::format("torso fixed at x = {:g} m, y = {:g} m, pitch = {:g} rad", p[0], p[1], p[2]);
+  }
+  if (id.objective == ObjectiveKind::kMarkerDistance) {
+    o.data_ = load_marker_data(id);
+    o.head_load_ = load_head_load(id, o.t0_);
+    o.base_description_ += "; " + o.head_load_->describe();
+  } else {
+    o.data_ = load_data(id);
+  }
+  const double t0 = o.t0_;
   if (id.window_start_s < t0)
     throw Error(id.origin + ": window.start_s = " + std::to_string(id.window_start_s) +
-                " lies before the base motion's first sample (" + std::to_string(t0) + " s): the simulation starts there");
+                " lies before the simulation's start (" + std::to_string(t0) + " s: the base motion's or the load's first sample)");
   EngineChoice choice = choose_engine(id.engine, o.model_, IntegratorKind::kCpodes);
   o.engine_ = std::move(choice.engine);
   o.engine_note_ = choice.note;
@@ -219,6 +243,7 @@ SimulationObjective prepare_objective(const Identification& id) {
   o.protocol_.output_step_s = id.output_step_s;
   o.protocol_.window_start_s = 0.0;
   o.protocol_.window_end_s = o.protocol_.duration_s;
+  o.protocol_.head_load = o.head_load_;
   o.protocol_.validate();
   o.objective_samples_ = {0, static_cast<int>(o.data_.time_s.size())};
   if (id.objective == ObjectiveKind::kAccelerationMagnitude) {
@@ -226,7 +251,7 @@ SimulationObjective prepare_objective(const Identification& id) {
     double f = id.shake_frequency_hz.value_or(0.0);
     if (f <= 0) {
       std::vector<double> x(o.data_.time_s.size());
-      for (size_t i = 0; i < x.size(); ++i) x[i] = o.base_->at(o.data_.time_s[i] - t0).position.x_m;
+      for (size_t i = 0; i < x.size(); ++i) x[i] = o.drive_->at(o.data_.time_s[i] - t0).position.x_m;
       f = mean_crossing_frequency_hz(o.data_.time_s, x);
       if (f <= 0)
         throw Error(id.origin + ": objective: cannot find the shaking period from the base motion (it does not "

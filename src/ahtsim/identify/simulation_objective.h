@@ -4,6 +4,9 @@
 // channels at the measured sample times → residuals.
 //   weighted channels (Eq. 3.2, the phantom): r = (y_sim − y_exp)/σ_ch for every sample of every
 //     channel in the window, so F = Σ r² is the thesis's weighted sum;
+//   quasi-static markers (Eq. 4.8): the channels are marker coordinates (identify/quasi_static.h),
+//     σ = 1 m, so F = Σ_t Σ_i d_{t,i}² (m²); the torso is fixed (or follows [base_motion]) and
+//     the measured head load is applied by the engine;
 //   acceleration magnitude (Eq. 5.2, the lamb): |a| = √(Σ_ch y_ch²) over the accelerometer
 //     channels listed; r = (|a|_sim − |a|_exp)/√n over the n samples of the one shaking period
 //     with the largest measured |a| (T = 1/f, centred on the sample of largest |a|, clipped to
@@ -69,7 +72,14 @@ class SimulationObjective final : public ResidualFunction {
   const Identification& identification() const { return id_; }
   const Model& base_model() const { return model_; }
   const MeasuredData& data() const { return data_; }
+  /// The measured base-motion spline; only when the file has [base_motion].
   const SplineBaseMotion& base_motion() const { return *base_; }
+  /// What drives the torso (the spline, or the fixed pose of the marker objective).
+  const std::string& base_motion_description() const { return base_description_; }
+  /// The simulation's t = 0 on the recording clock.
+  double start_time_s() const { return t0_; }
+  /// The applied head load (Eq. 4.8), or null.
+  const std::shared_ptr<const HeadLoad>& head_load() const { return head_load_; }
   const std::string& engine_note() const { return engine_note_; }
   /// Measured |a| (Eq. 5.2) or nothing (Eq. 3.2).
   const std::vector<double>& measured_magnitude() const { return measured_magnitude_; }
@@ -87,6 +97,10 @@ class SimulationObjective final : public ResidualFunction {
   Model model_;                                  ///< with the fixed sets applied
   std::vector<std::vector<int>> fields_;         ///< field positions per free parameter
   std::shared_ptr<const SplineBaseMotion> base_;
+  std::shared_ptr<const BaseMotion> drive_;      ///< what the engine runs: base_ or a fixed pose
+  std::string base_description_;
+  double t0_ = 0.0;
+  std::shared_ptr<const HeadLoad> head_load_;
   std::shared_ptr<const Engine> engine_;
   std::string engine_note_;
   SolverOptions solver_;

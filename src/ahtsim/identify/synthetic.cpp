@@ -9,7 +9,9 @@
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/csv_file.h"
 #include "ahtsim/io/model_file.h"
+#include "ahtsim/identify/quasi_static.h"
 #include "ahtsim/identify/simulation_objective.h"
+#include "ahtsim/io/trc_file.h"
 #include "ahtsim/model/fields.h"
 #include "ahtsim/study/sampling.h"
 
@@ -99,8 +101,85 @@ TimeSeries synthetic_recording(const Identification& id) {
   return out;
 }
 
+std::vector<std::string> write_synthetic_quasi_static(const Identification& id) {
+  const SyntheticRecipe& r = id.synthetic;
+  const QuasiStaticInputs& q = id.quasi_static;
+  if (!id.base_motion_file.empty())
+    throw Error(id.origin + ": synthetic quasi-static data are made with the torso fixed ([fixed_base]), not [base_motion]");
+  if (r.load_time_s.empty()) throw Error(id.origin + ": synthetic.load_time_s: the head load's knots are required");
+  HeadLoad knots;
+  knots.source = id.origin + " [synthetic]";
+  knots.time_s = r.load_time_s;
+  knots.force_x_N = r.load_force_x_N, knots.force_y_N = r.load_force_y_N, knots.torque_z_Nm = r.load_torque_z_Nm;
+  knots.validate();
+  const size_t n = static_cast<size_t>(std::floor(r.duration_s * r.rate_hz)) + 1;
+  TimeSeries load;
+  const double torque_scale = q.torque_unit == "N*mm" ? 1e3 : 1.0;  // written in the file's declared unit
+  load.columns = {{q.force_x_column, "N", {}}, {q.force_y_column, "N", {}},
+                  {q.torque_z_column, q.torque_unit.empty() ? "N*m" : q.torque_unit, {}}};
+  for (size_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / r.rate_hz;
+    const HeadLoadSample a = knots.at(t);
+    load.time_s.push_back(t);
+    load.columns[0].values.push_back(a.force_x_N);
+    load.columns[1].values.push_back(a.force_y_N);
+    load.columns[2].values.push_back(a.torque_z_Nm * torque_scale);
+  }
+  for (const std::string& p : {q.load_file, q.marker_file})
+    std::filesystem::create_directories(std::filesystem::absolute(p).parent_path());
+  io::write_file_atomically(q.load_file, header(id, "head load") + io::format_csv(load));
+  // The truth: the model with the truth values and the fixture markers, under that load.
+  Model model = io::load_model(id.model);
+  for (const auto& sets : {id.sets, r.truth})
+    for (const auto& [name, v] : sets) {
+      try {
+        set_value(model, name, v);
+      } catch (const Error& e) {
+        throw Error(id.origin + ": synthetic.truth / set: " + e.what());
+      }
+    }
+  add_fixture_markers(id, model);
+  EngineChoice choice = choose_engine(id.engine, model, IntegratorKind::kCpodes);
+  Protocol protocol;
+  protocol.settle_duration_s = model.initial_state.settle_duration_s;
+  protocol.duration_s = load.time_s.back();
+  protocol.output_step_s = id.output_step_s;
+  protocol.window_end_s = protocol.duration_s;
+  protocol.head_load = load_head_load(id, 0.0);
+  SolverOptions solver;
+  solver.accuracy = id.accuracy;
+  const RunResult run = choice.engine->run(model, FixedBaseMotion(PlanarPose{q.fixed_base_pose[0], q.fixed_base_pose[1], q.fixed_base_pose[2]}),
+                                           protocol, solver);
+  if (!run.ok) throw Error(id.origin + ": the synthetic-truth simulation failed: " + run.failure);
+  // Every marker's three coordinates (the TRC holds x, y, z whatever axes the objective uses).
+  std::vector<Channel> xyz;
+  for (const auto& mk : q.markers)
+    for (int a = 0; a < 3; ++a) {
+      Channel c;
+      c.marker = mk.name, c.marker_axis = a, c.file_column = mk.trc;
+      xyz.push_back(c);
+    }
+  const std::vector<std::vector<double>> pos = simulated_marker_channels(model, run.series, xyz, load.time_s);
+  io::MarkerTrajectories trc;
+  trc.data_rate_hz = trc.camera_rate_hz = trc.orig_data_rate_hz = r.rate_hz;
+  trc.orig_num_frames = static_cast<int>(n);
+  for (const auto& mk : q.markers) trc.marker_names.push_back(mk.trc);
+  trc.time_s = load.time_s;
+  trc.positions_m.assign(n, std::vector<std::array<double, 3>>(q.markers.size()));
+  for (size_t c = 0; c < xyz.size(); ++c) {
+    const std::vector<double> noise = gaussian_noise(r.seed, c, n, r.marker_noise_m);
+    for (size_t i = 0; i < n; ++i) trc.positions_m[i][c / 3][c % 3] = pos[c][i] + noise[i];
+  }
+  for (size_t i = 0; i < n; ++i) trc.frame_numbers.push_back(static_cast<int>(i) + 1);
+  // TRC has no comment lines: the SYNTHETIC label goes in the file-name field of line 1.
+  io::write_file_atomically(q.marker_file, io::format_trc(trc, fmt::format("SYNTHETIC (not a measurement): `ahtsim identify {} --synthesize`",
+                                                                           std::filesystem::path(id.origin).filename().string()), "mm"));
+  return {q.load_file, q.marker_file};
+}
+
 std::vector<std::string> write_synthetic_data(const Identification& id) {
   if (!id.synthetic.present) throw Error(id.origin + ": no [synthetic] section: nothing to synthesize");
+  if (id.objective == ObjectiveKind::kMarkerDistance) return write_synthetic_quasi_static(id);
   for (const std::string& p : {id.base_motion_file, id.data_file})
     std::filesystem::create_directories(std::filesystem::absolute(p).parent_path());
   const TimeSeries pose = synthetic_base_pose(id.synthetic);

@@ -29,6 +29,12 @@ TimeSeries synthetic_recording(const Identification& id);
 /// Gaussian samples N(0, sd²), reproducible from (seed, stream).
 std::vector<double> gaussian_noise(unsigned long long seed, unsigned long long stream, size_t count, double sd);
 
+/// Quasi-static marker files (Eq. 4.8): the head load sampled at rate_hz from the recipe's
+/// knots (columns named as [head_load] says, in its units), written first; then the model with
+/// the truth values, torso fixed, under that load: its markers sampled at rate_hz with
+/// Gaussian noise marker_noise_m (stream = channel index), as a TRC file in mm. Returns the paths.
+std::vector<std::string> write_synthetic_quasi_static(const Identification& id);
+
 /// Writes the base pose and the recording named by `id` (atomically, with a "SYNTHETIC"
 /// header naming the command); returns the paths written. Throws ahtsim::Error without a
 /// [synthetic] section.

@@ -76,9 +76,99 @@ void read_objective(TomlTable& t, Identification& id) {
   const std::string type = t.string("type").value_or("weighted");
   if (type == "weighted") id.objective = identify::ObjectiveKind::kWeightedChannels;
   else if (type == "acceleration_magnitude") id.objective = identify::ObjectiveKind::kAccelerationMagnitude;
-  else t.fail("type", "\"" + type + "\" is not weighted (Eq. 3.2) or acceleration_magnitude (Eq. 5.2)");
+  else if (type == "markers") id.objective = identify::ObjectiveKind::kMarkerDistance;
+  else t.fail("type", "\"" + type + "\" is not weighted (Eq. 3.2), acceleration_magnitude (Eq. 5.2) or markers (Eq. 4.8)");
   if (t.has("shake_frequency_hz")) id.shake_frequency_hz = positive(t, "shake_frequency_hz", 0);
   t.reject_unknown_keys();
+}
+
+// The quasi-static marker objective (Eq. 4.8): [markers], [head_load], [fixed_base].
+// One channel per mapped marker and axis (σ = 1 m: the objective is Σ d² in m²).
+void read_markers(TomlTable& t, Identification& id) {
+  identify::QuasiStaticInputs& q = id.quasi_static;
+  q.marker_file = resolve_against_file(t.required_string("file"), id.origin);
+  q.axes = t.string("axes").value_or(q.axes);
+  if (q.axes != "xyz" && q.axes != "xy") t.fail("axes", "\"" + q.axes + "\" is not xyz (3-D distances, Eq. 4.8) or xy (sagittal)");
+  for (TomlTable& m : t.tables("marker")) {
+    identify::QuasiStaticInputs::MeasuredMarker mk;
+    mk.name = m.required_string("name");
+    mk.trc = m.string("trc").value_or(mk.name);
+    mk.body = m.string("body").value_or("");
+    if (!mk.body.empty() || m.has("position_m")) {
+      if (mk.body.empty()) m.fail("body", "is required with position_m (the body the marker is fixed on)");
+      const std::vector<double> p = m.numbers("position_m").value_or(std::vector<double>{});
+      if (p.size() != 3) m.fail("position_m", "is required with body: [x, y, z] in the body frame (m)");
+      for (int k = 0; k < 3; ++k) {
+        if (!std::isfinite(p[k])) m.fail("position_m", "must be finite");
+        mk.position_m[k] = p[k];
+      }
+    }
+    m.reject_unknown_keys();
+    for (const auto& other : q.markers)
+      if (other.name == mk.name) m.fail("name", "marker '" + mk.name + "' is listed twice");
+    q.markers.push_back(mk);
+  }
+  if (q.markers.empty()) t.fail("marker", "at least one [[markers.marker]] is required");
+  t.reject_unknown_keys();
+  for (const auto& mk : q.markers)
+    for (size_t a = 0; a < q.axes.size(); ++a) {
+      identify::Channel c;
+      c.name = mk.name + "_" + q.axes[a];
+      c.simulated = "marker " + mk.name + " " + q.axes[a];
+      c.file_column = mk.trc;
+      c.unit = "m";
+      c.marker = mk.name;
+      c.marker_axis = static_cast<int>(a);
+      id.channels.push_back(c);
+    }
+}
+
+void read_head_load(TomlTable& t, Identification& id) {
+  identify::QuasiStaticInputs& q = id.quasi_static;
+  q.load_file = resolve_against_file(t.required_string("file"), id.origin);
+  q.load_time_column = t.string("time_column").value_or(q.load_time_column);
+  q.force_x_column = t.string("force_x").value_or(q.force_x_column);
+  q.force_y_column = t.string("force_y").value_or(q.force_y_column);
+  q.torque_z_column = t.string("torque_z").value_or(q.torque_z_column);
+  q.force_unit = t.string("force_unit").value_or("");
+  if (!q.force_unit.empty() && q.force_unit != "N") t.fail("force_unit", "\"" + q.force_unit + "\" is not N");
+  q.torque_unit = t.string("torque_unit").value_or("");
+  if (!q.torque_unit.empty() && q.torque_unit != "N*m" && q.torque_unit != "N*mm")
+    t.fail("torque_unit", "\"" + q.torque_unit + "\" is not N*m or N*mm");
+  if (!t.has("frame")) t.fail("frame", "is required: \"head\" (components in the head body frame, a load cell on the skull) or \"ground\"");
+  q.load_frame = t.required_string("frame");
+  if (q.load_frame != "head" && q.load_frame != "ground") t.fail("frame", "\"" + q.load_frame + "\" is not head or ground");
+  const std::vector<double> p = t.numbers("point_m").value_or(std::vector<double>{});
+  if (p.size() != 3) t.fail("point_m", "is required: [x, y, z] of the point of application in the head body frame (m)");
+  for (int k = 0; k < 3; ++k) {
+    if (!std::isfinite(p[k])) t.fail("point_m", "must be finite");
+    q.load_point_m[k] = p[k];
+  }
+  t.reject_unknown_keys();
+}
+
+void read_fixed_base(TomlTable& t, Identification& id) {
+  const std::vector<double> p = t.numbers("pose").value_or(std::vector<double>{});
+  if (p.size() != 3) t.fail("pose", "is required: [x (m), y (m), pitch (rad)] of the torso in the marker (lab) frame");
+  for (int k = 0; k < 3; ++k) {
+    if (!std::isfinite(p[k])) t.fail("pose", "must be finite");
+    id.quasi_static.fixed_base_pose[k] = p[k];
+  }
+  t.reject_unknown_keys();
+}
+
+void read_quasi_static(TomlTable& root, Identification& id) {
+  auto markers = root.table("markers");
+  if (!markers) root.fail("markers", "is required by objective type = \"markers\" (the measured head markers, a TRC file)");
+  read_markers(*markers, id);
+  auto load = root.table("head_load");
+  if (!load) root.fail("head_load", "is required by objective type = \"markers\" (the measured head load)");
+  read_head_load(*load, id);
+  if (auto fixed = root.table("fixed_base")) {
+    if (!id.base_motion_file.empty()) fixed->fail("pose", "give [base_motion] or [fixed_base], not both");
+    read_fixed_base(*fixed, id);
+  }
+  if (root.has("data")) root.fail("data", "objective type = \"markers\" compares markers ([markers]), not IMU channels");
 }
 
 identify::FreeParameter read_parameter(TomlTable& t) {
@@ -146,6 +236,15 @@ void read_synthetic(TomlTable& t, Identification& id) {
   r.duration_s = positive(t, "duration_s", r.duration_s);
   r.base_noise_m = t.number("base_noise_m").value_or(r.base_noise_m);
   if (!(r.base_noise_m >= 0)) t.fail("base_noise_m", "must be ≥ 0");
+  r.load_time_s = t.numbers("load_time_s").value_or(std::vector<double>{});
+  for (auto [key, list] : {std::pair{"load_force_x_N", &r.load_force_x_N}, std::pair{"load_force_y_N", &r.load_force_y_N},
+                           std::pair{"load_torque_z_Nm", &r.load_torque_z_Nm}}) {
+    *list = t.numbers(key).value_or(std::vector<double>{});
+    if (list->empty()) list->assign(r.load_time_s.size(), 0.0);
+    if (list->size() != r.load_time_s.size()) t.fail(key, "needs one value per load_time_s entry");
+  }
+  r.marker_noise_m = t.number("marker_noise_m").value_or(r.marker_noise_m);
+  if (!(r.marker_noise_m >= 0)) t.fail("marker_noise_m", "must be ≥ 0");
   t.string("note");
   t.reject_unknown_keys();
 }
@@ -163,19 +262,24 @@ Identification parse_identification(const std::string& text, const std::string& 
   id.model = resolve_model_reference(root.required_string("model"), origin);
   id.sets = assignments(root, "set");
   if (auto t = root.table("solver")) read_solver(*t, id);
+  if (auto t = root.table("objective")) read_objective(*t, id);
+  const bool markers = id.objective == identify::ObjectiveKind::kMarkerDistance;
   auto base = root.table("base_motion");
-  if (!base) root.fail("base_motion", "is required: the measured torso motion that drives the simulation");
-  read_base_motion(*base, id);
-  auto data = root.table("data");
-  if (!data) root.fail("data", "is required: the measured sensor channels");
-  read_data(*data, id);
+  if (!base && !markers) root.fail("base_motion", "is required: the measured torso motion that drives the simulation");
+  if (base) read_base_motion(*base, id);
+  if (markers) {
+    read_quasi_static(root, id);
+  } else {
+    auto data = root.table("data");
+    if (!data) root.fail("data", "is required: the measured sensor channels");
+    read_data(*data, id);
+  }
   auto window = root.table("window");
   if (!window) root.fail("window", "is required ([window] start_s, end_s)");
   id.window_start_s = window->required_number("start_s");
   id.window_end_s = window->required_number("end_s");
   if (!(id.window_end_s > id.window_start_s)) window->fail("end_s", "must be after start_s");
   window->reject_unknown_keys();
-  if (auto t = root.table("objective")) read_objective(*t, id);
   for (TomlTable& t : root.tables("parameters")) {
     id.parameters.push_back(read_parameter(t));
     for (size_t j = 0; j + 1 < id.parameters.size(); ++j)

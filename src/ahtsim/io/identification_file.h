@@ -18,6 +18,13 @@
 //   name = "a_x"  column = "ax"  unit = "m/s^2"  simulated = "head_imu_accel_x"  sigma = 0.1
 //   [window]  start_s = 1.0  end_s = 5.0
 //   [objective]  type = "weighted"         # Eq. 3.2; or "acceleration_magnitude" (Eq. 5.2, shake_frequency_hz optional)
+//                                          # or "markers" (Eq. 4.8): then [markers], [head_load] and [fixed_base]
+//                                          # (or [base_motion]) instead of [data]:
+//   [markers]  file = "markers.trc"  axes = "xyz"
+//   [[markers.marker]]  name = "F1"  trc = "F1"  body = "skull"  position_m = [0.1, 0.06, 0.02]
+//   [head_load]  file = "load.csv"  force_x = "Fx"  force_y = "Fy"  torque_z = "Tz"  torque_unit = "N*mm"
+//                frame = "head"  point_m = [0.12, 0.065, 0.0]
+//   [fixed_base]  pose = [0.0, 0.0, 1.5708]   # x m, y m, pitch rad
 //   [[parameters]]
 //   name = "stiffness"  lower = 0.5  upper = 20.0  starts = [2.0, 4.0, 6.0]   # sd = … for sweeps
 //   [fit]  max_iterations = 100  central_differences = false  relative_step = 1e-3  threads = 0

@@ -63,6 +63,15 @@ std::string format_fit_report(const identify::IdentificationResult& r) {
   page.table({"channel", "unit", "RMSE (first)", "NRMSE % (first)", "peak diff % (first)", "RMSE (optimum)", "NRMSE % (optimum)",
               "peak diff % (optimum)"},
              rows);
+  if (!r.markers_final.markers.empty()) {
+    page.heading("Marker RMSE (Eq. 4.9)");
+    rows.clear();
+    for (size_t k = 0; k < r.markers_final.markers.size(); ++k)
+      rows.push_back({r.markers_final.markers[k], g(1e3 * r.markers_first.rmse_m[k]), g(1e3 * r.markers_final.rmse_m[k])});
+    rows.push_back({fmt::format("all {} markers, √(F / ({} n))", r.markers_final.markers.size(), r.markers_final.markers.size()),
+                    g(1e3 * r.markers_first.total_m), g(1e3 * r.markers_final.total_m)});
+    page.table({"marker", "RMSE first start (mm)", "RMSE optimum (mm)"}, rows);
+  }
   page.heading("Identifiability at the optimum (Eq. 5.3)");
   page.table({"measure", "value", "reading"},
              {{"D-optimality det(H), H = 2JᵀJ", g(id.d_optimality), "larger = better determined (unit-dependent)"},

@@ -180,6 +180,16 @@ void compute_generalized_forces(const ChainModel& c, const double* q, const doub
     w.sub_force[k] = F;
     w.sub_moment[k] = cross(w.com[b], F) - c.body[b].inertia_zz_kgm2 * w.alpha[b];
   }
+  w.head_load_force_N = Vec2::Zero();
+  if (w.head_load.active) {  // the prescribed head load (quasi-static experiments, SPEC §9)
+    const int h = c.head;
+    const ChainHeadLoad& l = w.head_load;
+    const Vec2 F = l.in_head_frame ? rotate(w, h, l.force_N) : l.force_N;  // z rotations: torque unchanged
+    w.head_load_point_m = w.origin[h] + rotate(w, h, l.point_m);
+    w.head_load_force_N = F;
+    add_point_force(h, w.head_load_point_m, F, w);
+    if (h > 0) w.sub_moment[h - 1] += l.torque_Nm;
+  }
   for (int i = 0; i < c.pairs; ++i) {
     const ChainPair& pr = c.pair[i];
     const laws::ContactSphere s2 = sphere_state(pr.surface2, w);

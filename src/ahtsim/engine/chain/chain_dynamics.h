@@ -23,8 +23,22 @@ namespace ahtsim::chain {
 using VectorN = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
 using MatrixN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDof, kMaxDof>;
 
+/// An external load on the head for one instant (motion/head_load.h), set by the caller
+/// before compute_generalized_forces / compute_forward_dynamics.
+struct ChainHeadLoad {
+  bool active = false;
+  bool in_head_frame = true;           ///< force and torque components in the head frame, else ground
+  Vec2 point_m = Vec2::Zero();         ///< point of application in the head body frame
+  Vec2 force_N = Vec2::Zero();
+  double torque_Nm = 0.0;              ///< about z
+};
+
 /// Everything computed for one (t, q, q̇): reused between calls.
 struct ChainWorkspace {
+  ChainHeadLoad head_load;  ///< input: the applied head load at this instant (inactive by default)
+  // Output: the applied head load in ground, after compute_generalized_forces.
+  Vec2 head_load_point_m = Vec2::Zero();  ///< relative to the base origin, like every position
+  Vec2 head_load_force_N = Vec2::Zero();
   // Per body (0 = base): absolute angle, rate, angular acceleration; origin and COM with
   // velocity and acceleration. "0" quantities exclude q̈ until finish_accelerations().
   std::array<double, kMaxBodies> angle, omega, alpha;

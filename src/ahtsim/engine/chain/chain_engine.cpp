@@ -16,7 +16,13 @@ using namespace chain;
 // ẏ = f(t, y) with y = (q, q̇): the chain on its base, held still while settling.
 class ChainOde final : public OdeSystem {
  public:
-  ChainOde(const ChainModel& c, const BaseMotion& base) : c_(c), base_(base), w_(c.dof) {}
+  ChainOde(const ChainModel& c, const BaseMotion& base, const HeadLoad* load) : c_(c), base_(base), load_(load), w_(c.dof) {
+    if (load_) {
+      w_.head_load.active = true;
+      w_.head_load.in_head_frame = load_->frame == LoadFrame::kHead;
+      w_.head_load.point_m = Vec2(load_->point_m[0], load_->point_m[1]);
+    }
+  }
   int dimension() const override { return 2 * c_.dof; }
   bool is_second_order() const override { return true; }
   int rhs(double t, const double* y, double* ydot) override {
@@ -25,7 +31,14 @@ class ChainOde final : public OdeSystem {
     return std::isfinite(w_.qdd.sum()) ? 0 : 1;  // > 0: CVODE retries with a smaller step
   }
   /// Forward dynamics at (t, y), leaving everything in workspace().
-  void evaluate(double t, const double* y) { compute_forward_dynamics(c_, base_at(t), y, y + c_.dof, w_); }
+  void evaluate(double t, const double* y) {
+    if (load_) {  // held at its t = 0 value while settling, like the base
+      const HeadLoadSample a = load_->at(shaking ? t : 0.0);
+      w_.head_load.force_N = Vec2(a.force_x_N, a.force_y_N);
+      w_.head_load.torque_Nm = a.torque_z_Nm;
+    }
+    compute_forward_dynamics(c_, base_at(t), y, y + c_.dof, w_);
+  }
   /// The base's kinematics, cached for the last time asked: CVODE evaluates f many times at
   /// one t (Newton iterations, Jacobian columns).
   const BaseKinematics& base_at(double t) {
@@ -41,6 +54,7 @@ class ChainOde final : public OdeSystem {
  private:
   const ChainModel& c_;
   const BaseMotion& base_;
+  const HeadLoad* load_;
   ChainWorkspace w_;
   BaseKinematics cached_base_;
   double cached_time_ = std::nan("");
@@ -78,6 +92,10 @@ void observe(const ChainModel& c, ChainOde& ode, double t, const double* y, Obse
     fx -= px, fy -= py;
     mz -= w.com[b].x() * py - w.com[b].y() * px + c.body[b].inertia_zz_kgm2 * w.alpha[b];
   }
+  // An applied head load is carried by the base too (Newton–Euler of everything it carries).
+  const Vec2& F = w.head_load_force_N;
+  fx += F.x(), fy += F.y();
+  mz += w.head_load_point_m.x() * F.y() - w.head_load_point_m.y() * F.x() + (w.head_load.active ? w.head_load.torque_Nm : 0.0);
   o.load_on_base = {fx, fy, mz};
 }
 
@@ -95,7 +113,7 @@ RunResult ChainEngine::run(const Model& m, const BaseMotion& base, const Protoco
   r.base_motion = base.describe();
   r.stats.integrator = "cvode-bdf";
   r.stats.accuracy = o.accuracy;
-  ChainOde ode(c, base);
+  ChainOde ode(c, base, p.head_load.get());
   CvodeSolver solver(ode, o.accuracy, o.internal_step_limit);
   Recorder rec(m, p);
   Observation obs(m);

@@ -113,6 +113,11 @@ void observe(const Model& m, const SimbodySystem& sys, const State& s, Observati
     fx -= p[0], fy -= p[1];
     mz -= r[0] * p[1] - r[1] * p[0] + body.inertia_kgm2[2] * sys.mobods[b].getBodyAngularAcceleration(s)[2];
   }
+  // An applied head load is carried by the base too (Newton–Euler of everything it carries).
+  const GroundLoad ext = head_load_in_ground(m, sys, s);
+  const SimTK::Vec3 r_ext = ext.point - origin;
+  fx += ext.force[0], fy += ext.force[1];
+  mz += r_ext[0] * ext.force[1] - r_ext[1] * ext.force[0] + ext.torque[2];
   o.load_on_base = {fx, fy, mz};
 }
 
@@ -142,7 +147,7 @@ RunResult SimbodyEngine::run(const Model& m, const BaseMotion& base, const Proto
   r.base_motion = base.describe();
   r.stats.integrator = to_string(o.integrator);
   r.stats.accuracy = o.accuracy;
-  SimbodySystem sys(m, base);
+  SimbodySystem sys(m, base, p.head_load.get());
   State state = sys.make_state(m, -p.settle_duration_s);
   Recorder rec(m, p);
   Observation obs(m);

@@ -60,6 +60,24 @@ class JointLawsImpl : public Force::Custom::Implementation {
   std::vector<MobilizedBody> mobods_;
 };
 
+// The prescribed head load (motion/head_load.h) as a force element on the head body.
+class HeadLoadImpl : public Force::Custom::Implementation {
+ public:
+  HeadLoadImpl(const Model& model, const SimbodySystem& sys) : model_(model), sys_(sys) {}
+  void calcForce(const State& s, Vector_<SpatialVec>& body_forces, Vector_<SimTK::Vec3>&, Vector&) const override {
+    const GroundLoad l = head_load_in_ground(model_, sys_, s);
+    const MobilizedBody& head = sys_.mobods[model_.head_index];
+    const HeadLoad& load = *sys_.head_load;
+    head.applyForceToBodyPoint(s, v3(load.point_m), l.force, body_forces);
+    head.applyBodyTorque(s, l.torque, body_forces);
+  }
+  Real calcPotentialEnergy(const State&) const override { return 0; }
+
+ private:
+  const Model& model_;
+  const SimbodySystem& sys_;
+};
+
 // A ScalarFunction of one argument as a SimTK::Function (OpenSim's FunctionAdapter role).
 class EvaluatorFunction : public SimTK::Function {
  public:
@@ -174,7 +192,24 @@ Transform to_transform(const FrameOffset& f) {
   return Transform(R, v3(f.position_m));
 }
 
-SimbodySystem::SimbodySystem(const Model& m, const BaseMotion& base) : mobods(m.bodies.size()), joint_mobods(m.joints.size()) {
+GroundLoad head_load_in_ground(const Model& m, const SimbodySystem& sys, const State& s) {
+  GroundLoad g;
+  if (!sys.head_load) return g;
+  const HeadLoad& load = *sys.head_load;
+  const HeadLoadSample a = load.at(sys.phase->shaking ? s.getTime() : 0.0);
+  const MobilizedBody& head = sys.mobods[m.head_index];
+  SimTK::Vec3 f(a.force_x_N, a.force_y_N, 0), t(0, 0, a.torque_z_Nm);
+  if (load.frame == LoadFrame::kHead) {
+    const Rotation& R_GH = head.getBodyRotation(s);
+    f = R_GH * f, t = R_GH * t;
+  }
+  g.force = f, g.torque = t;
+  g.point = head.findStationLocationInGround(s, v3(load.point_m));
+  return g;
+}
+
+SimbodySystem::SimbodySystem(const Model& m, const BaseMotion& base, const HeadLoad* load)
+    : mobods(m.bodies.size()), joint_mobods(m.joints.size()), head_load(load) {
   system.setUseUniformBackground(true);
   Force::Gravity(forces, matter, UnitVec3(v3(m.gravity_mps2)), SimTK::Vec3(v3(m.gravity_mps2)).norm());
   MobilizedBody::Planar base_mb(matter.Ground(), Transform(), SimTK::Body::Rigid(to_mass_properties(m.bodies[m.base_index])), Transform());
@@ -197,6 +232,7 @@ SimbodySystem::SimbodySystem(const Model& m, const BaseMotion& base) : mobods(m.
   Force::Custom(forces, new JointLawsImpl(m, joint_mobods));
   if (!m.expression_forces.empty() || !m.limit_forces.empty())
     Force::Custom(forces, new CoordinateForcesImpl(m, joint_mobods));
+  if (head_load) Force::Custom(forces, new HeadLoadImpl(m, *this));
   for (const Bushing& b : m.bushings) {
     const SimTK::Vec3& kr = v3(b.rotational_stiffness_Nm_per_rad), kt = v3(b.translational_stiffness_N_per_m);
     const SimTK::Vec3& dr = v3(b.rotational_damping_Nms_per_rad), dt = v3(b.translational_damping_Ns_per_m);

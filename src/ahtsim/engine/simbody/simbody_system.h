@@ -9,6 +9,7 @@
 
 #include "ahtsim/model/model.h"
 #include "ahtsim/motion/base_motion.h"
+#include "ahtsim/motion/head_load.h"
 
 namespace ahtsim {
 
@@ -27,14 +28,25 @@ struct SimbodySystem {
   std::vector<SimTK::MobilizedBody> joint_mobods;  ///< per model joint (its child's mobod)
   std::unique_ptr<BasePhase> phase = std::make_unique<BasePhase>();
 
-  /// Builds the system; `base` must outlive it.
-  SimbodySystem(const Model& model, const BaseMotion& base);
+  const HeadLoad* head_load = nullptr;  ///< applied to the head body, or none
+
+  /// Builds the system; `base` (and `head_load`, when given) must outlive it.
+  SimbodySystem(const Model& model, const BaseMotion& base, const HeadLoad* head_load = nullptr);
   SimbodySystem(const SimbodySystem&) = delete;
   SimbodySystem& operator=(const SimbodySystem&) = delete;
 
   /// Default state with every coordinate at its default value, at time `time_s`.
   SimTK::State make_state(const Model& model, double time_s) const;
 };
+
+/// The applied head load at state `s` in ground: force (N), its point of application (m)
+/// and torque (N·m); zero without a head load. Settling (t < 0) holds the load at t = 0.
+struct GroundLoad {
+  SimTK::Vec3 force{0};
+  SimTK::Vec3 point{0};
+  SimTK::Vec3 torque{0};
+};
+GroundLoad head_load_in_ground(const Model& model, const SimbodySystem& sys, const SimTK::State& s);
 
 /// Simbody mass properties (inertia about the body origin) from a Body (inertia about COM).
 SimTK::MassProperties to_mass_properties(const Body& body);
