@@ -108,6 +108,45 @@ TEST_F(QuasiStatic, ObjectiveIsTheSumOfSquaredMarkerDistances) {
   EXPECT_EQ(markers, 6u);
 }
 
+TEST_F(QuasiStatic, PrescribedStillTorsoEqualsTheFixedOne) {
+  // [base_motion] with a constant measured pose drives the torso exactly like [fixed_base].
+  Identification fixed = io::read_identification_file(write("qs.toml"));
+  fixed.synthetic.rate_hz = 20.0;
+  write_synthetic_data(fixed);
+  std::ofstream(dir_ / "still.csv") << "time,x,y,pitch\n0,0,0,1.5707963267948966\n8,0,0,1.5707963267948966\n16,0,0,1.5707963267948966\n";
+  std::string t = text_;
+  const size_t from = t.find("\n[fixed_base]"), to = t.find("\n[window]");
+  ASSERT_LT(from, to);
+  t.replace(from, to - from, "\n[base_motion]\nfile = \"still.csv\"\ncutoff_hz = 5.0\n");
+  std::ofstream(dir_ / "prescribed.toml") << t;
+  const Identification prescribed = io::read_identification_file((dir_ / "prescribed.toml").string());
+  const std::vector<double> theta = {0.3, 15.0, 10.0};
+  std::vector<double> a, b;
+  ASSERT_TRUE(prepare_objective(fixed).evaluate(theta, a));
+  ASSERT_TRUE(prepare_objective(prescribed).evaluate(theta, b));
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) ASSERT_NEAR(a[i], b[i], 1e-6) << i;
+}
+
+TEST_F(QuasiStatic, ChainAndSimbodyAgreeUnderTheHeadLoad) {
+  // A second engine: the lamb under the example's load, Simbody's general multibody code
+  // against the chain engine's planar equations; the model markers agree to 0.01 mm.
+  Identification id = io::read_identification_file(write("qs.toml"));
+  id.synthetic.rate_hz = 10.0;
+  write_synthetic_data(id);
+  id.engine = "chain";
+  const SimulatedChannels chain = prepare_objective(id).simulate({0.3, 15.0, 10.0});
+  id.engine = "simbody";
+  const SimulatedChannels simbody = prepare_objective(id).simulate({0.3, 15.0, 10.0});
+  ASSERT_TRUE(chain.ok && simbody.ok);
+  EXPECT_EQ(chain.run.engine, "chain");
+  EXPECT_EQ(simbody.run.engine, "simbody");
+  double worst = 0;
+  for (size_t c = 0; c < chain.channels.size(); ++c)
+    for (size_t i = 0; i < chain.channels[c].size(); ++i) worst = std::max(worst, std::abs(chain.channels[c][i] - simbody.channels[c][i]));
+  EXPECT_LT(worst, 1e-5);  // measured: 1.7e-7 m
+}
+
 TEST_F(QuasiStatic, RecoversLambStiffnessFromSpreadStarts) {
   Identification id = io::read_identification_file(write("qs.toml"));
   id.synthetic.rate_hz = 25.0;  // fewer frames than the example's 100 Hz: a faster test
@@ -157,6 +196,13 @@ TEST_F(QuasiStatic, BadFilesNameFileFieldAndValue) {
     prepare_objective(io::read_identification_file(write("mm.toml", "name = \"F6\"\nbody = \"skull\"\nposition_m = [0.12, 0.04, 0.0]", "name = \"F6\"")));
   });
   EXPECT_NE(model_marker.find("markers.marker (F6): model 'lamb1' has no marker 'F6'"), std::string::npos) << model_marker;
+  std::string no_base = text_;
+  const size_t from = no_base.find("\n[fixed_base]"), to = no_base.find("\n[window]");
+  ASSERT_LT(from, to);
+  no_base.erase(from, to - from);
+  const std::string base = error_of([&] { io::parse_identification(no_base, "nb.toml"); });
+  EXPECT_NE(base.find("nb.toml"), std::string::npos) << base;
+  EXPECT_NE(base.find("fixed_base: is required"), std::string::npos) << base;
   // The CLI: a non-zero exit and no output directory.
   const fs::path out = dir_ / "out";
   const auto r = testing::run_cli("identify " + write("cli.toml", "torque_z = \"Tz\"", "torque_z = \"Mz\"") + " --out " + out.string());

@@ -19,11 +19,6 @@
 namespace ahtsim::identify {
 namespace {
 
-void require_file(const std::string& path, const std::string& origin, const std::string& key) {
-  if (!std::filesystem::is_regular_file(path))
-    throw Error(origin + ": " + key + ": data file '" + path + "' does not exist");
-}
-
 bool is_storage_file(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
   return ext == ".sto" || ext == ".mot";

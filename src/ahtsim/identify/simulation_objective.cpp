@@ -15,12 +15,12 @@
 #include "ahtsim/numerics/resample.h"
 
 namespace ahtsim::identify {
-namespace {
-
 void require_file(const std::string& path, const std::string& origin, const std::string& key) {
   if (!std::filesystem::is_regular_file(path))
     throw Error(origin + ": " + key + ": data file '" + path + "' does not exist");
 }
+
+namespace {
 
 MeasuredData load_data(const Identification& id) {
   require_file(id.data_file, id.origin, "data.file");

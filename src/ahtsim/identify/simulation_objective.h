@@ -111,6 +111,9 @@ class SimulationObjective final : public ResidualFunction {
   double period_frequency_hz_ = 0.0;
 };
 
+/// Throws ahtsim::Error "origin: key: data file 'path' does not exist" unless `path` is a file.
+void require_file(const std::string& path, const std::string& origin, const std::string& key);
+
 /// Loads and checks everything; throws ahtsim::Error naming the file and field.
 SimulationObjective prepare_objective(const Identification& id);
 

@@ -167,6 +167,8 @@ void read_quasi_static(TomlTable& root, Identification& id) {
   if (auto fixed = root.table("fixed_base")) {
     if (!id.base_motion_file.empty()) fixed->fail("pose", "give [base_motion] or [fixed_base], not both");
     read_fixed_base(*fixed, id);
+  } else if (id.base_motion_file.empty()) {
+    root.fail("fixed_base", "is required by objective type = \"markers\" without [base_motion]: the torso's pose in the marker frame");
   }
   if (root.has("data")) root.fail("data", "objective type = \"markers\" compares markers ([markers]), not IMU channels");
 }
