@@ -21,6 +21,7 @@
 #include "ahtsim/identify/synthetic.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/identification_file.h"
+#include "../io/temp_file.h"
 #include "../support/run_command.h"
 
 namespace ahtsim::identify {
@@ -28,14 +29,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using ahtsim_test::error_of;
 
 Channel marker_channel(const std::string& marker, int axis) {
   Channel c;

@@ -82,6 +82,15 @@ void read_objective(TomlTable& t, Identification& id) {
   t.reject_unknown_keys();
 }
 
+// Three finite numbers at `key`; `missing` says what is expected.
+std::array<double, 3> three_numbers(TomlTable& t, const std::string& key, const std::string& missing) {
+  const std::vector<double> p = t.numbers(key).value_or(std::vector<double>{});
+  if (p.size() != 3) t.fail(key, missing);
+  for (double v : p)
+    if (!std::isfinite(v)) t.fail(key, "must be finite");
+  return {p[0], p[1], p[2]};
+}
+
 // The quasi-static marker objective (Eq. 4.8): [markers], [head_load], [fixed_base].
 // One channel per mapped marker and axis (σ = 1 m: the objective is Σ d² in m²).
 void read_markers(TomlTable& t, Identification& id) {
@@ -96,12 +105,7 @@ void read_markers(TomlTable& t, Identification& id) {
     mk.body = m.string("body").value_or("");
     if (!mk.body.empty() || m.has("position_m")) {
       if (mk.body.empty()) m.fail("body", "is required with position_m (the body the marker is fixed on)");
-      const std::vector<double> p = m.numbers("position_m").value_or(std::vector<double>{});
-      if (p.size() != 3) m.fail("position_m", "is required with body: [x, y, z] in the body frame (m)");
-      for (int k = 0; k < 3; ++k) {
-        if (!std::isfinite(p[k])) m.fail("position_m", "must be finite");
-        mk.position_m[k] = p[k];
-      }
+      mk.position_m = three_numbers(m, "position_m", "is required with body: [x, y, z] in the body frame (m)");
     }
     m.reject_unknown_keys();
     for (const auto& other : q.markers)
@@ -138,22 +142,12 @@ void read_head_load(TomlTable& t, Identification& id) {
   if (!t.has("frame")) t.fail("frame", "is required: \"head\" (components in the head body frame, a load cell on the skull) or \"ground\"");
   q.load_frame = t.required_string("frame");
   if (q.load_frame != "head" && q.load_frame != "ground") t.fail("frame", "\"" + q.load_frame + "\" is not head or ground");
-  const std::vector<double> p = t.numbers("point_m").value_or(std::vector<double>{});
-  if (p.size() != 3) t.fail("point_m", "is required: [x, y, z] of the point of application in the head body frame (m)");
-  for (int k = 0; k < 3; ++k) {
-    if (!std::isfinite(p[k])) t.fail("point_m", "must be finite");
-    q.load_point_m[k] = p[k];
-  }
+  q.load_point_m = three_numbers(t, "point_m", "is required: [x, y, z] of the point of application in the head body frame (m)");
   t.reject_unknown_keys();
 }
 
 void read_fixed_base(TomlTable& t, Identification& id) {
-  const std::vector<double> p = t.numbers("pose").value_or(std::vector<double>{});
-  if (p.size() != 3) t.fail("pose", "is required: [x (m), y (m), pitch (rad)] of the torso in the marker (lab) frame");
-  for (int k = 0; k < 3; ++k) {
-    if (!std::isfinite(p[k])) t.fail("pose", "must be finite");
-    id.quasi_static.fixed_base_pose[k] = p[k];
-  }
+  id.quasi_static.fixed_base_pose = three_numbers(t, "pose", "is required: [x (m), y (m), pitch (rad)] of the torso in the marker (lab) frame");
   t.reject_unknown_keys();
 }
 
