@@ -39,7 +39,8 @@ std::optional<Axis> axis_from_string(const std::string& text) {
 }
 
 bool operator==(const ScalarFunction& a, const ScalarFunction& b) {
-  return a.kind == b.kind && a.coefficients == b.coefficients && a.x == b.x && a.y == b.y && a.inner == b.inner;
+  return a.kind == b.kind && a.coefficients == b.coefficients && a.x == b.x && a.y == b.y && a.inner == b.inner &&
+         a.half_order == b.half_order && a.error_variance == b.error_variance && a.weights == b.weights;
 }
 
 bool coordinate_is_rotation(const Joint& j, size_t index) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <utility>
 
 #include <SimTKmath.h>
 
@@ -14,16 +15,16 @@ struct GcvSpline::Impl {
   SimTK::Spline_<SimTK::Real> spline;
 };
 
-GcvSpline::GcvSpline(const std::vector<double>& t, const std::vector<double>& y, int degree,
-                     double error_variance) {
+namespace {
+
+// The checks shared by every way of making the spline; returns the points as SimTK vectors.
+std::pair<SimTK::Vector, SimTK::Vector> checked_points(const std::vector<double>& t, const std::vector<double>& y,
+                                                       int degree, const char* what) {
   if (degree < 1 || degree % 2 == 0)
     throw Error(fmt::format("GCV spline: degree {} must be a positive odd number", degree));
-  if (t.size() != y.size())
-    throw Error(fmt::format("GCV spline: {} times for {} values", t.size(), y.size()));
+  if (t.size() != y.size()) throw Error(fmt::format("GCV spline: {} times for {} {}", t.size(), y.size(), what));
   if (t.size() < static_cast<size_t>(degree) + 1)
     throw Error(fmt::format("GCV spline: {} points, at least {} needed for degree {}", t.size(), degree + 1, degree));
-  if (!(error_variance >= 0) || !std::isfinite(error_variance))
-    throw Error(fmt::format("GCV spline: error variance {} must be ≥ 0", error_variance));
   SimTK::Vector x(static_cast<int>(t.size())), v(static_cast<int>(t.size()));
   for (size_t i = 0; i < t.size(); ++i) {
     if (!std::isfinite(t[i]) || !std::isfinite(y[i]))
@@ -33,10 +34,48 @@ GcvSpline::GcvSpline(const std::vector<double>& t, const std::vector<double>& y,
     x[static_cast<int>(i)] = t[i];
     v[static_cast<int>(i)] = y[i];
   }
+  return {x, v};
+}
+
+}  // namespace
+
+GcvSpline::GcvSpline(const std::vector<double>& t, const std::vector<double>& y, int degree,
+                     double error_variance) {
+  if (!(error_variance >= 0) || !std::isfinite(error_variance))
+    throw Error(fmt::format("GCV spline: error variance {} must be ≥ 0", error_variance));
+  const auto [x, v] = checked_points(t, y, degree, "values");
   impl_ = std::make_unique<Impl>(
       Impl{SimTK::SplineFitter<SimTK::Real>::fitFromErrorVariance(degree, x, v, error_variance).getSpline()});
   first_ = t.front();
   last_ = t.back();
+  degree_ = degree;
+}
+
+GcvSpline GcvSpline::fit_by_cross_validation(const std::vector<double>& t, const std::vector<double>& y, int degree) {
+  const auto [x, v] = checked_points(t, y, degree, "values");
+  GcvSpline s;
+  s.impl_ = std::make_unique<Impl>(Impl{SimTK::SplineFitter<SimTK::Real>::fitFromGCV(degree, x, v).getSpline()});
+  s.first_ = t.front();
+  s.last_ = t.back();
+  s.degree_ = degree;
+  return s;
+}
+
+GcvSpline GcvSpline::from_control_points(const std::vector<double>& knots, const std::vector<double>& c, int degree) {
+  const auto [x, v] = checked_points(knots, c, degree, "coefficients");
+  GcvSpline s;
+  s.impl_ = std::make_unique<Impl>(Impl{SimTK::Spline_<SimTK::Real>(degree, x, v)});
+  s.first_ = knots.front();
+  s.last_ = knots.back();
+  s.degree_ = degree;
+  return s;
+}
+
+std::vector<double> GcvSpline::control_point_values() const {
+  const SimTK::Vector& c = impl_->spline.getControlPointValues();
+  std::vector<double> out(static_cast<size_t>(c.size()));
+  for (int i = 0; i < c.size(); ++i) out[static_cast<size_t>(i)] = c[i];
+  return out;
 }
 
 GcvSpline::~GcvSpline() = default;

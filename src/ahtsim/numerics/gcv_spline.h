@@ -25,19 +25,35 @@ class GcvSpline {
   GcvSpline(const std::vector<double>& times, const std::vector<double>& values, int degree = 5,
             double error_variance = 0.0);
   ~GcvSpline();
+  /// SplineFitter::fitFromGCV(degree, t, y) — GCVSPL mode 2, the smoothing chosen by
+  /// minimising the generalized cross-validation function (OpenSim's GCVSpline with a
+  /// negative error_variance). Same checks as the constructor.
+  static GcvSpline fit_by_cross_validation(const std::vector<double>& times, const std::vector<double>& values,
+                                           int degree);
+  /// The spline SimTK::Spline_(degree, x, c) of already fitted GCVSPL coefficients c
+  /// (Simbody's "control point values", which are what OpenSim's GCVSpline stores as
+  /// <coefficients>). Throws ahtsim::Error for sizes that differ, fewer than degree + 1
+  /// knots, knots not strictly increasing, non-finite numbers or a bad degree.
+  static GcvSpline from_control_points(const std::vector<double>& knots, const std::vector<double>& control_values,
+                                       int degree);
   GcvSpline(GcvSpline&&) noexcept;
   GcvSpline& operator=(GcvSpline&&) noexcept;
 
   double value(double t) const;
   /// d^order s / dt^order (order ≥ 1).
   double derivative(double t, int order) const;
+  /// The spline's GCVSPL coefficients (SimTK::Spline_::getControlPointValues).
+  std::vector<double> control_point_values() const;
+  int degree() const { return degree_; }
   double first_time() const { return first_; }
   double last_time() const { return last_; }
 
  private:
   struct Impl;
+  GcvSpline() = default;
   std::unique_ptr<Impl> impl_;
   double first_ = 0, last_ = 0;
+  int degree_ = 0;
 };
 
 /// `times` and `columns` resampled on t_0 + k·step (k = 0 … while ≤ t_last) by the quintic

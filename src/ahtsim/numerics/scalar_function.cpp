@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "ahtsim/error.h"
+#include "ahtsim/numerics/gcv_spline.h"
 
 namespace ahtsim::numerics {
 namespace {
@@ -74,6 +75,20 @@ double polynomial(const std::vector<double>& a, double x, int order) {
   return v;
 }
 
+// OpenSim's GCVSpline as a Simbody spline (see the header for which properties define it).
+GcvSpline gcv_spline(const ScalarFunction& f) {
+  if (f.half_order < 1 || f.half_order > 4)
+    throw Error("a GCV spline needs half_order 1 (linear), 2 (cubic), 3 (quintic) or 4 (heptic), not " +
+                std::to_string(f.half_order));
+  const int degree = 2 * f.half_order - 1;
+  if (!f.y.empty()) {
+    if (f.error_variance < 0) return GcvSpline::fit_by_cross_validation(f.x, f.y, degree);
+    return GcvSpline(f.x, f.y, degree, f.error_variance);
+  }
+  if (f.coefficients.empty()) throw Error("a GCV spline needs its data points (y) or its fitted coefficients");
+  return GcvSpline::from_control_points(f.x, f.coefficients, degree);
+}
+
 }  // namespace
 
 FunctionEvaluator::FunctionEvaluator(const ScalarFunction& f) : f_(f) {
@@ -101,6 +116,7 @@ FunctionEvaluator::FunctionEvaluator(const ScalarFunction& f) : f_(f) {
         if (!(f.x[i] > f.x[i - 1])) throw Error("spline abscissae must increase strictly (x[" + std::to_string(i) + "])");
       fmm_spline(f.x, f.y, b_, c_, d_);
       break;
+    case FunctionKind::kGcvSpline: gcv_ = std::make_shared<const GcvSpline>(gcv_spline(f)); break;
   }
 }
 
@@ -137,6 +153,8 @@ double FunctionEvaluator::operator()(double x, int order) const {
     case FunctionKind::kMultiplier: return a[0] * (*inner_)(x, order);
     case FunctionKind::kSimmSpline:
     case FunctionKind::kNaturalCubicSpline: return spline(x, order);
+    case FunctionKind::kGcvSpline:
+      return order == 0 ? gcv_->value(x) : order > gcv_->degree() ? 0.0 : gcv_->derivative(x, order);
   }
   return 0.0;
 }

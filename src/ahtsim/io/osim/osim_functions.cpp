@@ -1,5 +1,6 @@
 #include "ahtsim/io/osim/osim_functions.h"
 
+#include <cmath>
 #include <cstring>
 
 #include "ahtsim/io/osim/osim_text.h"
@@ -16,6 +17,39 @@ bool is_function_type(const char* name) {
     if (std::strcmp(name, k) == 0) return true;
   const size_t n = std::strlen(name);
   return n > 8 && std::strcmp(name + n - 8, "Function") == 0;
+}
+
+// OpenSim's GCVSpline properties (OpenSim/Common/GCVSpline.cpp): half_order, error_variance
+// (default 0), x, y, weights, coefficients. Checked here so that errors name the element;
+// which of them define the function: numerics/scalar_function.h.
+ScalarFunction read_gcv_spline(const XmlDocument& doc, const pugi::xml_node& e) {
+  ScalarFunction f;
+  f.kind = FunctionKind::kGcvSpline;
+  const double half_order = doc.number(e, "half_order", 0.0);
+  if (half_order != std::floor(half_order) || half_order < 1 || half_order > 4)
+    doc.fail(e, "<half_order> must be 1 (linear), 2 (cubic), 3 (quintic) or 4 (heptic), not " + number_text(half_order));
+  f.half_order = static_cast<int>(half_order);
+  f.error_variance = doc.number(e, "error_variance", 0.0);
+  f.x = doc.numbers(e, "x");
+  f.y = doc.numbers(e, "y");
+  f.coefficients = doc.numbers(e, "coefficients");
+  f.weights = doc.numbers(e, "weights");
+  const size_t n = f.x.size(), order = 2 * static_cast<size_t>(f.half_order);
+  if (n < order)
+    doc.fail(e, "a GCVSpline of half_order " + std::to_string(f.half_order) + " needs at least " +
+                    std::to_string(order) + " <x> values, the file gives " + std::to_string(n));
+  for (size_t i = 1; i < n; ++i)
+    if (!(f.x[i] > f.x[i - 1])) doc.fail(e, "<x> must increase strictly (value " + std::to_string(i + 1) + ")");
+  auto as_many = [&](const std::vector<double>& v, const char* what) {
+    if (!v.empty() && v.size() != n)
+      doc.fail(e, std::string("<") + what + "> holds " + std::to_string(v.size()) + " values for " + std::to_string(n) +
+                      " <x> values");
+  };
+  as_many(f.y, "y");
+  as_many(f.coefficients, "coefficients");
+  as_many(f.weights, "weights");
+  if (f.y.empty() && f.coefficients.empty()) doc.fail(e, "a GCVSpline needs its data points <y> or its <coefficients>");
+  return f;
 }
 
 ScalarFunction read_element(const XmlDocument& doc, const pugi::xml_node& e) {
@@ -52,12 +86,11 @@ ScalarFunction read_element(const XmlDocument& doc, const pugi::xml_node& e) {
     if (!inner) doc.fail(e, "a MultiplierFunction needs the function it scales");
     f.inner = {*inner};
   } else if (type == "GCVSpline") {
-    doc.fail(e, "unsupported function GCVSpline: ahtsim does not evaluate Woltring's GCV spline coefficients "
-                "(resample it as a SimmSpline)");
+    f = read_gcv_spline(doc, e);
   } else {
     doc.fail(e, "unsupported function type " + type +
                     " (supported: Constant, LinearFunction, PolynomialFunction, SimmSpline, NaturalCubicSpline, "
-                    "MultiplierFunction, Sine)");
+                    "MultiplierFunction, Sine, GCVSpline)");
   }
   return f;
 }
@@ -110,6 +143,17 @@ void write_function(pugi::xml_node parent, const ScalarFunction& f, const char* 
       add(n, "omega", number_text(a[1]));
       add(n, "phase", number_text(a[2]));
       add(n, "offset", number_text(a[3]));
+      break;
+    }
+    case FunctionKind::kGcvSpline: {
+      auto n = parent.append_child("GCVSpline");
+      n.append_attribute("name") = name;
+      add(n, "half_order", std::to_string(f.half_order));
+      add(n, "error_variance", number_text(f.error_variance));
+      add(n, "x", numbers_text(f.x));
+      if (!f.y.empty()) add(n, "y", numbers_text(f.y));
+      if (!f.weights.empty()) add(n, "weights", numbers_text(f.weights));
+      if (!f.coefficients.empty()) add(n, "coefficients", numbers_text(a));
       break;
     }
     case FunctionKind::kMultiplier: {

@@ -1,6 +1,6 @@
 #pragma once
 // OpenSim Function elements (Constant, LinearFunction, PolynomialFunction, SimmSpline,
-// NaturalCubicSpline, MultiplierFunction, Sine) to ScalarFunction, and back.
+// NaturalCubicSpline, MultiplierFunction, Sine, GCVSpline) to ScalarFunction, and back.
 #include <optional>
 
 #include "ahtsim/io/osim/osim_xml.h"
