@@ -2,6 +2,8 @@
 // (file, line, element) with a non-zero exit for bad setups.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <string>
 
 #include "io/temp_file.h"
@@ -23,12 +25,14 @@ TEST(IkIdCli, BadSetupsFailWithFileAndLine) {
   const auto r = run_cli("ik " + broken.path());
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find(broken.path() + ":3: malformed XML"), std::string::npos) << r.output;
-  const TempFile loads("loads.xml",
-                       "<OpenSimDocument><InverseDynamicsTool><model_file>m.osim</model_file>\n"
-                       "<external_loads_file>grf.xml</external_loads_file></InverseDynamicsTool></OpenSimDocument>");
-  const auto e = run_cli("id " + loads.path());
+  // A missing external loads file is an error naming it (and nothing is solved without it).
+  const std::string model = std::string(AHTSIM_SHARED_DATA_DIR) + "/opensim-models/double_pendulum.osim";
+  const TempFile loads("loads.xml", "<OpenSimDocument><InverseDynamicsTool><model_file>" + model +
+                                        "</model_file>\n<external_loads_file>/nonexistent/grf.xml</external_loads_file>"
+                                        "</InverseDynamicsTool></OpenSimDocument>");
+  const auto e = run_cli("id " + loads.path() + " --out /tmp/never.sto");
   EXPECT_NE(e.exit_code, 0);
-  EXPECT_NE(e.output.find("external_loads_file"), std::string::npos) << e.output;
+  EXPECT_NE(e.output.find(std::filesystem::exists(model) ? "/nonexistent/grf.xml" : model), std::string::npos) << e.output;
   const TempFile missing_model("ik.xml",
                                "<OpenSimDocument><InverseKinematicsTool><model_file>/nonexistent/m.osim</model_file>\n"
                                "<marker_file>m.trc</marker_file></InverseKinematicsTool></OpenSimDocument>");

@@ -18,6 +18,7 @@
 #include "ahtsim/numerics/butterworth_lowpass.h"
 #include "ahtsim/numerics/gcv_spline.h"
 #include "ahtsim/numerics/reflection_pad.h"
+#include "ahtsim/tools/external_loads.h"
 #include "ahtsim/tools/model_coordinates.h"
 
 namespace ahtsim::tools {
@@ -164,6 +165,13 @@ IdSolution solve_inverse_dynamics(const Model& model, const TimeSeries& coordina
     for (ForceIndex fx(0); fx < sys.forces.getNumForces(); ++fx)
       if (!Force::Gravity::isInstanceOf(sys.forces.getForce(fx))) sys.forces.setForceIsDisabled(s, fx, true);
   const std::vector<double> times = solve_times(prep, problem.time_range_s);
+  if (const auto& el = problem.external_loads) {
+    out.notes.insert(out.notes.end(), el->notes.begin(), el->notes.end());
+    if (!times.empty() && (times.front() < el->data_first_s - 1e-9 || times.back() > el->data_last_s + 1e-9))
+      out.notes.push_back(fmt::format("the external load data span [{}, {}] s, the solve times [{}, {}] s: the loads are "
+                                      "extrapolated outside (as OpenSim's splines do)",
+                                      el->data_first_s, el->data_last_s, times.front(), times.back()));
+  }
   for (size_t k = 0; k < times.size(); ++k) {
     const double t = times[k];
     s.setTime(t);
@@ -179,8 +187,10 @@ IdSolution solve_inverse_dynamics(const Model& model, const TimeSeries& coordina
     sys.system.prescribe(s);
     sys.system.realize(s, Stage::Dynamics);
     Vector residual;
-    sys.matter.calcResidualForceIgnoringConstraints(s, sys.system.getMobilityForces(s, Stage::Dynamics),
-                                                    sys.system.getRigidBodyForces(s, Stage::Dynamics), udot, residual);
+    Vector_<SpatialVec> body_forces = sys.system.getRigidBodyForces(s, Stage::Dynamics);
+    if (problem.external_loads) apply_external_loads(*problem.external_loads, sys, s, t, body_forces);
+    sys.matter.calcResidualForceIgnoringConstraints(s, sys.system.getMobilityForces(s, Stage::Dynamics), body_forces, udot,
+                                                    residual);
     out.generalized_forces.time_s.push_back(t);
     for (size_t i = 0; i < coords.size(); ++i) {
       const MobilizedBody& mb = sys.joint_mobods[coords[i].joint];

@@ -22,9 +22,13 @@
 // Then at each time Simbody's SimbodyMatterSubsystem::calcResidualForceIgnoringConstraints
 // with the applied forces of the system (gravity, the model's joint laws and contacts) gives
 // τ, exactly as OpenSim's InverseDynamicsSolver does. The base is prescribed by the model's
-// base pose (held still).
+// base pose (held still). External loads (an external_loads_file, tools/external_loads.h)
+// are added to the applied body forces at each time, so τ = τ_without − Jᵀ·F; like OpenSim's
+// ExternalForces (not members of the model's ForceSet) they are never removed by
+// forces_to_exclude.
 #include <array>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,12 +38,15 @@
 
 namespace ahtsim::tools {
 
+struct ExternalLoadSet;
+
 struct IdProblem {
   double lowpass_cutoff_hz = -1.0;  ///< < 0: no filter
   std::optional<std::array<double, 2>> time_range_s;
   /// OpenSim's forces_to_exclude: "All" (every force but gravity), group names that match
   /// nothing ahtsim imports ("Muscles", "Actuators"), or names of joint laws.
   std::vector<std::string> forces_to_exclude;
+  std::shared_ptr<const ExternalLoadSet> external_loads;  ///< none when null
 };
 
 struct IdSolution {

@@ -11,6 +11,7 @@
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/io/sto_file.h"
+#include "ahtsim/tools/external_loads.h"
 #include "ahtsim/tools/opensim_motion.h"
 #include "ahtsim/version.h"
 
@@ -19,10 +20,14 @@ namespace ahtsim::tools {
 IdToolRun run_id_tool(const IdToolSettings& st, const std::function<void(size_t, size_t)>& progress) {
   IdToolRun run;
   run.setup = io::osim::read_id_setup(st.setup);
-  if (run.setup.external_loads_file)
-    throw Error(fmt::format("{}: external_loads_file '{}' is not supported yet (ahtsim would solve without those loads)",
-                            st.setup, *run.setup.external_loads_file));
   run.model = io::load_model(run.setup.model_file);
+  if (run.setup.external_loads_file) {
+    // OpenSim runs the tool in the setup file's folder: a relative datafile is looked for there first.
+    const std::string folder = std::filesystem::path(st.setup).parent_path().string();
+    run.external_loads_path = *run.setup.external_loads_file;
+    run.problem.external_loads =
+        std::make_shared<const ExternalLoadSet>(read_external_loads_for(run.model, *run.external_loads_path, folder));
+  }
   if (st.coordinates) run.coordinates_path = *st.coordinates;
   else if (run.setup.coordinates_file) run.coordinates_path = *run.setup.coordinates_file;
   else throw Error(fmt::format("{}: no coordinates_file and no --coordinates", st.setup));
@@ -48,6 +53,18 @@ std::string format_id_report_json(const IdToolRun& run) {
   j["filter_step_s"] = run.solution.sample_step_s;
   j["resampled"] = run.solution.resampled;
   j["forces_to_exclude"] = run.problem.forces_to_exclude;
+  j["external_loads_file"] = run.external_loads_path ? nlohmann::json(*run.external_loads_path) : nlohmann::json();
+  nlohmann::json loads = nlohmann::json::array();
+  if (run.problem.external_loads)
+    for (const auto& l : run.problem.external_loads->loads) {
+      auto frame = [&](FrameIndex i) { return i < 0 ? std::string("ground") : run.model.bodies[static_cast<size_t>(i)].name; };
+      nlohmann::json e = {{"name", l.name}, {"applied_to_body", frame(l.applied_to)}};
+      if (l.has_force) e["force_columns"] = l.force_columns, e["force_expressed_in"] = frame(l.force_frame);
+      if (l.has_point) e["point_columns"] = l.point_columns, e["point_expressed_in"] = frame(l.point_frame);
+      if (l.has_torque) e["torque_columns"] = l.torque_columns;
+      loads.push_back(e);
+    }
+  j["external_forces"] = loads;
   j["notes"] = run.solution.notes;
   const TimeSeries& f = run.solution.generalized_forces;
   j["frames"] = f.rows();

@@ -4,8 +4,9 @@
 // header, else per coordinates_in_degrees), the low-pass cutoff, the time range and the
 // forces to exclude; solved by solve_inverse_dynamics (tools/inverse_dynamics.h). Outputs: the
 // generalized forces as OpenSim's .sto ("Inverse Dynamics Generalized Forces", columns
-// <coordinate>_moment / _force) and a JSON summary. external_loads_file is not supported yet:
-// a setup that names one is refused rather than solved without its loads.
+// <coordinate>_moment / _force) and a JSON summary. An external_loads_file (OpenSim
+// ExternalLoads, io/osim/external_loads_file.h) is read with its datafile and applied
+// (tools/external_loads.h); any error in it stops the run before anything is written.
 #include <functional>
 #include <optional>
 #include <string>
@@ -29,6 +30,7 @@ struct IdToolRun {
   io::osim::IdSetup setup;
   Model model;
   std::string coordinates_path;
+  std::optional<std::string> external_loads_path;
   IdProblem problem;
   IdSolution solution;
   std::string forces_path;
