@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "ahtsim/engine/engine.h"
+#include "ahtsim/engine/simbody/simbody_system.h"
 #include "ahtsim/error.h"
 
 namespace ahtsim {
@@ -319,6 +320,28 @@ std::string with_joint(const std::string& joint_xml) {
 )") + joint_xml + "\n</objects></JointSet></Model></OpenSimDocument>\n";
 }
 
+TEST(OsimImport, UniversalJointRotatesAboutXThenTheNewY) {
+  const io::OsimImport in = io::parse_osim(with_joint(R"(<UniversalJoint name="u">
+<socket_parent_frame>/ground</socket_parent_frame><socket_child_frame>/bodyset/b</socket_child_frame>
+<coordinates><Coordinate name="a"><default_value>0.4</default_value></Coordinate><Coordinate name="b"><default_value>-0.7</default_value></Coordinate></coordinates>
+</UniversalJoint>)"), "u.osim");
+  const Model& m = in.model;
+  EXPECT_EQ(coordinate(m, "u", 0).axis, Axis::kRotationX);
+  EXPECT_EQ(coordinate(m, "u", 1).axis, Axis::kRotationY);
+  // Simbody's MobilizedBody::Universal, which OpenSim's UniversalJoint builds: R = Rx(a)·Ry(b);
+  // its third column (the body's z in ground) in closed form.
+  FixedBaseMotion still;
+  SimbodySystem sys(m, still);
+  SimTK::State s = sys.make_state(m, 0.0);
+  sys.system.realize(s, SimTK::Stage::Position);
+  const SimTK::Rotation R = sys.mobods[static_cast<size_t>(m.find_body("b"))].getBodyRotation(s);
+  const double a = 0.4, b = -0.7;
+  const double z[3] = {std::sin(b), -std::sin(a) * std::cos(b), std::cos(a) * std::cos(b)};
+  for (int r = 0; r < 3; ++r) EXPECT_NEAR(R[r][2], z[r], 1e-12) << r;
+  EXPECT_NEAR(R[0][0], std::cos(b), 1e-12);  // the body's x in ground: (cos b, sin a sin b, −cos a sin b)
+  EXPECT_NEAR(R[1][0], std::sin(a) * std::sin(b), 1e-12);
+}
+
 TEST(OsimImport, UnsupportedJointNamesTheElementAndLine) {
   const std::string e = error_of(with_joint(
       R"(<EllipsoidJoint name="scap"><socket_parent_frame>/ground</socket_parent_frame><socket_child_frame>/bodyset/b</socket_child_frame></EllipsoidJoint>)"));
@@ -334,6 +357,19 @@ TEST(OsimImport, UnknownFunctionNamesTheElementAndLine) {
 <StepFunction name="function"><start_time>0</start_time></StepFunction></TransformAxis>
 </SpatialTransform></CustomJoint>)"));
   EXPECT_NE(e.find("bad.osim:9: <StepFunction name=\"function\">: unsupported function type StepFunction"), std::string::npos) << e;
+}
+
+TEST(OsimImport, ParallelCustomJointAxesAreAnErrorNotASimbodyAbort) {
+  // rotation1 about z; rotation3 keeps its default axis z: Simbody's FunctionBased mobilizer
+  // cannot take two parallel rotation axes.
+  const std::string e = error_of(with_joint(R"(<CustomJoint name="j">
+<socket_parent_frame>/ground</socket_parent_frame><socket_child_frame>/bodyset/b</socket_child_frame>
+<coordinates><Coordinate name="q"/></coordinates>
+<SpatialTransform>
+<TransformAxis name="rotation1"><coordinates>q</coordinates><axis>0 0 1</axis></TransformAxis>
+</SpatialTransform></CustomJoint>)"));
+  EXPECT_NE(e.find("joints.j.spatial_transform"), std::string::npos) << e;
+  EXPECT_NE(e.find("the axes of rotation1 and rotation3 are parallel"), std::string::npos) << e;
 }
 
 TEST(OsimImport, BadReferencesAndNumbersAreErrors) {

@@ -86,6 +86,19 @@ void check_spatial_transform(const Checker& c, Joint& j) {
     if (t.coordinate_index < 0) c.fail(ap + ".coordinate", "\"" + t.coordinate + "\"", "is not a coordinate of this joint");
     used[t.coordinate_index] = true;
   }
+  // Simbody's MobilizedBody::FunctionBased requires (and, with Debian's assertions on, aborts
+  // otherwise) that no two rotation axes and no two translation axes be parallel:
+  // |a × b| > 1e-5 on the axes as given (FunctionBasedImpl's constructor).
+  static const char* kAxisName[6] = {"rotation1", "rotation2", "rotation3", "translation1", "translation2", "translation3"};
+  for (size_t first : {size_t{0}, size_t{3}})
+    for (size_t a = first; a < first + 3; ++a)
+      for (size_t b = a + 1; b < first + 3; ++b) {
+        const Vec3 &u = j.spatial_transform[a].axis, &v = j.spatial_transform[b].axis;
+        const double cx = u[1] * v[2] - u[2] * v[1], cy = u[2] * v[0] - u[0] * v[2], cz = u[0] * v[1] - u[1] * v[0];
+        if (!(std::sqrt(cx * cx + cy * cy + cz * cz) > 1e-5))
+          c.fail(p, "", std::string("the axes of ") + kAxisName[a] + " and " + kAxisName[b] +
+                            " are parallel (Simbody needs three independent rotation and three independent translation axes)");
+      }
   for (size_t i = 0; i < used.size(); ++i)
     if (!used[i]) c.fail("joints." + j.name + ".coordinates." + j.coordinates[i].name, "", "no axis of the spatial transform uses this coordinate");
   if (j.coordinates.empty()) c.fail(p, "", "a general joint needs at least one coordinate (use a weld)");

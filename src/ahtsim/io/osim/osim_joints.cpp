@@ -1,5 +1,5 @@
 // Joints of an .osim document: PinJoint, SliderJoint, WeldJoint, PlanarJoint, BallJoint,
-// GimbalJoint, FreeJoint and CustomJoint, in the OpenSim 4 layout (JointSet, sockets, the
+// GimbalJoint, UniversalJoint, FreeJoint and CustomJoint, in the OpenSim 4 layout (JointSet, sockets, the
 // joint's own PhysicalOffsetFrames) and the OpenSim 3.3 layout (a joint nested in its
 // child body with parent_body, location_in_parent, orientation_in_parent, location,
 // orientation).
@@ -12,7 +12,9 @@ namespace ahtsim::io::osim {
 namespace {
 
 // Coordinates of the fixed-axis joints, in OpenSim's order (the axes Simbody's Pin,
-// Slider, Planar, Ball/Gimbal with Euler angles and Free mobilizers move along).
+// Slider, Planar, Ball/Gimbal with Euler angles, Universal and Free mobilizers move along).
+// UniversalJoint is Simbody's MobilizedBody::Universal: about x, then about the new y — the
+// body-fixed X-Y sequence of ahtsim's fixed-axis joint (SPEC §1).
 bool standard_axes(const std::string& type, std::vector<Axis>& axes) {
   using A = Axis;
   if (type == "PinJoint") axes = {A::kRotationZ};
@@ -20,6 +22,7 @@ bool standard_axes(const std::string& type, std::vector<Axis>& axes) {
   else if (type == "WeldJoint") axes = {};
   else if (type == "PlanarJoint") axes = {A::kRotationZ, A::kTranslationX, A::kTranslationY};
   else if (type == "BallJoint" || type == "GimbalJoint") axes = {A::kRotationX, A::kRotationY, A::kRotationZ};
+  else if (type == "UniversalJoint") axes = {A::kRotationX, A::kRotationY};
   else if (type == "FreeJoint")
     axes = {A::kRotationX, A::kRotationY, A::kRotationZ, A::kTranslationX, A::kTranslationY, A::kTranslationZ};
   else return false;
@@ -117,7 +120,7 @@ Joint read_kinematics(const XmlDocument& doc, const pugi::xml_node& node) {
     for (size_t i = 0; i < axes.size(); ++i) j.coordinates[i].axis = axes[i];
   } else {
     doc.fail(node, "unsupported joint type " + type +
-                       " (supported: PinJoint, SliderJoint, WeldJoint, PlanarJoint, BallJoint, GimbalJoint, FreeJoint, "
+                       " (supported: PinJoint, SliderJoint, WeldJoint, PlanarJoint, BallJoint, GimbalJoint, UniversalJoint, FreeJoint, "
                        "CustomJoint)");
   }
   return j;
