@@ -17,6 +17,7 @@
 #include "ahtsim/io/sto_file.h"
 #include "ahtsim/tools/external_loads.h"
 #include "ahtsim/tools/inverse_dynamics_tool.h"
+#include "support/run_command.h"
 
 namespace ahtsim {
 namespace {
@@ -193,7 +194,21 @@ TEST(IdExternalLoads, ForceAtAPointAndTorqueOnTheDistalLinkGiveTheClosedFormTorq
   }
   EXPECT_GT(load_effect, 0.5);  // the loads matter
   EXPECT_LT(worst, 1e-6 * scale) << "largest torque " << scale << " N·m";
-  RecordProperty("largest_difference_Nm", std::to_string(worst));
+  std::ostringstream measured;
+  measured << worst << " of " << scale << " (load effect " << load_effect << ")";
+  RecordProperty("largest_difference_Nm", measured.str());
+
+  // The command line runs the same setup and lists the forces it applies.
+  const auto cli = ahtsim::testing::run_cli("id " + d.file("setup.xml") + " --out " + d.file("cli.sto"));
+  EXPECT_EQ(cli.exit_code, 0) << cli.output;
+  EXPECT_NE(cli.output.find("external force 'a' on rod2: force (a_vx a_vy a_vz) in ground at (a_px a_py a_pz) in rod2 "
+                            "torque (a_torque_x a_torque_y a_torque_z) in ground"),
+            std::string::npos)
+      << cli.output;
+  EXPECT_NE(cli.output.find("external force 'b' on rod1: force (b_vx b_vy b_vz) in rod1 at the body origin"),
+            std::string::npos)
+      << cli.output;
+  EXPECT_EQ(io::read_sto(d.file("cli.sto")).columns[1].values, tau.columns[1].values);
 }
 
 TEST(IdExternalLoads, LoadsCancellingGravityGiveZeroStaticTorques) {

@@ -29,6 +29,7 @@ void run(IdOptions& o, bool cutoff_given) {
   const auto& f = run.solution.generalized_forces;
   std::cout << fmt::format("model {}: {} frames from {} (low-pass {})\n", run.model.name, f.rows(), run.coordinates_path,
                            run.problem.lowpass_cutoff_hz < 0 ? std::string("off") : fmt::format("{} Hz", run.problem.lowpass_cutoff_hz));
+  for (const auto& line : tools::describe_external_loads(run)) std::cout << line << "\n";
   std::cout << fmt::format("{:<28} {:>6} {:>12} {:>10} {:>12} {:>10}\n", "generalized force", "unit", "min", "at (s)", "max", "at (s)");
   for (const auto& c : f.columns) {
     const auto [lo, hi] = std::minmax_element(c.values.begin(), c.values.end());
@@ -49,6 +50,8 @@ void add_id_command(CLI::App& app) {
       "  ahtsim id ../shared/data/opensim-models/arm26_Setup_InverseDynamics.xml \\\n"
       "      --coordinates out/arm26_ik.mot --out out/arm26_id.sto\n"
       "  ahtsim id SETUP.xml --cutoff -1     # no low-pass filter\n"
+      "A setup's <external_loads_file> (OpenSim ExternalLoads: ExternalForce elements and a .mot/.sto datafile)\n"
+      "is applied as OpenSim 4 applies it (see docs/opensim-tools.md).\n"
       "Outputs: the generalized forces (.sto, <coordinate>_moment / _force) and a JSON summary.");
   c->add_option("setup", o->settings.setup, "InverseDynamicsTool setup file (.xml)")->required()->check(CLI::ExistingFile);
   c->add_option("--coordinates", o->coordinates, "Coordinates (.mot/.sto); default: the setup's coordinates_file")

@@ -78,6 +78,22 @@ std::string format_id_report_json(const IdToolRun& run) {
   return j.dump(2) + "\n";
 }
 
+std::vector<std::string> describe_external_loads(const IdToolRun& run) {
+  std::vector<std::string> out;
+  if (!run.problem.external_loads) return out;
+  auto frame = [&](FrameIndex i) { return i < 0 ? std::string("ground") : run.model.bodies[static_cast<size_t>(i)].name; };
+  auto cols = [](const std::array<std::string, 3>& c) { return c[0] + " " + c[1] + " " + c[2]; };
+  for (const auto& l : run.problem.external_loads->loads) {
+    std::string line = fmt::format("external force '{}' on {}:", l.name, frame(l.applied_to));
+    if (l.has_force) line += fmt::format(" force ({}) in {}", cols(l.force_columns), frame(l.force_frame));
+    line += l.has_point ? fmt::format(" at ({}) in {}", cols(l.point_columns), frame(l.point_frame))
+                        : std::string(l.has_force ? " at the body origin" : "");
+    if (l.has_torque) line += fmt::format(" torque ({}) in {}", cols(l.torque_columns), frame(l.force_frame));
+    out.push_back(line);
+  }
+  return out;
+}
+
 std::vector<std::string> write_id_outputs(const IdToolRun& run) {
   for (const auto& p : {run.forces_path, run.report_path}) io::create_parent_directories(p);
   io::write_sto(run.solution.generalized_forces, run.forces_path, "Inverse Dynamics Generalized Forces", false);

@@ -39,6 +39,8 @@ struct IdToolRun {
 
 IdToolRun run_id_tool(const IdToolSettings& settings, const std::function<void(size_t, size_t)>& progress = {});
 std::string format_id_report_json(const IdToolRun& run);
+/// One line per external force: its name, body, columns and frames (for the CLI's table).
+std::vector<std::string> describe_external_loads(const IdToolRun& run);
 std::vector<std::string> write_id_outputs(const IdToolRun& run);
 
 }  // namespace ahtsim::tools
