@@ -100,5 +100,13 @@ TEST(GcvSplineFunction, IllFormedSplinesAreErrors) {
   EXPECT_THROW(FunctionEvaluator{f}, Error);
 }
 
+TEST(GcvSplineFunction, OutsideTheKnotsIsAnErrorNotAnAbort) {
+  // Simbody's SPLDER asserts on t outside [x₀, x_last] (Debian builds keep assertions).
+  const FunctionEvaluator s(gcv(3, kKnots, quadratic));
+  EXPECT_NEAR(s(kKnots.back()), quadratic(kKnots.back()), 1e-10);
+  EXPECT_THROW(s(kKnots.back() + 0.01), Error);
+  EXPECT_THROW(s(kKnots.front() - 0.01, 1), Error);
+}
+
 }  // namespace
 }  // namespace ahtsim::numerics

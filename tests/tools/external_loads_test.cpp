@@ -286,6 +286,20 @@ TEST(IdExternalLoads, BadLoadsFilesAreClearErrorsAndWriteNothing) {
   EXPECT_NE(e.find(bad + ":15: <datafile>: datafile 'nowhere.mot' not found"), std::string::npos) << e;
   e = error_for(loads_xml(external_force("b", "rod1", "ground", "ground", "", "", ""), "grf.mot"));
   EXPECT_NE(e.find("'b': neither <force_identifier> nor <torque_identifier> is given"), std::string::npos) << e;
+  // Loads over 0.2 … 0.5 s only, solve times 0.1 … 0.9 s.
+  TimeSeries part = sampled_loads(100);
+  TimeSeries short_loads;
+  short_loads.columns = part.columns;
+  for (auto& c : short_loads.columns) c.values.clear();
+  for (size_t r = 20; r <= 50; ++r) {
+    short_loads.time_s.push_back(part.time_s[r]);
+    for (size_t c = 0; c < part.columns.size(); ++c) short_loads.columns[c].values.push_back(part.columns[c].values[r]);
+  }
+  write_series(d, "short.mot", short_loads);
+  e = error_for(loads_xml(external_force("b", "rod1", "ground", "ground", "b_v", "", ""), "short.mot"));
+  EXPECT_NE(e.find(d.file("short.mot") + ": the external load data span [0.2, 0.5] s but the solve times [0.1, 0.9] s"),
+            std::string::npos)
+      << e;
   e = error_for("<OpenSimDocument><ExternalLoads><objects>\n<ExternalForce name=\"x\"></objects></ExternalLoads>");
   EXPECT_NE(e.find(bad + ":2: malformed XML"), std::string::npos) << e;
 }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -82,8 +83,21 @@ GcvSpline::~GcvSpline() = default;
 GcvSpline::GcvSpline(GcvSpline&&) noexcept = default;
 GcvSpline& GcvSpline::operator=(GcvSpline&&) noexcept = default;
 
-double GcvSpline::value(double t) const { return impl_->spline.calcValue(t); }
-double GcvSpline::derivative(double t, int order) const { return impl_->spline.calcDerivative(order, t); }
+void GcvSpline::check_domain(double t) const {
+  if (!(t >= first_ && t <= last_))
+    throw Error(fmt::format("GCV spline evaluated at {} outside its knots [{}, {}] (Simbody's spline is defined there only)",
+                            t, first_, last_));
+}
+
+double GcvSpline::value(double t) const {
+  check_domain(t);
+  return impl_->spline.calcValue(t);
+}
+
+double GcvSpline::derivative(double t, int order) const {
+  check_domain(t);
+  return impl_->spline.calcDerivative(order, t);
+}
 
 Resampled resample_uniform(const std::vector<double>& times, const std::vector<std::vector<double>>& columns,
                            double step_s) {
@@ -95,7 +109,7 @@ Resampled resample_uniform(const std::vector<double>& times, const std::vector<s
   for (const auto& c : columns) {
     const GcvSpline s(times, c);
     std::vector<double> v;
-    for (double t : out.times) v.push_back(s.value(t));
+    for (double t : out.times) v.push_back(s.value(std::min(t, t1)));  // the last time may pass t1 by a rounding error
     out.columns.push_back(std::move(v));
   }
   return out;

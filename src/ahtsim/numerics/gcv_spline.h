@@ -39,8 +39,11 @@ class GcvSpline {
   GcvSpline(GcvSpline&&) noexcept;
   GcvSpline& operator=(GcvSpline&&) noexcept;
 
+  /// s(t). Throws ahtsim::Error for t outside [first_time(), last_time()]: Simbody's GCVSPL
+  /// evaluation (GCVSPLUtil::splder) is defined on the knots' span only and asserts — which
+  /// aborts the process in Debian's build, assertions on — anywhere else.
   double value(double t) const;
-  /// d^order s / dt^order (order ≥ 1).
+  /// d^order s / dt^order (order ≥ 1); same domain.
   double derivative(double t, int order) const;
   /// The spline's GCVSPL coefficients (SimTK::Spline_::getControlPointValues).
   std::vector<double> control_point_values() const;
@@ -51,6 +54,7 @@ class GcvSpline {
  private:
   struct Impl;
   GcvSpline() = default;
+  void check_domain(double t) const;
   std::unique_ptr<Impl> impl_;
   double first_ = 0, last_ = 0;
   int degree_ = 0;

@@ -18,8 +18,9 @@
 //  - without y (the layout of older OpenSim versions, whose GCVSpline kept only x and the
 //    fitted coefficients and evaluated them with GCVSPL's SPLDER): the spline
 //    SimTK::Spline_(degree, x, coefficients), which evaluates them with the same SPLDER.
-// Outside [x₀, x_{n−1}] it is whatever SimTK::Spline returns there (OpenSim 4 does the same);
-// derivatives above the degree are 0.
+// Outside [x₀, x_{n−1}] evaluation is an ahtsim::Error: Simbody's spline is defined on the
+// knots' span only (it asserts elsewhere; OpenSim's release build evaluates it anyway, the
+// pre-4 GCVSpline returned NaN there). Derivatives above the degree are 0.
 #include <memory>
 #include <vector>
 

@@ -58,8 +58,10 @@ std::function<double(double)> of_time(const std::vector<double>& t, const std::v
       k = std::clamp<size_t>(k, 1, t.size() - 1);
       return v[k - 1] + (x - t[k - 1]) * (v[k] - v[k - 1]) / (t[k] - t[k - 1]);
     };
+  // Simbody's spline is defined on the samples' span only: solve times are checked against
+  // it (inverse_dynamics.cpp, within kLoadTimeTolerance_s) and clamped into it here.
   auto s = std::make_shared<const GcvSpline>(t, v, 3, 0.0);
-  return [s](double x) { return s->value(x); };
+  return [s](double x) { return s->value(std::clamp(x, s->first_time(), s->last_time())); };
 }
 
 void bind_columns(const TimeSeries& data, const std::array<int, 3>& cols, std::array<std::function<double(double)>, 3>& fn,
@@ -82,6 +84,7 @@ ExternalLoadSet bind_external_loads(const Model& model, const io::osim::External
                                     const std::string& origin) {
   if (data.rows() == 0) throw Error(fmt::format("{}: no data rows (the loads of {} need at least one)", origin, setup.path));
   ExternalLoadSet set;
+  set.datafile = origin;
   set.data_first_s = data.time_s.front();
   set.data_last_s = data.time_s.back();
   for (const ExternalForceSpec& f : setup.forces) {

@@ -12,7 +12,9 @@
 //     ground at the current pose; the point is expressed in point_expressed_in_body and
 //     re-expressed in applied_to_body at the current pose (so a point given in ground is
 //     the ground point at that instant); no point: the body origin;
-//   - the force acts at that point of applied_to_body, the torque on applied_to_body.
+//   - the force acts at that point of applied_to_body, the torque on applied_to_body;
+//   - the data must cover the solve times (to kLoadTimeTolerance_s): Simbody's spline is not
+//     defined outside its samples (OpenSim's release build extrapolates it; ahtsim refuses).
 // Frames are model bodies by name (OpenSim 4 also accepts "/bodyset/<name>"), or ground.
 // Unlike OpenSim 4, which warns and assumes ground, an unknown force_expressed_in_body /
 // point_expressed_in_body is an error: a silently misplaced load changes every torque.
@@ -39,8 +41,13 @@ struct ExternalLoad {
   std::array<std::string, 3> force_columns, point_columns, torque_columns;
 };
 
+/// How far (s) a solve time may lie outside the load data and still use the end sample
+/// (e.g. the −2e-7 s of OpenSim's resampled coordinates against loads sampled from 0 s).
+constexpr double kLoadTimeTolerance_s = 1e-6;
+
 struct ExternalLoadSet {
   std::vector<ExternalLoad> loads;
+  std::string datafile;
   double data_first_s = 0, data_last_s = 0;  ///< span of the data samples
   std::vector<std::string> notes;
 };

@@ -167,10 +167,11 @@ IdSolution solve_inverse_dynamics(const Model& model, const TimeSeries& coordina
   const std::vector<double> times = solve_times(prep, problem.time_range_s);
   if (const auto& el = problem.external_loads) {
     out.notes.insert(out.notes.end(), el->notes.begin(), el->notes.end());
-    if (!times.empty() && (times.front() < el->data_first_s - 1e-9 || times.back() > el->data_last_s + 1e-9))
-      out.notes.push_back(fmt::format("the external load data span [{}, {}] s, the solve times [{}, {}] s: the loads are "
-                                      "extrapolated outside (as OpenSim's splines do)",
-                                      el->data_first_s, el->data_last_s, times.front(), times.back()));
+    if (!times.empty() && (times.front() < el->data_first_s - kLoadTimeTolerance_s ||
+                           times.back() > el->data_last_s + kLoadTimeTolerance_s))
+      throw Error(fmt::format("{}: the external load data span [{}, {}] s but the solve times [{}, {}] s (narrow the "
+                              "time_range or give loads over the whole range)",
+                              el->datafile, el->data_first_s, el->data_last_s, times.front(), times.back()));
   }
   for (size_t k = 0; k < times.size(); ++k) {
     const double t = times[k];
