@@ -80,6 +80,10 @@ SimTK::Vec3 at(const std::array<std::function<double(double)>, 3>& f, double t) 
 
 }  // namespace
 
+std::string frame_name(const Model& model, FrameIndex frame) {
+  return frame < 0 ? std::string("ground") : model.bodies[static_cast<size_t>(frame)].name;
+}
+
 ExternalLoadSet bind_external_loads(const Model& model, const io::osim::ExternalLoadsSetup& setup, const TimeSeries& data,
                                     const std::string& origin) {
   if (data.rows() == 0) throw Error(fmt::format("{}: no data rows (the loads of {} need at least one)", origin, setup.path));

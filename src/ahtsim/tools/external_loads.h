@@ -33,6 +33,9 @@ namespace ahtsim::tools {
 /// A model frame: a body index, or −1 for ground (a model without a body named "ground").
 using FrameIndex = int;
 
+/// The body's name, or "ground" for −1.
+std::string frame_name(const Model& model, FrameIndex frame);
+
 struct ExternalLoad {
   std::string name;
   FrameIndex applied_to = -1, force_frame = -1, point_frame = -1;

@@ -55,9 +55,9 @@ std::string format_id_report_json(const IdToolRun& run) {
   j["forces_to_exclude"] = run.problem.forces_to_exclude;
   j["external_loads_file"] = run.external_loads_path ? nlohmann::json(*run.external_loads_path) : nlohmann::json();
   nlohmann::json loads = nlohmann::json::array();
+  auto frame = [&](FrameIndex i) { return frame_name(run.model, i); };
   if (run.problem.external_loads)
     for (const auto& l : run.problem.external_loads->loads) {
-      auto frame = [&](FrameIndex i) { return i < 0 ? std::string("ground") : run.model.bodies[static_cast<size_t>(i)].name; };
       nlohmann::json e = {{"name", l.name}, {"applied_to_body", frame(l.applied_to)}};
       if (l.has_force) e["force_columns"] = l.force_columns, e["force_expressed_in"] = frame(l.force_frame);
       if (l.has_point) e["point_columns"] = l.point_columns, e["point_expressed_in"] = frame(l.point_frame);
@@ -81,7 +81,7 @@ std::string format_id_report_json(const IdToolRun& run) {
 std::vector<std::string> describe_external_loads(const IdToolRun& run) {
   std::vector<std::string> out;
   if (!run.problem.external_loads) return out;
-  auto frame = [&](FrameIndex i) { return i < 0 ? std::string("ground") : run.model.bodies[static_cast<size_t>(i)].name; };
+  auto frame = [&](FrameIndex i) { return frame_name(run.model, i); };
   auto cols = [](const std::array<std::string, 3>& c) { return c[0] + " " + c[1] + " " + c[2]; };
   for (const auto& l : run.problem.external_loads->loads) {
     std::string line = fmt::format("external force '{}' on {}:", l.name, frame(l.applied_to));
