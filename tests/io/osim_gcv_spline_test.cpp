@@ -94,7 +94,9 @@ TEST(OsimGcvSpline, CustomJointPlacesAndMovesTheBodyAsTheFunctionSays) {
     swing = std::max(swing, std::abs(ts.getState().getQ()[0] - q));
   }
   EXPECT_GT(swing, 0.1);  // it did move
-  EXPECT_NEAR(sys.system.calcEnergy(ts.getState()), e0, 1e-7 * std::max(1.0, std::abs(e0)));
+  const double drift = std::abs(sys.system.calcEnergy(ts.getState()) - e0);
+  EXPECT_LT(drift, 1e-7 * std::max(1.0, std::abs(e0)));
+  RecordProperty("energy_drift_J", ::testing::PrintToString(drift) + " of " + ::testing::PrintToString(e0));
 }
 
 TEST(OsimGcvSpline, ExportThenImportKeepsIt) {

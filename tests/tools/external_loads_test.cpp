@@ -243,8 +243,14 @@ TEST(IdExternalLoads, LoadsCancellingGravityGiveZeroStaticTorques) {
   ASSERT_EQ(tau.rows(), 41u);
   const auto unloaded = free_torques({q1, q2, 0, 0, 0, 0});
   EXPECT_GT(std::abs(unloaded[0]), 1.0);
+  double largest = 0;
   for (size_t r = 0; r < tau.rows(); ++r)
-    for (int c = 0; c < 2; ++c) EXPECT_NEAR(tau.columns[c].values[r], 0.0, 1e-9) << "t " << tau.time_s[r] << " col " << c;
+    for (int c = 0; c < 2; ++c) {
+      EXPECT_NEAR(tau.columns[c].values[r], 0.0, 1e-9) << "t " << tau.time_s[r] << " col " << c;
+      largest = std::max(largest, std::abs(tau.columns[c].values[r]));
+    }
+  RecordProperty("largest_torque_Nm", ::testing::PrintToString(largest) + " (unloaded " +
+                                          ::testing::PrintToString(unloaded[0]) + ", " + ::testing::PrintToString(unloaded[1]) + ")");
 }
 
 // Each bad loads setup fails with the file, the element and the value, and writes nothing.
