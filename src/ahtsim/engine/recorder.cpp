@@ -41,6 +41,10 @@ Recorder::Recorder(const Model& m, const Protocol& p) : model_(m), protocol_(p),
   add(series_, kColumnLoadOnBaseForceX, "N");
   add(series_, kColumnLoadOnBaseForceY, "N");
   add(series_, kColumnLoadOnBaseMomentZ, "N*m");
+  // The grid's rows are known in advance (0, Δt, …, duration): no reallocation while running.
+  const size_t rows = static_cast<size_t>(std::ceil(p.duration_s / p.output_step_s)) + 2;
+  series_.time_s.reserve(rows);
+  for (auto& c : series_.columns) c.values.reserve(rows);
 }
 
 void Recorder::observe(const Observation& o, bool on_grid) {
