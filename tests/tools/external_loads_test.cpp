@@ -17,6 +17,7 @@
 #include "ahtsim/io/sto_file.h"
 #include "ahtsim/tools/external_loads.h"
 #include "ahtsim/tools/inverse_dynamics_tool.h"
+#include "support/double_pendulum_by_hand.h"
 #include "support/run_command.h"
 
 namespace ahtsim {
@@ -48,23 +49,12 @@ class TempDir {
   fs::path path_;
 };
 
-struct Motion {
-  double q1, q2, v1, v2, a1, a2;
-};
-Motion motion(double t) {
-  const double w1 = 2 * M_PI * 1.0, w2 = 2 * M_PI * 1.7;
-  return {0.6 * std::sin(w1 * t),       0.4 * std::cos(w2 * t) - 0.1, 0.6 * w1 * std::cos(w1 * t),
-          -0.4 * w2 * std::sin(w2 * t), -0.6 * w1 * w1 * std::sin(w1 * t), -0.4 * w2 * w2 * std::cos(w2 * t)};
-}
+using Motion = ahtsim::test::DoublePendulumMotion;
+Motion motion(double t) { return ahtsim::test::double_pendulum_motion(t); }
 
 // Lagrange's equations of two point masses m = 1 on massless links l = 0.5, angles from the
 // downward vertical (q2 relative to link 1).
-std::array<double, 2> free_torques(const Motion& m) {
-  const double c2 = std::cos(m.q2), h = kL * kL * std::sin(m.q2);
-  const double M11 = 2 * kL * kL + kL * kL + 2 * kL * kL * c2, M12 = kL * kL + kL * kL * c2, M22 = kL * kL;
-  const double g1 = 2 * kL * kG * std::sin(m.q1) + kL * kG * std::sin(m.q1 + m.q2), g2 = kL * kG * std::sin(m.q1 + m.q2);
-  return {M11 * m.a1 + M12 * m.a2 - h * (2 * m.v1 * m.v2 + m.v2 * m.v2) + g1, M12 * m.a1 + M22 * m.a2 + h * m.v1 * m.v1 + g2};
-}
+std::array<double, 2> free_torques(const Motion& m) { return ahtsim::test::double_pendulum_torques(m, 1.0, kL, 0.0, kG); }
 
 struct Planar {
   double x, y;

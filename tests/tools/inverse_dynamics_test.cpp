@@ -13,6 +13,7 @@
 #include "ahtsim/error.h"
 #include "ahtsim/io/model_file.h"
 #include "engine/test_models.h"
+#include "support/double_pendulum_by_hand.h"
 
 using ahtsim::TimeSeries;
 using ahtsim::tools::IdProblem;
@@ -22,26 +23,13 @@ namespace {
 
 constexpr double kMass = 1.0, kLength = 0.5, kInertia = 0.002, kG = 9.80665;
 
-struct Motion {
-  double q1, q2, v1, v2, a1, a2;
-};
-Motion motion(double t) {
-  const double w1 = 2 * M_PI * 1.0, w2 = 2 * M_PI * 1.7;
-  return {0.6 * std::sin(w1 * t),           0.4 * std::cos(w2 * t) - 0.1, 0.6 * w1 * std::cos(w1 * t),
-          -0.4 * w2 * std::sin(w2 * t),     -0.6 * w1 * w1 * std::sin(w1 * t), -0.4 * w2 * w2 * std::cos(w2 * t)};
-}
+using Motion = ahtsim::test::DoublePendulumMotion;
+Motion motion(double t) { return ahtsim::test::double_pendulum_motion(t); }
 
 // Link 1: COM and joint 2 at l below joint 1; link 2: COM l below joint 2 (test_models.h).
 // I: inertia of each link about its COM (0 for OpenSim's point masses).
 std::array<double, 2> closed_form_torques(const Motion& m, double I = kInertia) {
-  const double l = kLength, lc = kLength, m1 = kMass, m2 = kMass;
-  const double c2 = std::cos(m.q2), h = m2 * l * lc * std::sin(m.q2);
-  const double M11 = I + I + m1 * lc * lc + m2 * (l * l + lc * lc + 2 * l * lc * c2);
-  const double M12 = I + m2 * (lc * lc + l * lc * c2), M22 = I + m2 * lc * lc;
-  const double g1 = (m1 * lc + m2 * l) * kG * std::sin(m.q1) + m2 * lc * kG * std::sin(m.q1 + m.q2);
-  const double g2 = m2 * lc * kG * std::sin(m.q1 + m.q2);
-  return {M11 * m.a1 + M12 * m.a2 - h * (2 * m.v1 * m.v2 + m.v2 * m.v2) + g1,
-          M12 * m.a1 + M22 * m.a2 + h * m.v1 * m.v1 + g2};
+  return ahtsim::test::double_pendulum_torques(m, kMass, kLength, I, kG);
 }
 
 TimeSeries sampled(double rate_hz, double duration_s) {
