@@ -9,6 +9,7 @@
 // Time: the IMU recording and the base-motion file share one clock. Shaking time t = 0 is
 // the base motion's first sample (the simulation starts at the onset of shaking, SPEC §9);
 // the window and every reported time are in the recording's clock.
+#include <array>
 #include <optional>
 #include <string>
 #include <utility>
@@ -87,8 +88,12 @@ struct Identification {
   std::string engine = "auto";
   double accuracy = 1e-7;          ///< integrator relative tolerance
   double output_step_s = 1e-3;     ///< simulation output grid (interpolated to the data times)
-  // Measured base motion (SPEC §5.1): planar pose CSV smoothed by the spline.
+  // Measured base motion (SPEC §5.1): a planar pose CSV or an OpenSim .mot/.sto (e.g. from
+  // `ahtsim ik`), read by io/base_motion_storage.h and smoothed by the spline.
   std::string base_motion_file;
+  std::string base_format;         ///< "csv", "mot", "sto", or "" (by the file's extension)
+  /// .mot/.sto columns for x, y, pitch; unset: the ones ending _tx, _ty, _rz.
+  std::optional<std::array<std::string, 3>> base_columns;
   std::optional<double> base_cutoff_hz;
   std::optional<double> base_smoothing_lambda;
   // Measured IMU channels.

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "ahtsim/error.h"
-#include "ahtsim/io/csv_file.h"
+#include "ahtsim/io/base_motion_storage.h"
 #include "ahtsim/io/imu_csv.h"
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/model/fields.h"
@@ -89,7 +89,13 @@ std::vector<double> SimulationObjective::magnitude(const std::vector<std::vector
 
 std::shared_ptr<const SplineBaseMotion> load_base_motion(const Identification& id) {
   require_file(id.base_motion_file, id.origin, "base_motion.file");
-  const TimeSeries poses = io::read_planar_pose_csv(id.base_motion_file);
+  TimeSeries poses;
+  try {  // the reader of `ahtsim simulate --base-motion` (CSV, or .mot/.sto with inDegrees honoured)
+    poses = io::read_planar_pose(id.base_motion_file, id.base_columns,
+                                 io::parse_base_motion_format(id.base_format, "base_motion.format"));
+  } catch (const Error& e) {
+    throw Error(id.origin + ": base_motion: " + e.what());
+  }
   if (id.base_cutoff_hz)
     return std::make_shared<SplineBaseMotion>(SplineBaseMotion::with_cutoff(poses, *id.base_cutoff_hz, id.base_motion_file));
   return std::make_shared<SplineBaseMotion>(SplineBaseMotion::with_lambda(poses, *id.base_smoothing_lambda, id.base_motion_file));

@@ -7,6 +7,7 @@
 
 #include "ahtsim/error.h"
 #include "ahtsim/io/atomic_file.h"
+#include "ahtsim/io/base_motion_storage.h"
 #include "ahtsim/io/csv_file.h"
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/identify/simulation_objective.h"
@@ -104,7 +105,14 @@ std::vector<std::string> write_synthetic_data(const Identification& id) {
   for (const std::string& p : {id.base_motion_file, id.data_file})
     std::filesystem::create_directories(std::filesystem::absolute(p).parent_path());
   const TimeSeries pose = synthetic_base_pose(id.synthetic);
-  io::write_file_atomically(id.base_motion_file, header(id, "base (torso) pose") + io::format_csv(pose));
+  const io::BaseMotionFormat format = io::resolve_base_motion_format(
+      id.base_motion_file, io::parse_base_motion_format(id.base_format, id.origin + ": base_motion.format"));
+  if (format == io::BaseMotionFormat::kStorage)  // like an IK result: the rotation in degrees
+    io::write_planar_pose_storage(pose, id.base_motion_file, id.base_columns.value_or(io::BaseColumns{"base_tx", "base_ty", "base_rz"}),
+                                  {"SYNTHETIC base (torso) pose (not a measurement), made by ahtsim identify " +
+                                   std::filesystem::path(id.origin).filename().string() + " --synthesize"});
+  else
+    io::write_file_atomically(id.base_motion_file, header(id, "base (torso) pose") + io::format_csv(pose));
   const TimeSeries rec = synthetic_recording(id);
   io::write_file_atomically(id.data_file, header(id, "IMU recording") + io::format_csv(rec));
   return {id.base_motion_file, id.data_file};

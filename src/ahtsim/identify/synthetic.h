@@ -30,7 +30,8 @@ TimeSeries synthetic_recording(const Identification& id);
 std::vector<double> gaussian_noise(unsigned long long seed, unsigned long long stream, size_t count, double sd);
 
 /// Writes the base pose and the recording named by `id` (atomically, with a "SYNTHETIC"
-/// header naming the command); returns the paths written. Throws ahtsim::Error without a
+/// header naming the command; the pose as CSV, or as an OpenSim motion file in degrees when
+/// the base motion file is .mot/.sto — columns base_motion.columns or base_tx, base_ty, base_rz); returns the paths written. Throws ahtsim::Error without a
 /// [synthetic] section.
 std::vector<std::string> write_synthetic_data(const Identification& id);
 

@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "ahtsim/error.h"
-#include "ahtsim/io/base_motion_csv.h"
+#include "ahtsim/io/csv_file.h"
 #include "ahtsim/io/sto_file.h"
 
 namespace ahtsim::io {
@@ -28,7 +28,7 @@ std::string by_suffix(const TimeSeries& ts, const std::string& suffix, const std
   for (const auto& c : ts.columns)
     if (ends_with(c.name, suffix)) found.push_back(c.name);
   if (found.size() != 1)
-    throw Error(fmt::format("{}: {} columns end in '{}' ({}); name the base columns with --base-columns X,Y,PITCH "
+    throw Error(fmt::format("{}: {} columns end in '{}' ({}); name the base columns (--base-columns X,Y,PITCH; base_motion.columns in an identification file) "
                             "(the file has: {})",
                             path, found.size(), suffix, fmt::join(found, ", "), fmt::join(labels(ts), ", ")));
   return found[0];
@@ -59,17 +59,43 @@ TimeSeries read_planar_pose_storage(const std::string& path, const std::optional
   return out;
 }
 
+BaseMotionFormat parse_base_motion_format(const std::string& text, const std::string& what) {
+  if (text.empty()) return BaseMotionFormat::kByExtension;
+  if (text == "csv") return BaseMotionFormat::kCsv;
+  if (text == "mot" || text == "sto") return BaseMotionFormat::kStorage;
+  throw Error(fmt::format("{}: \"{}\" is not csv, mot or sto", what, text));
+}
+
+BaseMotionFormat resolve_base_motion_format(const std::string& path, BaseMotionFormat format) {
+  if (format != BaseMotionFormat::kByExtension) return format;
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".csv") return BaseMotionFormat::kCsv;
+  if (ext == ".mot" || ext == ".sto") return BaseMotionFormat::kStorage;
+  throw Error(fmt::format("{}: a base motion file must be .csv, .mot or .sto (or state its format: csv, mot or sto)", path));
+}
+
+TimeSeries read_planar_pose(const std::string& path, const std::optional<BaseColumns>& columns, BaseMotionFormat format) {
+  format = resolve_base_motion_format(path, format);
+  if (format == BaseMotionFormat::kStorage) return read_planar_pose_storage(path, columns);
+  if (columns)
+    throw Error(fmt::format("{}: base columns apply to .mot/.sto files (a CSV names time, x, y, pitch in its header)", path));
+  return read_planar_pose_csv(path);
+}
+
+void write_planar_pose_storage(const TimeSeries& pose, const std::string& path, const BaseColumns& names,
+                               const std::vector<std::string>& description) {
+  if (pose.columns.size() < 3) throw Error(fmt::format("{}: a planar pose needs columns x, y, pitch", path));
+  TimeSeries out;
+  out.time_s = pose.time_s;
+  out.columns = {{names[0], "m", pose.columns[0].values}, {names[1], "m", pose.columns[1].values},
+                 {names[2], "deg", pose.columns[2].values}};
+  for (double& v : out.columns[2].values) v *= 180.0 / M_PI;
+  write_sto(out, path, std::filesystem::path(path).stem().string(), true, description);
+}
+
 std::unique_ptr<SplineBaseMotion> read_base_motion(const std::string& path, double cutoff_hz,
                                                    const std::optional<BaseColumns>& columns) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".csv") {
-    if (columns) throw Error(fmt::format("{}: --base-columns applies to .mot/.sto files (a CSV names time, x, y, pitch)", path));
-    return read_base_motion_csv(path, cutoff_hz);
-  }
-  if (ext != ".mot" && ext != ".sto")
-    throw Error(fmt::format("{}: a base motion file must be .csv, .mot or .sto", path));
-  return std::make_unique<SplineBaseMotion>(
-      SplineBaseMotion::with_cutoff(read_planar_pose_storage(path, columns), cutoff_hz, path));
+  return std::make_unique<SplineBaseMotion>(SplineBaseMotion::with_cutoff(read_planar_pose(path, columns), cutoff_hz, path));
 }
 
 }  // namespace ahtsim::io

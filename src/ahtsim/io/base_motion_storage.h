@@ -14,10 +14,16 @@
 // ground frame (x anterior, y superior, pitch about z: SPEC §1) — a torso IK in a lab frame
 // whose axes differ must be expressed in those axes first.
 // Shaking time 0 is the file's first sample.
+//
+// One reader serves `ahtsim simulate --base-motion FILE [--base-columns X,Y,PITCH]` and the
+// [base_motion] section of identification files (io/identification_file.h: file, format,
+// columns): read_planar_pose() picks the format and returns the SI pose that both then smooth
+// with the spline of SPEC §5.1.
 #include <array>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ahtsim/motion/spline_base_motion.h"
 #include "ahtsim/numerics/time_series.h"
@@ -28,6 +34,29 @@ using BaseColumns = std::array<std::string, 3>;
 
 /// The pose columns x_m, y_m, pitch_rad (SI) read from the storage file.
 TimeSeries read_planar_pose_storage(const std::string& path, const std::optional<BaseColumns>& columns);
+
+/// How a base motion file is read: by its extension (.csv; .mot or .sto), or as stated.
+enum class BaseMotionFormat { kByExtension, kCsv, kStorage };
+
+/// "csv" → kCsv, "mot" / "sto" → kStorage, "" → kByExtension; anything else throws
+/// ahtsim::Error "`what`: \"text\" is not csv, mot or sto".
+BaseMotionFormat parse_base_motion_format(const std::string& text, const std::string& what);
+
+/// kCsv or kStorage: `format` unless kByExtension, else from the extension of `path`; throws
+/// ahtsim::Error naming the file for any other extension.
+BaseMotionFormat resolve_base_motion_format(const std::string& path, BaseMotionFormat format);
+
+/// The planar pose x_m, y_m, pitch_rad (SI) of a base motion file: a CSV pose
+/// (io/csv_file.h read_planar_pose_csv; `columns` must then be empty, a CSV names time, x, y,
+/// pitch) or a Storage file (read_planar_pose_storage). Throws ahtsim::Error naming the file.
+TimeSeries read_planar_pose(const std::string& path, const std::optional<BaseColumns>& columns,
+                            BaseMotionFormat format = BaseMotionFormat::kByExtension);
+
+/// Writes a planar pose (its first three columns taken as x [m], y [m], pitch [rad]) as an
+/// OpenSim motion file with the rotation in degrees (inDegrees=yes, as `ahtsim ik` and OpenSim
+/// write coordinates), columns named `names` — what read_planar_pose_storage reads back.
+void write_planar_pose_storage(const TimeSeries& pose, const std::string& path, const BaseColumns& names,
+                               const std::vector<std::string>& description = {});
 
 /// A base motion from a .csv (io/base_motion_csv.h; `columns` must be empty) or a .mot/.sto
 /// file, chosen by the file's extension.

@@ -4,6 +4,7 @@
 
 #include "ahtsim/error.h"
 #include "ahtsim/io/atomic_file.h"
+#include "ahtsim/io/base_motion_storage.h"
 #include "ahtsim/io/relative_path.h"
 #include "ahtsim/io/toml_table.h"
 
@@ -39,6 +40,22 @@ void read_solver(TomlTable& t, Identification& id) {
 
 void read_base_motion(TomlTable& t, Identification& id) {
   id.base_motion_file = resolve_against_file(t.required_string("file"), id.origin);
+  id.base_format = t.string("format").value_or("");
+  BaseMotionFormat format = parse_base_motion_format(id.base_format, t.where("format"));
+  try {
+    format = resolve_base_motion_format(id.base_motion_file, format);
+  } catch (const Error& e) {
+    t.fail("file", e.what());
+  }
+  if (t.has("columns")) {
+    if (format == BaseMotionFormat::kCsv)
+      t.fail("columns", "applies to .mot/.sto files only (a CSV base pose names time, x, y, pitch in its header)");
+    if (!t.node("columns")->is_table())
+      t.fail("columns", "must be a table { x = \"…\", y = \"…\", pitch = \"…\" } of the file's column names");
+    TomlTable c = *t.table("columns");
+    id.base_columns = std::array<std::string, 3>{c.required_string("x"), c.required_string("y"), c.required_string("pitch")};
+    c.reject_unknown_keys();
+  }
   if (t.has("cutoff_hz")) id.base_cutoff_hz = positive(t, "cutoff_hz", 0);
   if (t.has("smoothing_lambda")) {
     const double l = t.required_number("smoothing_lambda");
