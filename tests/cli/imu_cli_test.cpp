@@ -96,6 +96,49 @@ TEST(ImuCli, BadDataIsAnErrorAndWritesNothing) {
   EXPECT_FALSE(fs::exists(json));
 }
 
+// The shipped setup file (a synthetic lamb shake) gives the very JSON of the equivalent
+// command line, writes into its output folder, and options beside it override it.
+TEST(ImuCli, SetupFileGivesTheJsonOfTheEquivalentCommandLine) {
+  const Dir d;
+  const std::string src = AHTSIM_SOURCE_DIR;
+  const std::string setup = src + "/examples/imu/lamb1-shake.toml";
+  const std::string csv = (fs::path(src) / "examples/identify/lamb1-imu.csv").lexically_normal().string();
+  const fs::path by_setup = d.path / "setup", by_options = d.path / "options", overridden = d.path / "overridden";
+  auto r = ahtsim::testing::run_cli(fmt::format("imu analyze {} --out {}", setup, by_setup.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = ahtsim::testing::run_cli(fmt::format("imu analyze {} --column 'a_x=ax[m/s^2]' --column 'a_z=az[m/s^2]' --resample 100 "
+                                           "--from 0.6 --to 3.9 --band 0.5,8 --window rectangular --contact-height 180 "
+                                           "--contact-prominence 50 --contact-separation 0.1 --json {}",
+                                           csv, (by_options / "imu-analysis.json").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto a = nlohmann::json::parse(std::ifstream(by_setup / "imu-analysis.json"));
+  const auto b = nlohmann::json::parse(std::ifstream(by_options / "imu-analysis.json"));
+  EXPECT_EQ(a["source"], csv);  // the recording found relative to the setup file
+  EXPECT_EQ(a, b);
+  EXPECT_TRUE(fs::exists(by_setup / "imu-analysis.html"));
+  // Independent of the code: the synthetic shake is 1.8 Hz (examples/identify/lamb1.toml).
+  EXPECT_NEAR(a["fundamental"]["frequency_hz"].get<double>(), 1.8, 0.05);
+
+  r = ahtsim::testing::run_cli(fmt::format("imu analyze {} --from 1.5 --json {}", setup, (overridden / "x.json").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto c = nlohmann::json::parse(std::ifstream(overridden / "x.json"));
+  EXPECT_NEAR(c["window_s"][0].get<double>(), 1.5, 1e-9);
+  EXPECT_NEAR(c["window_s"][1].get<double>(), 3.9, 1e-9);  // the setup's, not overridden
+}
+
+TEST(ImuCli, BadSetupFileIsAnErrorAndWritesNothing) {
+  const Dir d;
+  const fs::path setup = d.path / "bad.toml", out = d.path / "out";
+  std::ofstream(setup) << "format = \"ahtsim-imu-analysis/1\"\n[data]\nfile = \"rec.csv\"\n[[data.channels]]\n"
+                          "name = \"ax\"\nunit = \"m/s^2\"\n[spectrum]\nwindow = \"kaiser\"\n";
+  const auto r = ahtsim::testing::run_cli(fmt::format("imu analyze {} --out {}", setup.string(), out.string()));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("bad.toml"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("spectrum.window"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("kaiser"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(ImuCli, HelpHasAnExample) {
   const auto r = ahtsim::testing::run_cli("imu analyze --help");
   EXPECT_EQ(r.exit_code, 0);

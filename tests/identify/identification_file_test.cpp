@@ -11,6 +11,7 @@
 #include "ahtsim/error.h"
 #include "ahtsim/identify/simulation_objective.h"
 #include "ahtsim/identify/synthetic.h"
+#include "ahtsim/io/csv_file.h"
 #include "../io/temp_file.h"
 #include "../support/run_command.h"
 
@@ -107,6 +108,26 @@ TEST_F(IdentificationFile, UnknownParameterAndMissingDataFailWhenPrepared) {
   const std::string no_imu = message([&] { prepare_objective(good); });
   EXPECT_NE(no_imu.find("imu.csv"), std::string::npos) << no_imu;
   EXPECT_NE(no_imu.find("data.file"), std::string::npos) << no_imu;
+}
+
+// negate = true (io/imu_data_section.h): the file holds minus the channel; synthesized and
+// read back, the objective is the same as without it.
+TEST_F(IdentificationFile, NegatedChannelIsMinusTheFileColumn) {
+  std::string negated = small_file();
+  negated.replace(negated.find("sigma = 0.1"), 11, "sigma = 0.1\nnegate = true");
+  negated.replace(negated.find("imu.csv"), 7, "imu_negated.csv");
+  const Identification plain = io::read_identification_file(write(small_file()));
+  const Identification minus = io::read_identification_file(write(negated, "negated.toml"));
+  ASSERT_TRUE(minus.channels[0].negate);
+  write_synthetic_data(plain);
+  write_synthetic_data(minus);
+  const TimeSeries a = io::read_csv_time_series(plain.data_file), b = io::read_csv_time_series(minus.data_file);
+  ASSERT_EQ(a.rows(), b.rows());
+  for (size_t r = 0; r < a.rows(); ++r) EXPECT_EQ(b.columns[0].values[r], -a.columns[0].values[r]);
+  std::vector<double> ra, rb;
+  ASSERT_TRUE(prepare_objective(plain).evaluate({3.0}, ra));
+  ASSERT_TRUE(prepare_objective(minus).evaluate({3.0}, rb));
+  EXPECT_EQ(ra, rb);
 }
 
 TEST_F(IdentificationFile, CliWritesNothingForABadFile) {

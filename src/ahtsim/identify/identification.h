@@ -30,6 +30,7 @@ struct Channel {
   std::string simulated;       ///< column of the simulated time series, e.g. "head_imu_accel_x"
   std::string file_column;     ///< column of the measured CSV
   std::string unit;            ///< unit of the file's numbers (empty: the CSV header's)
+  bool negate = false;         ///< the channel is minus the file column (an axis mounted reversed)
   double sigma = 1.0;          ///< weight σ of Eq. 3.2, in SI units of the channel
 };
 

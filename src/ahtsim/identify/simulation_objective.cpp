@@ -26,7 +26,7 @@ MeasuredData load_data(const Identification& id) {
   io::ImuCsvMapping mapping;
   mapping.time_column = id.time_column;
   mapping.time_unit = id.time_unit;
-  for (const Channel& c : id.channels) mapping.columns.push_back({c.file_column, c.name, c.unit});
+  for (const Channel& c : id.channels) mapping.columns.push_back({c.file_column, c.name, c.unit, c.negate});
   TimeSeries series = io::read_imu_csv(id.data_file, mapping);
   MeasuredData d;
   d.original_rate_hz = series.rows() >= 2 ? (series.rows() - 1) / (series.time_s.back() - series.time_s.front()) : 0.0;

@@ -94,7 +94,9 @@ TimeSeries synthetic_recording(const Identification& id) {
     const double sd = id.synthetic.noise_sd.empty() ? ch.sigma : id.synthetic.noise_sd[c];
     const std::vector<double> noise = gaussian_noise(id.synthetic.seed, c, n, sd);
     std::vector<double> v(n);
-    for (size_t i = 0; i < n; ++i) v[i] = interpolate(run.series.time_s, run.series.columns[k].values, out.time_s[i] - t0) + noise[i];
+    const double sign = ch.negate ? -1.0 : 1.0;  // the file holds minus the channel
+    for (size_t i = 0; i < n; ++i)
+      v[i] = sign * (interpolate(run.series.time_s, run.series.columns[k].values, out.time_s[i] - t0) + noise[i]);
     out.columns.push_back({ch.file_column, run.series.columns[k].unit == "m/s^2" ? "m/s^2" : run.series.columns[k].unit, v});
   }
   return out;

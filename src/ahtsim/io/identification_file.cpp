@@ -5,6 +5,7 @@
 #include "ahtsim/error.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/base_motion_storage.h"
+#include "ahtsim/io/imu_data_section.h"
 #include "ahtsim/io/relative_path.h"
 #include "ahtsim/io/toml_table.h"
 
@@ -68,24 +69,25 @@ void read_base_motion(TomlTable& t, Identification& id) {
 }
 
 void read_data(TomlTable& t, Identification& id) {
-  id.data_file = resolve_against_file(t.required_string("file"), id.origin);
-  id.time_column = t.string("time_column").value_or(id.time_column);
-  id.time_unit = t.string("time_unit").value_or(id.time_unit);
-  if (id.time_unit != "s" && id.time_unit != "ms") t.fail("time_unit", "\"" + id.time_unit + "\" is not s or ms");
-  if (t.has("resample_hz")) id.resample_hz = positive(t, "resample_hz", 0);
-  for (TomlTable& c : t.tables("channels")) {
+  std::vector<std::pair<std::string, double>> compared;  // per channel: simulated output, σ
+  const ImuDataSection d = read_imu_data_section(t, id.origin, [&](TomlTable& c, size_t) {
+    compared.emplace_back(c.required_string("simulated"), positive(c, "sigma", 1.0));
+  });
+  id.data_file = d.file;
+  id.time_column = d.mapping.time_column;
+  id.time_unit = d.mapping.time_unit;
+  id.resample_hz = d.resample_hz;
+  for (size_t i = 0; i < d.mapping.columns.size(); ++i) {
+    const ImuColumn& col = d.mapping.columns[i];
     identify::Channel ch;
-    ch.name = c.required_string("name");
-    ch.file_column = c.string("column").value_or(ch.name);
-    ch.unit = c.string("unit").value_or("");
-    ch.simulated = c.required_string("simulated");
-    ch.sigma = positive(c, "sigma", 1.0);
-    c.reject_unknown_keys();
-    for (const auto& other : id.channels)
-      if (other.name == ch.name) c.fail("name", "channel '" + ch.name + "' is declared twice");
+    ch.name = col.channel;
+    ch.file_column = col.file_column;
+    ch.unit = col.unit;
+    ch.negate = col.negate;
+    ch.simulated = compared[i].first;
+    ch.sigma = compared[i].second;
     id.channels.push_back(ch);
   }
-  if (id.channels.empty()) t.fail("channels", "at least one [[data.channels]] is required");
   t.reject_unknown_keys();
 }
 

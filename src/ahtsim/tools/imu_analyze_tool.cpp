@@ -133,10 +133,12 @@ ImuAnalyzeRun run_imu_analyze(const ImuAnalyzeSettings& s) {
   const std::string json = format_imu_analysis_json(run.analysis);
   const std::string html = s.html_path.empty() ? "" : format_imu_analysis_html(run.analysis);
   if (!s.json_path.empty()) {
+    io::create_parent_directories(s.json_path);
     io::write_file_atomically(s.json_path, json);
     run.written.push_back(s.json_path);
   }
   if (!s.html_path.empty()) {
+    io::create_parent_directories(s.html_path);
     io::write_file_atomically(s.html_path, html);
     run.written.push_back(s.html_path);
   }

@@ -1,0 +1,101 @@
+// Setup files of `ahtsim imu analyze` (tools/imu_analysis_setup.h): every field read, paths
+// relative to the setup file, and bad fields are errors naming the file, the field and the value.
+#include "ahtsim/tools/imu_analysis_setup.h"
+
+#include <gtest/gtest.h>
+
+#include "../io/temp_file.h"
+
+namespace ahtsim::tools {
+namespace {
+
+const char* kSetup = R"(format = "ahtsim-imu-analysis/1"
+name = "shake"
+[data]
+file = "../rec/shake.csv"
+time_column = "t"
+time_unit = "ms"
+resample_hz = 100.0
+[[data.channels]]
+name = "ax"
+column = "acc_x"
+unit = "g"
+[[data.channels]]
+name = "wy"
+column = "gyr_y"
+unit = "deg/s"
+negate = true
+[window]
+start_s = 1.5
+end_s = 9.0
+[spectrum]
+band_hz = [1.0, 4.0]
+reference = "wy"
+window = "hann"
+[contact]
+min_height_mps2 = 150.0
+min_prominence_mps2 = 40.0
+min_separation_s = 0.2
+[output]
+folder = "out/shake"
+)";
+
+std::string error(const std::string& from, const std::string& to) {
+  std::string text = kSetup;
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  return ahtsim_test::error_of([&] { parse_imu_analysis_setup(text, "/data/setups/shake.toml"); });
+}
+
+TEST(ImuAnalysisSetup, ReadsEveryFieldWithPathsRelativeToTheFile) {
+  const ImuAnalysisSetup s = parse_imu_analysis_setup(kSetup, "/data/setups/shake.toml");
+  EXPECT_EQ(s.name, "shake");
+  EXPECT_EQ(s.settings.recording, "/data/rec/shake.csv");
+  EXPECT_EQ(s.output_folder, std::optional<std::string>("/data/setups/out/shake"));
+  const auto& m = s.settings.mapping;
+  EXPECT_EQ(m.time_column, "t");
+  EXPECT_EQ(m.time_unit, "ms");
+  ASSERT_EQ(m.columns.size(), 2u);
+  EXPECT_EQ(m.columns[0].file_column, "acc_x");
+  EXPECT_EQ(m.columns[0].channel, "ax");
+  EXPECT_EQ(m.columns[0].unit, "g");
+  EXPECT_FALSE(m.columns[0].negate);
+  EXPECT_TRUE(m.columns[1].negate);
+  EXPECT_EQ(m.window_start_s, std::optional<double>(1.5));
+  EXPECT_EQ(m.window_end_s, std::optional<double>(9.0));
+  const auto& o = s.settings.options;
+  EXPECT_EQ(o.resample_hz, std::optional<double>(100.0));
+  EXPECT_EQ(o.band_low_hz, 1.0);
+  EXPECT_EQ(o.band_high_hz, 4.0);
+  EXPECT_EQ(o.reference_channel, "wy");
+  EXPECT_EQ(o.window, SpectralWindow::kHann);
+  EXPECT_EQ(o.contact.min_height, 150.0);
+  EXPECT_EQ(o.contact.min_prominence, 40.0);
+  EXPECT_EQ(o.contact.min_separation_s, 0.2);
+  EXPECT_TRUE(s.settings.json_path.empty());
+  ImuAnalyzeSettings w = s.settings;
+  write_into_folder(w, *s.output_folder);
+  EXPECT_EQ(w.json_path, "/data/setups/out/shake/imu-analysis.json");
+  EXPECT_EQ(w.html_path, "/data/setups/out/shake/imu-analysis.html");
+}
+
+TEST(ImuAnalysisSetup, BadFieldsNameTheFileTheFieldAndTheValue) {
+  auto expect = [](const std::string& e, const std::vector<std::string>& parts) {
+    for (const auto& p : parts) EXPECT_NE(e.find(p), std::string::npos) << "'" << p << "' not in: " << e;
+  };
+  expect(error("time_unit = \"ms\"", "time_unit = \"min\""), {"shake.toml", "data.time_unit", "\"min\" is not s or ms"});
+  expect(error("unit = \"g\"", "unit = \"furlong\""), {"shake.toml", "data.channels", "unit", "\"furlong\""});
+  expect(error("resample_hz = 100.0", "resample_hz = -5.0"), {"data.resample_hz", "-5.0"});
+  expect(error("end_s = 9.0", "end_s = 1.0"), {"window.end_s", "must be after start_s (1.5), not 1.0"});
+  expect(error("band_hz = [1.0, 4.0]", "band_hz = [4.0, 1.0]"), {"spectrum.band_hz", "0 < low < high"});
+  expect(error("window = \"hann\"", "window = \"hamming\""), {"spectrum.window", "\"hamming\" is not rectangular or hann"});
+  expect(error("min_separation_s = 0.2", "min_separation_s = -0.2"), {"contact.min_separation_s", "-0.2"});
+  expect(error("min_height_mps2 = 150.0", "min_height = 150.0"), {"contact", "min_height"});   // a typo
+  expect(error("name = \"wy\"", "name = \"ax\""), {"channel 'ax' is declared twice"});
+  expect(error("ahtsim-imu-analysis/1", "ahtsim-identify/1"), {"shake.toml", "format"});
+  expect(error("[data]\nfile = \"../rec/shake.csv\"", "[data]"), {"data.file", "is required"});
+}
+
+}  // namespace
+}  // namespace ahtsim::tools
