@@ -24,18 +24,22 @@ bool finite_difference_jacobian(const ResidualFunction& f, const std::vector<dou
     if (bounded && q.a > o.upper[j]) q = {theta[j], theta[j] - h};             // backward
     else if (bounded && q.b < o.lower[j]) q = {theta[j] + h, theta[j]};        // forward
   }
-  // Two evaluation slots per parameter (a, b); a slot at θ is skipped.
+  // Two evaluation slots per parameter (a, b); a slot at θ reuses r0 and is not evaluated.
   std::vector<std::vector<double>> r(static_cast<size_t>(2 * p));
+  std::vector<int> slots;
+  for (int k = 0; k < 2 * p; ++k)
+    if ((k % 2 == 0 ? plan[k / 2].a : plan[k / 2].b) != theta[k / 2]) slots.push_back(k);
+  const int n = static_cast<int>(slots.size());
+  const int borrowed = o.budget ? o.budget->borrow(n - std::max(1, o.threads)) : 0;
   std::atomic<bool> ok{true};
-  parallel_for(2 * p, o.threads, [&](int k) {
-    const int j = k / 2;
-    const double at = k % 2 == 0 ? plan[j].a : plan[j].b;
-    if (at == theta[j]) return;
+  parallel_for(n, std::max(1, o.threads) + borrowed, [&](int i) {
+    const int k = slots[i], j = k / 2;
     std::vector<double> t = theta;
-    t[j] = at;
+    t[j] = k % 2 == 0 ? plan[j].a : plan[j].b;
     r[k].resize(m);
     if (!f.evaluate(t, r[k])) ok = false;
   });
+  if (o.budget) o.budget->give_back(borrowed);
   if (!ok) return false;
   J.resize(m, p);
   for (int j = 0; j < p; ++j) {

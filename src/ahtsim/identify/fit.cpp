@@ -14,12 +14,6 @@
 namespace ahtsim::identify {
 namespace {
 
-double sum_of_squares(const std::vector<double>& r) {
-  double s = 0;
-  for (double v : r) s += v * v;
-  return s;
-}
-
 // One parameter block of size p, m residuals; Jacobians by parallel finite differences.
 class FiniteDifferenceCost final : public ceres::CostFunction {
  public:
@@ -81,14 +75,14 @@ class ProgressCallback final : public ceres::IterationCallback {
 };
 
 StartResult fit_one(const ResidualFunction& f, const std::vector<double>& start, const std::vector<double>& lower,
-                    const std::vector<double>& upper, const FitSettings& s, int fd_threads, int index,
+                    const std::vector<double>& upper, const FitSettings& s, ThreadBudget& budget, int index,
                     const FitProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   StartResult out;
   out.start = start;
   std::vector<double> theta = start;
   std::atomic<long> evaluations{0};
-  FiniteDifferenceOptions fd{s.central_differences, s.relative_step, lower, upper, fd_threads};
+  FiniteDifferenceOptions fd{s.central_differences, s.relative_step, lower, upper, 1, &budget};
   ceres::Problem::Options po;
   po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(po);
@@ -133,8 +127,10 @@ FitResult fit_least_squares(const ResidualFunction& f, const std::vector<std::ve
   FitResult out;
   out.threads = resolve_threads(settings.threads);
   const int n = static_cast<int>(starts.size());
+  // The starts take min(starts, threads) threads; the rest, and every thread whose worker has
+  // run out of starts, are lent to the running starts' Jacobians (identify/parallel.h).
   const int concurrent = std::max(1, std::min(n, out.threads));
-  const int fd_threads = std::max(1, out.threads / concurrent);
+  ThreadBudget budget(out.threads, out.threads - concurrent);
   out.starts.resize(n);
   std::mutex progress_mutex;
   FitProgress locked = progress ? FitProgress([&](int s, int i, double F) {
@@ -142,8 +138,8 @@ FitResult fit_least_squares(const ResidualFunction& f, const std::vector<std::ve
     progress(s, i, F);
   }) : FitProgress();
   parallel_for(n, concurrent, [&](int s) {
-    out.starts[s] = fit_one(f, starts[s], lower, upper, settings, fd_threads, s, locked);
-  });
+    out.starts[s] = fit_one(f, starts[s], lower, upper, settings, budget, s, locked);
+  }, &budget);
   for (int s = 1; s < n; ++s)
     if (out.starts[s].objective < out.starts[out.best].objective) out.best = s;
   const std::vector<double>& best = out.starts[out.best].fitted;

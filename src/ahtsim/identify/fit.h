@@ -8,7 +8,11 @@
 // one after another on one thread; here each perturbed simulation runs on its own core.
 //
 // Threads: the starts run concurrently, min(starts, threads) at a time, and each start's
-// finite differences get threads / (concurrent starts) threads (at least one).
+// finite-difference Jacobian borrows the threads no start is using — the spare ones from the
+// outset and those of workers that have run out of starts — up to a fair share of
+// ⌈threads / running starts⌉ per Jacobian (identify/parallel.h ThreadBudget). So the last
+// starts' Jacobians use the threads the finished starts freed. The results do not depend
+// on the number of threads: every evaluation is the same simulation wherever it runs.
 //
 // Stopping (Ceres): |ΔF|/F < function_tolerance, or |Δθ| < parameter_tolerance (|θ| +
 // parameter_tolerance), or max|gradient| < gradient_tolerance, or max_iterations.
