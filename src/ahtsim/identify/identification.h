@@ -31,6 +31,7 @@ struct Channel {
   std::string simulated;       ///< column of the simulated time series, e.g. "head_imu_accel_x"
   std::string file_column;     ///< column of the measured CSV
   std::string unit;            ///< unit of the file's numbers (empty: the CSV header's)
+  bool negate = false;         ///< the channel is minus the file column (an axis mounted reversed)
   double sigma = 1.0;          ///< weight σ of Eq. 3.2, in SI units of the channel
   /// Marker objective (Eq. 4.8): the channel is coordinate `marker_axis` (0 x, 1 y, 2 z, ground,
   /// m) of the model marker `marker`, measured by the TRC trajectory `file_column`.
@@ -129,8 +130,12 @@ struct Identification {
   std::string engine = "auto";
   double accuracy = 1e-7;          ///< integrator relative tolerance
   double output_step_s = 1e-3;     ///< simulation output grid (interpolated to the data times)
-  // Measured base motion (SPEC §5.1): planar pose CSV smoothed by the spline.
+  // Measured base motion (SPEC §5.1): a planar pose CSV or an OpenSim .mot/.sto (e.g. from
+  // `ahtsim ik`), read by io/base_motion_storage.h and smoothed by the spline.
   std::string base_motion_file;
+  std::string base_format;         ///< "csv", "mot", "sto", or "" (by the file's extension)
+  /// .mot/.sto columns for x, y, pitch; unset: the ones ending _tx, _ty, _rz.
+  std::optional<std::array<std::string, 3>> base_columns;
   std::optional<double> base_cutoff_hz;
   std::optional<double> base_smoothing_lambda;
   // Measured IMU channels.

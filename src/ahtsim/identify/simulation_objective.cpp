@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "ahtsim/error.h"
-#include "ahtsim/io/csv_file.h"
+#include "ahtsim/io/base_motion_storage.h"
 #include "ahtsim/io/imu_csv.h"
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/identify/quasi_static.h"
@@ -27,7 +27,7 @@ MeasuredData load_data(const Identification& id) {
   io::ImuCsvMapping mapping;
   mapping.time_column = id.time_column;
   mapping.time_unit = id.time_unit;
-  for (const Channel& c : id.channels) mapping.columns.push_back({c.file_column, c.name, c.unit});
+  for (const Channel& c : id.channels) mapping.columns.push_back({c.file_column, c.name, c.unit, c.negate});
   TimeSeries series = io::read_imu_csv(id.data_file, mapping);
   MeasuredData d;
   d.original_rate_hz = series.rows() >= 2 ? (series.rows() - 1) / (series.time_s.back() - series.time_s.front()) : 0.0;
@@ -90,7 +90,13 @@ std::vector<double> SimulationObjective::magnitude(const std::vector<std::vector
 
 std::shared_ptr<const SplineBaseMotion> load_base_motion(const Identification& id) {
   require_file(id.base_motion_file, id.origin, "base_motion.file");
-  const TimeSeries poses = io::read_planar_pose_csv(id.base_motion_file);
+  TimeSeries poses;
+  try {  // the reader of `ahtsim simulate --base-motion` (CSV, or .mot/.sto with inDegrees honoured)
+    poses = io::read_planar_pose(id.base_motion_file, id.base_columns,
+                                 io::parse_base_motion_format(id.base_format, "base_motion.format"));
+  } catch (const Error& e) {
+    throw Error(id.origin + ": base_motion: " + e.what());
+  }
   if (id.base_cutoff_hz)
     return std::make_shared<SplineBaseMotion>(SplineBaseMotion::with_cutoff(poses, *id.base_cutoff_hz, id.base_motion_file));
   return std::make_shared<SplineBaseMotion>(SplineBaseMotion::with_lambda(poses, *id.base_smoothing_lambda, id.base_motion_file));

@@ -36,7 +36,8 @@ std::vector<double> gaussian_noise(unsigned long long seed, unsigned long long s
 std::vector<std::string> write_synthetic_quasi_static(const Identification& id);
 
 /// Writes the base pose and the recording named by `id` (atomically, with a "SYNTHETIC"
-/// header naming the command); returns the paths written. Throws ahtsim::Error without a
+/// header naming the command; the pose as CSV, or as an OpenSim motion file in degrees when
+/// the base motion file is .mot/.sto — columns base_motion.columns or base_tx, base_ty, base_rz); returns the paths written. Throws ahtsim::Error without a
 /// [synthetic] section.
 std::vector<std::string> write_synthetic_data(const Identification& id);
 
