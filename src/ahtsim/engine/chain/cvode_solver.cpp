@@ -65,6 +65,11 @@ const CvodeApi& cvode() {
   return api;
 }
 
+// Every vector here is a serial N_Vector (made by N_VNew_Serial or cloned by CVODE from
+// one): its data pointer is read from the content directly, without a call through the
+// dlopen'ed library on every evaluation.
+inline double* data(N_Vector v) { return NV_DATA_S(v); }
+
 constexpr int kMaxHalf = 16;  // largest n of a second-order system with the structured solver
 
 // The structured Newton system of the header comment: A_q and A_v (kept between Jacobian
@@ -136,7 +141,7 @@ struct SchurSolver {
   static SUNLinearSolver_ID id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
   static int setup(SUNLinearSolver, SUNMatrix) { return SUNLS_SUCCESS; }
   static int solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, realtype) {
-    of(S).solve(cvode().N_VGetArrayPointer(b), cvode().N_VGetArrayPointer(x));
+    of(S).solve(data(b), data(x));
     return SUNLS_SUCCESS;
   }
   static int free(SUNLinearSolver S) {
@@ -200,9 +205,7 @@ struct CvodeSolver::Impl {
     *jcur = SUNFALSE;
     if (!jok) {
       self->structured_jacobian_rhs += self->system.dimension();
-      const int flag = self->system.acceleration_jacobian(t, cvode().N_VGetArrayPointer(yv), cvode().N_VGetArrayPointer(fy),
-                                                          ns.A_q, ns.A_v, kMaxHalf, cvode().N_VGetArrayPointer(tmp1),
-                                                          cvode().N_VGetArrayPointer(tmp2));
+      const int flag = self->system.acceleration_jacobian(t, data(yv), data(fy), ns.A_q, ns.A_v, kMaxHalf, data(tmp1), data(tmp2));
       if (flag != 0) return flag;
       *jcur = SUNTRUE;
     }
@@ -211,7 +214,7 @@ struct CvodeSolver::Impl {
 
   static int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
     auto* self = static_cast<Impl*>(user);
-    return self->system.rhs(t, cvode().N_VGetArrayPointer(y), cvode().N_VGetArrayPointer(ydot));
+    return self->system.rhs(t, data(y), data(ydot));
   }
   CvodeStats current() const {
     CvodeStats s;
@@ -299,7 +302,7 @@ void CvodeSolver::derivative(double t, double* out) const {
   impl_->check(cvode().CVodeGetDky(impl_->mem, t, 1, impl_->work), "CVodeGetDky");
 }
 
-const double* CvodeSolver::state() const { return cvode().N_VGetArrayPointer(impl_->y); }
+const double* CvodeSolver::state() const { return data(impl_->y); }
 
 CvodeStats CvodeSolver::stats() const {
   CvodeStats s = impl_->current(), t = impl_->total;
