@@ -56,9 +56,11 @@ void BM_ChainArcShakeAccuracy1e4(benchmark::State& s) { run_shake(s, "chain", fa
 void BM_ChainLinearShakeAccuracy1e4(benchmark::State& s) { run_shake(s, "chain", true, true, 1e-4); }
 // What a study trial costs (peaks only, accuracy 1e-4 as the shipped studies use).
 void BM_SimbodyArcShakePeaksOnly1e4(benchmark::State& s) { run_shake(s, "simbody", false, true, 1e-4, true); }
+void BM_SimbodyLinearShakePeaksOnly1e4(benchmark::State& s) { run_shake(s, "simbody", true, true, 1e-4, true); }
 void BM_ChainArcShakePeaksOnly1e4(benchmark::State& s) { run_shake(s, "chain", false, true, 1e-4, true); }
 void BM_ChainLinearShakePeaksOnly1e4(benchmark::State& s) { run_shake(s, "chain", true, true, 1e-4, true); }
 BENCHMARK(BM_SimbodyArcShakePeaksOnly1e4)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_SimbodyLinearShakePeaksOnly1e4)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_ChainArcShakePeaksOnly1e4)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_ChainLinearShakePeaksOnly1e4)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_SimbodyArcShakeAccuracy1e4)->Unit(benchmark::kMillisecond)->Iterations(3);
