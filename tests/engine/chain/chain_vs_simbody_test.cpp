@@ -1,7 +1,7 @@
 // The chain engine against the Simbody engine (the reference) on whole runs: every shipped
-// reference model under the arc and the linear reference shakes (through the simulate
-// tool, settling included), and randomised parameter sets and shakes across the ranges of
-// SPEC §11.1. Both engines integrate at the same accuracy; what they must agree on is the
+// reference infant under the arc and the linear reference shakes (through the simulate
+// tool, settling included), every lamb and phantom under a shipped base recording, and
+// randomised parameter sets and shakes across the ranges of SPEC §11.1. Both engines integrate at the same accuracy; what they must agree on is the
 // output grid (joint angles, head angular velocity) and the study's peaks.
 #include <gtest/gtest.h>
 
@@ -196,6 +196,44 @@ TEST(ChainVsSimbody, Infant12MonthsArcShake) {
 }
 TEST(ChainVsSimbody, Infant12MonthsLinearShake) {
   expect_reference_shake_agrees("infant-12mo", tools::ShakeKind::kLinear);
+}
+
+// ---- The lamb and phantom families under their shipped base motions (the synthetic
+// recordings of examples/identify/, smoothed by the SPEC §5.1 spline as a measured base);
+// every lamb under lamb1's recording (several chest and back impacts each).
+
+void expect_measured_base_agrees(const std::string& model, const std::string& base_csv, bool contact,
+                                 double accuracy = 1e-6) {
+  tools::SimulateSettings st;
+  st.solver.accuracy = accuracy;
+  st.model = model;
+  st.base_csv = std::string(AHTSIM_SOURCE_DIR) + "/examples/identify/" + base_csv;
+  st.duration_s = 3.0;
+  st.output_step_s = 0.001;
+  st.engine = "chain";
+  const tools::SimulateRun c = tools::run_simulate(st);
+  st.engine = "simbody";
+  const tools::SimulateRun s = tools::run_simulate(st);
+  ASSERT_EQ(c.result.engine, "chain");
+  ASSERT_EQ(s.result.engine, "simbody");
+  const RunComparison r = compare_runs(c.model, c.result, s.result);
+  print((model + " measured base").c_str(), r, c.result, s.result);
+  expect_agree(r, model, contact);
+  EXPECT_GT(s.result.peaks.angular_velocity_rad_per_s, 1.0) << model << ": the head should move";
+  if (contact) EXPECT_GE(r.significant_simbody, 2) << model;
+}
+
+// lamb2 and lamb6 (stiffer, more strongly damped necks) run at 1e-7: at 1e-6 their grids
+// differ by 0.053° and 0.12° (peaks still ≤ 1e-3), which shrinks to 0.008° / 0.005° at 1e-7
+// and 0.0008° / 0.003° at 1e-8 (measured): integration error around the impacts, not a
+// model difference.
+TEST(ChainVsSimbody, LambsUnderTheirBaseMotion) {
+  for (const char* m : {"lamb1", "lamb5"}) expect_measured_base_agrees(m, "lamb1-base.csv", true);
+  for (const char* m : {"lamb2", "lamb6"}) expect_measured_base_agrees(m, "lamb1-base.csv", true, 1e-7);
+}
+TEST(ChainVsSimbody, PhantomsUnderTheirBaseMotion) {
+  expect_measured_base_agrees("phantom-200g", "phantom-200g-base.csv", false);
+  expect_measured_base_agrees("phantom-400g", "phantom-400g-base.csv", false);
 }
 
 // ---- Randomised parameters and shakes.

@@ -11,11 +11,10 @@
 // of the body forces is Q_k = Σ (c_i − J_k) × F_i + M_i = (moment about J_k of the subtree's
 // forces): both from one backward sweep. Forward dynamics does not form M: it solves
 // M q̈ = Q by the articulated-body recursion (Featherstone 2008, §7.3) in planar spatial
-// vectors about the base origin, O(n) and about a quarter of the cost of forming and
-// factoring M at n = 8; M and Q stay available for inspection (and the tests check that
+// vectors about the base origin, O(n) and less than half the cost of forming and
+// factoring M at n = 8 (callgrind: 1.4 k against 3.4 k instructions); M and Q stay available for inspection (and the tests check that
 // the recursion's q̈ solves M q̈ = Q). Fixed-capacity storage: no allocation.
 // These are pure functions of (model, base kinematics, q, q̇): no solver, no I/O.
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "ahtsim/engine/chain/chain_model.h"
@@ -27,7 +26,7 @@ using VectorN = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
 using MatrixN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDof, kMaxDof>;
 
 /// An external load on the head for one instant (motion/head_load.h), set by the caller
-/// before compute_generalized_forces / compute_forward_dynamics.
+/// before compute_body_forces / compute_generalized_forces / compute_forward_dynamics.
 struct ChainHeadLoad {
   bool active = false;
   bool in_head_frame = true;           ///< force and torque components in the head frame, else ground
@@ -39,7 +38,7 @@ struct ChainHeadLoad {
 /// Everything computed for one (t, q, q̇): reused between calls.
 struct ChainWorkspace {
   ChainHeadLoad head_load;  ///< input: the applied head load at this instant (inactive by default)
-  // Output: the applied head load in ground, after compute_generalized_forces.
+  // Output: the applied head load in ground, after compute_body_forces.
   Vec2 head_load_point_m = Vec2::Zero();  ///< relative to the base origin, like every position
   Vec2 head_load_force_N = Vec2::Zero();
   // Per body (0 = base): absolute angle, rate, angular acceleration; origin and COM with
