@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ahtsim/engine/engine.h"
@@ -155,18 +156,24 @@ void expect_agree(const RunComparison& r, const std::string& what, bool contact)
 
 // ---- Reference models, reference shakes, through the simulate tool.
 
+/// The same simulate settings on the chain engine and on Simbody.
+std::pair<tools::SimulateRun, tools::SimulateRun> run_both_engines(tools::SimulateSettings st) {
+  st.engine = "chain";
+  tools::SimulateRun c = tools::run_simulate(st);
+  st.engine = "simbody";
+  tools::SimulateRun s = tools::run_simulate(st);
+  EXPECT_EQ(c.result.engine, "chain");
+  EXPECT_EQ(s.result.engine, "simbody");
+  return {std::move(c), std::move(s)};
+}
+
 void expect_reference_shake_agrees(const std::string& model, tools::ShakeKind shake) {
   tools::SimulateSettings st;
   st.model = model;
   st.shake = shake;
   st.duration_s = 2.0;  // settling (2 s) + 2 s of shaking: several chest and back impacts
   st.output_step_s = 0.001;
-  st.engine = "chain";
-  const tools::SimulateRun c = tools::run_simulate(st);
-  st.engine = "simbody";
-  const tools::SimulateRun s = tools::run_simulate(st);
-  ASSERT_EQ(c.result.engine, "chain");
-  ASSERT_EQ(s.result.engine, "simbody");
+  const auto [c, s] = run_both_engines(st);
   const RunComparison r = compare_runs(c.model, c.result, s.result);
   print((model + (shake == tools::ShakeKind::kArc ? " arc" : " linear")).c_str(), r, c.result,
         s.result);
@@ -210,12 +217,7 @@ void expect_measured_base_agrees(const std::string& model, const std::string& ba
   st.base_csv = std::string(AHTSIM_SOURCE_DIR) + "/examples/identify/" + base_csv;
   st.duration_s = 3.0;
   st.output_step_s = 0.001;
-  st.engine = "chain";
-  const tools::SimulateRun c = tools::run_simulate(st);
-  st.engine = "simbody";
-  const tools::SimulateRun s = tools::run_simulate(st);
-  ASSERT_EQ(c.result.engine, "chain");
-  ASSERT_EQ(s.result.engine, "simbody");
+  const auto [c, s] = run_both_engines(st);
   const RunComparison r = compare_runs(c.model, c.result, s.result);
   print((model + " measured base").c_str(), r, c.result, s.result);
   expect_agree(r, model, contact);
