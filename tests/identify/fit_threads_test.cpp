@@ -17,6 +17,7 @@
 #include "ahtsim/identify/simulation_objective.h"
 #include "ahtsim/identify/synthetic.h"
 #include "ahtsim/io/identification_file.h"
+#include "support/phantom_identification.h"
 
 namespace ahtsim::identify {
 namespace {
@@ -108,21 +109,7 @@ output_step_s = 0.002
 [base_motion]
 file = "base.csv"
 cutoff_hz = 12.0
-[data]
-file = "imu.csv"
-[[data.channels]]
-name = "a_x"
-column = "ax"
-unit = "m/s^2"
-simulated = "head_imu_accel_x"
-sigma = 0.1
-[[data.channels]]
-name = "omega_y"
-column = "gy"
-unit = "rad/s"
-simulated = "head_imu_gyro_z"
-sigma = 0.005
-[window]
+)" + ahtsim_test::phantom_imu_data_section() + R"([window]
 start_s = 0.5
 end_s = 1.2
 [[parameters]]

@@ -14,6 +14,7 @@
 #include "ahtsim/io/csv_file.h"
 #include "../io/temp_file.h"
 #include "../support/run_command.h"
+#include "support/phantom_identification.h"
 
 namespace ahtsim::identify {
 namespace {
@@ -29,15 +30,7 @@ model = "phantom-200g"
 [base_motion]
 file = "base.csv"
 cutoff_hz = 12.0
-[data]
-file = "imu.csv"
-[[data.channels]]
-name = "a_x"
-column = "ax"
-unit = "m/s^2"
-simulated = "head_imu_accel_x"
-sigma = 0.1
-[window]
+)" + ahtsim_test::phantom_imu_data_section(false) + R"([window]
 start_s = 0.5
 end_s = 1.0
 [[parameters]]
