@@ -168,11 +168,6 @@ void validate(Model& m, const std::string& origin) {
     }
     check_spatial_transform(c, j);
   }
-  // A massless body is accepted only where it cannot move relative to its parent (welded,
-  // as OpenSim models' frame-carrying bodies often are) or is the prescribed base.
-  for (const auto& j : m.joints)
-    if (m.bodies[j.child_index].mass_kg == 0 && !j.coordinates.empty())
-      c.fail("bodies." + j.child + ".mass_kg", "0", "must be a positive number (only a welded body may be massless)");
   for (size_t i = 0; i < m.bodies.size(); ++i) {
     if (static_cast<int>(i) == m.base_index) continue;
     if (parent_of[i] == -2)

@@ -35,6 +35,37 @@ std::unique_ptr<Integrator> make_integrator(const MultibodySystem& sys, const So
   return integ;
 }
 
+// A model Simbody cannot integrate: a joint with coordinates whose child and everything
+// outboard of it are massless (OpenSim's example wrist: every body massless). Such a
+// coordinate moves no mass or inertia, its row of the mass matrix is zero, and Simbody's
+// articulated-body inertias come out NaN at the first step ("Inertia matrix contains a
+// NaN"). OpenSim 4.1 loads such a model (its massless bodies get zero inertia), for
+// kinematics; on its engine it has no forward dynamics either. Refused before any work.
+void check_coordinates_move_mass(const Model& m) {
+  // The joints form a tree towards the base (validate): each body's mass counts for every
+  // body on its path to the base.
+  std::vector<int> parent(m.bodies.size(), -1);
+  for (const auto& j : m.joints) parent[j.child_index] = j.parent_index;
+  std::vector<double> subtree(m.bodies.size(), 0.0);
+  for (size_t i = 0; i < m.bodies.size(); ++i)
+    for (int k = static_cast<int>(i); k >= 0; k = parent[k]) subtree[k] += m.bodies[i].mass_kg;
+  for (const auto& j : m.joints) {
+    if (j.coordinates.empty() || subtree[j.child_index] > 0) continue;
+    std::string bodies;
+    int shown = 0;
+    for (size_t i = 0; i < m.bodies.size(); ++i) {
+      bool below = false;
+      for (int k = static_cast<int>(i); k >= 0 && !below; k = parent[k]) below = k == j.child_index;
+      if (below && shown++ < 4) bodies += (shown > 1 ? ", " : "") + m.bodies[i].name;
+    }
+    if (shown > 4) bodies += " and " + std::to_string(shown - 4) + " more";
+    throw Error("model '" + m.name + "': joint " + j.name + " (coordinate " + j.coordinates[0].name +
+                ") moves only massless bodies (" + bodies +
+                "): the mass matrix is singular and Simbody, OpenSim's engine, has no forward dynamics for it "
+                "(OpenSim 4.1 loads such a model for kinematics; ahtsim ik can use it)");
+  }
+}
+
 // Contact kinematics of a surface on a mobilized body, in ground.
 laws::ContactSphere sphere_of(const State& s, const MobilizedBody& mb, const ContactSurface& c) {
   const SimTK::Vec3 p_B(c.frame.position_m[0], c.frame.position_m[1], c.frame.position_m[2]);
@@ -141,6 +172,7 @@ RunResult SimbodyEngine::run(const Model& m, const BaseMotion& base, const Proto
                              const SolverOptions& o) const {
   p.validate();
   o.validate();
+  check_coordinates_move_mass(m);
   const auto wall_start = std::chrono::steady_clock::now();
   RunResult r;
   r.engine = name();

@@ -1,9 +1,11 @@
 // Joints of an .osim document: PinJoint, SliderJoint, WeldJoint, PlanarJoint, BallJoint,
 // GimbalJoint, UniversalJoint, FreeJoint and CustomJoint, in the OpenSim 4 layout (JointSet, sockets, the
-// joint's own PhysicalOffsetFrames) and the OpenSim 3.3 layout (a joint nested in its
+// joint's own PhysicalOffsetFrames), the intermediate 4.0 layout of document version 30501
+// (JointSet, connectors, location_in_parent / _in_child) and the OpenSim 3.3 layout (a joint nested in its
 // child body with parent_body, location_in_parent, orientation_in_parent, location,
 // orientation).
 #include <cstring>
+#include <optional>
 
 #include "ahtsim/io/osim/osim_functions.h"
 #include "ahtsim/io/osim/osim_parts.h"
@@ -39,6 +41,18 @@ std::vector<pugi::xml_node> coordinate_nodes(const pugi::xml_node& joint) {
   return out;
 }
 
+// The value of a function that OpenSim evaluates with no argument (a TransformAxis without
+// coordinates: SpatialTransform hands its function, with zero arguments, to Simbody's
+// FunctionBased mobilizer): a Constant, or a MultiplierFunction around such a function,
+// scale × value — the form OpenSim's Scale tool leaves on the fixed translations of a scaled
+// model. nullopt for any function that needs its argument.
+std::optional<double> argument_free_value(const ScalarFunction& f) {
+  if (f.kind == FunctionKind::kConstant && f.coefficients.size() == 1) return f.coefficients[0];
+  if (f.kind == FunctionKind::kMultiplier && f.coefficients.size() == 1 && f.inner.size() == 1)
+    if (const auto inner = argument_free_value(f.inner[0])) return f.coefficients[0] * *inner;
+  return std::nullopt;
+}
+
 void read_spatial_transform(const XmlDocument& doc, const pugi::xml_node& joint, Joint& j) {
   const pugi::xml_node st = joint.child("SpatialTransform");
   if (!st) doc.fail(joint, "a CustomJoint needs a <SpatialTransform>");
@@ -68,8 +82,13 @@ void read_spatial_transform(const XmlDocument& doc, const pugi::xml_node& joint,
     auto f = read_function(doc, a, "function");
     if (f) t.function = *f;
     else if (!list.empty()) t.function = ScalarFunction::linear(1.0, 0.0);  // OpenSim's default for a driven axis
-    if (list.empty() && t.function.kind != FunctionKind::kConstant)
-      doc.fail(a, "a TransformAxis without coordinates must have a Constant function");
+    if (list.empty()) {
+      const auto value = argument_free_value(t.function);
+      if (!value)
+        doc.fail(a, "a TransformAxis without coordinates must have a Constant function (or a MultiplierFunction "
+                    "around one); OpenSim evaluates it with no argument");
+      t.function = ScalarFunction::constant(*value);
+    }
   }
   for (int i = 0; i < 6; ++i)
     if (!seen[i]) j.spatial_transform[i].axis = {i % 3 == 0 ? 1.0 : 0.0, i % 3 == 1 ? 1.0 : 0.0, i % 3 == 2 ? 1.0 : 0.0};
@@ -126,6 +145,33 @@ Joint read_kinematics(const XmlDocument& doc, const pugi::xml_node& node) {
   return j;
 }
 
+// The intermediate OpenSim 4.0 layout (document version 30501, e.g. OpenSim's notebook
+// double pendulum): a joint in the JointSet names its bodies by connectors,
+//   <connectors><Connector_PhysicalFrame_ name="parent_body"><connectee_name>../ground
+//   </connectee_name></Connector_PhysicalFrame_> … name="child_body" …</connectors>,
+// and places its frames as the 3.3 layout does, by location_in_parent / orientation_in_parent
+// in the parent body and location_in_child / orientation_in_child in the child body — the
+// offset frames OpenSim 4 makes of them when it loads the file (Joint::updateFromXMLNode).
+void read_connector_frames(Context& c, const pugi::xml_node& node, Joint& j) {
+  const pugi::xml_node connectors = node.child("connectors");
+  auto connectee = [&](const char* name, const char* alias) -> std::pair<pugi::xml_node, std::string> {
+    for (pugi::xml_node k = connectors.first_child(); k; k = k.next_sibling())
+      if (k.type() == pugi::node_element &&
+          (std::strcmp(k.attribute("name").value(), name) == 0 || std::strcmp(k.attribute("name").value(), alias) == 0))
+        return {k, c.doc.text(k, "connectee_name")};
+    c.doc.fail(connectors, std::string("needs a connector named ") + name + " (OpenSim 4.0 layout)");
+  };
+  const auto [parent_node, parent_path] = connectee("parent_body", "parent_frame");
+  const auto [child_node, child_path] = connectee("child_body", "child_frame");
+  if (parent_path.empty() || child_path.empty()) c.doc.fail(connectors, "a connector needs its <connectee_name>");
+  const FrameRef parent = c.resolve(parent_node, parent_path);
+  const FrameRef child = c.resolve(child_node, child_path);
+  j.parent = parent.body;
+  j.frame_in_parent = compose(parent.offset, {c.doc.vec3(node, "location_in_parent"), c.doc.vec3(node, "orientation_in_parent")});
+  j.child = child.body;
+  j.frame_in_child = compose(child.offset, {c.doc.vec3(node, "location_in_child"), c.doc.vec3(node, "orientation_in_child")});
+}
+
 }  // namespace
 
 Coordinate read_coordinate(const XmlDocument& doc, const pugi::xml_node& node) {
@@ -161,13 +207,17 @@ void read_joints(Context& c, const pugi::xml_node& jointset) {
           c.doc.fail(f, std::string("unsupported joint frame type ") + f.name());
         local[f.attribute("name").value()] = c.offset_frame(f, path, &local);
       }
-    const std::string parent_path = c.doc.text(node, "socket_parent_frame");
-    const std::string child_path = c.doc.text(node, "socket_child_frame");
-    if (parent_path.empty() || child_path.empty()) c.doc.fail(node, "needs <socket_parent_frame> and <socket_child_frame>");
-    const FrameRef parent = c.resolve(node.child("socket_parent_frame"), parent_path, &local);
-    const FrameRef child = c.resolve(node.child("socket_child_frame"), child_path, &local);
-    j.parent = parent.body, j.frame_in_parent = parent.offset;
-    j.child = child.body, j.frame_in_child = child.offset;
+    if (!node.child("socket_parent_frame") && node.child("connectors")) {
+      read_connector_frames(c, node, j);
+    } else {
+      const std::string parent_path = c.doc.text(node, "socket_parent_frame");
+      const std::string child_path = c.doc.text(node, "socket_child_frame");
+      if (parent_path.empty() || child_path.empty()) c.doc.fail(node, "needs <socket_parent_frame> and <socket_child_frame>");
+      const FrameRef parent = c.resolve(node.child("socket_parent_frame"), parent_path, &local);
+      const FrameRef child = c.resolve(node.child("socket_child_frame"), child_path, &local);
+      j.parent = parent.body, j.frame_in_parent = parent.offset;
+      j.child = child.body, j.frame_in_child = child.offset;
+    }
     if (c.doc.boolean(node, "reverse", false)) c.doc.fail(node, "reversed joints are not supported");
     c.model.joints.push_back(std::move(j));
   }

@@ -1,7 +1,10 @@
 #include "ahtsim/io/osim/osim_reader.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <limits>
+#include <optional>
 #include <map>
 #include <set>
 
@@ -79,7 +82,73 @@ Coordinate read_coordinate(const XmlDocument& doc, const pugi::xml_node& node);
 
 namespace {
 
-Body read_body(const XmlDocument& doc, const pugi::xml_node& node) {
+// OpenSim's numerical thresholds, from Simbody's own definitions: SimTK::SignificantReal =
+// ε^(7/8) (NTraits<double>::getSignificant) and the slop of SimTK::Inertia's validity check,
+// max(Ixx + Iyy + Izz, 1)·√ε (MassProperties.h, Inertia_::errChk), ε the double epsilon.
+const double kSignificantReal = std::pow(std::numeric_limits<double>::epsilon(), 0.875);
+
+// What SimTK::Inertia's constructor accepts (Inertia_::errChk): moments not below
+// −SignificantReal, the triangle inequality and |2·product| ≤ the opposite moment, each
+// within the slop above. OpenSim's Body::getInertia resets what it refuses.
+bool simbody_accepts_inertia(const std::array<double, 6>& I) {
+  const double xx = I[0], yy = I[1], zz = I[2], xy = I[3], xz = I[4], yz = I[5];
+  for (double v : I)
+    if (!std::isfinite(v)) return false;
+  if (xx < -kSignificantReal || yy < -kSignificantReal || zz < -kSignificantReal) return false;
+  const double slop = std::max(xx + yy + zz, 1.0) * std::sqrt(std::numeric_limits<double>::epsilon());
+  return xx + yy + slop >= zz && xx + zz + slop >= yy && yy + zz + slop >= xx && xx + slop >= std::abs(2 * yz) &&
+         yy + slop >= std::abs(2 * xz) && zz + slop >= std::abs(2 * xy);
+}
+
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string inertia_text(const std::array<double, 6>& I) {
+  std::string s;
+  for (int i = 0; i < 6; ++i) s += (i ? " " : "") + short_number(I[i]);
+  return s;
+}
+
+// A body's mass properties as OpenSim 4.1 builds them from the file (Body::getInertia and
+// Body::getMassProperties), measured with OpenSim 4.1 on the example collection:
+// - a negative mass is an error ("has unspecified or negative mass");
+// - a massless body (|mass| ≤ SignificantReal) with a non-zero inertia gets zero inertia
+//   (OpenSim: "massless but nonzero inertia provided. Inertia reset to zero");
+// - an inertia SimTK::Inertia refuses (e.g. moments violating the triangle inequality, as
+//   the toes of OpenSim's gait models ship) is reset to a sphere whose three moments are
+//   |(Ixx, Iyy, Izz)|/√3, products zero (OpenSim: "has invalid inertia ... reset to").
+// Each change is returned as a note for the import warning, naming the body, the inertia as
+// shipped and its replacement.
+std::optional<std::string> apply_opensim_mass_treatment(const XmlDocument& doc, const pugi::xml_node& node, Body& b) {
+  if (!(b.mass_kg >= 0)) doc.fail(node, "body " + b.name + " has a negative mass (" + short_number(b.mass_kg) + " kg)");
+  auto& I = b.inertia_kgm2;
+  const std::array<double, 6> shipped = I;
+  double norm6 = 0, norm3 = 0;
+  for (int i = 0; i < 6; ++i) norm6 += I[i] * I[i];
+  for (int i = 0; i < 3; ++i) norm3 += I[i] * I[i];
+  if (std::abs(b.mass_kg) <= kSignificantReal) {
+    if (!(std::sqrt(norm6) > kSignificantReal)) return std::nullopt;
+    I = {0, 0, 0, 0, 0, 0};
+    return "body " + b.name + " is massless: its inertia (" + inertia_text(shipped) +
+           ") reset to zero as OpenSim 4.1 does";
+  }
+  if (simbody_accepts_inertia(I)) return std::nullopt;
+  const double moment = std::sqrt(norm3) / std::sqrt(3.0);
+  if (!std::isfinite(moment)) doc.fail(node, "body " + b.name + " has a non-finite inertia (" + inertia_text(shipped) + ")");
+  I = {moment, moment, moment, 0, 0, 0};
+  return "body " + b.name + " has an invalid inertia (" + inertia_text(shipped) +
+         ": no rigid body has it) reset to a sphere with Ixx = Iyy = Izz = |(Ixx Iyy Izz)|/√3 = " +
+         short_number(moment) + " kg·m² as OpenSim 4.1 does";
+}
+
+// `legacy_inertia`: a document older than OpenSim's version 30500 with inertia_xx … inertia_yz
+// elements, where OpenSim's Body::updateFromXMLNode starts from (1, 1, 1, 0, 0, 0) for the
+// elements a file leaves out.
+Body read_body(Context& c, const pugi::xml_node& node, bool legacy_inertia) {
+  const XmlDocument& doc = c.doc;
   Body b;
   b.name = node.attribute("name").value();
   if (b.name.empty()) doc.fail(node, "a body needs a name");
@@ -91,8 +160,9 @@ Body read_body(const XmlDocument& doc, const pugi::xml_node& node) {
     for (int i = 0; i < 6; ++i) b.inertia_kgm2[i] = I[i];
   } else {  // 3.3
     static const char* kKeys[6] = {"inertia_xx", "inertia_yy", "inertia_zz", "inertia_xy", "inertia_xz", "inertia_yz"};
-    for (int i = 0; i < 6; ++i) b.inertia_kgm2[i] = doc.number(node, kKeys[i], 0.0);
+    for (int i = 0; i < 6; ++i) b.inertia_kgm2[i] = doc.number(node, kKeys[i], legacy_inertia && i < 3 ? 1.0 : 0.0);
   }
+  if (auto note = apply_opensim_mass_treatment(doc, node, b)) c.approximations.push_back(*note);
   return b;
 }
 
@@ -107,9 +177,14 @@ void count_display_geometry(const pugi::xml_node& root, std::map<std::string, in
   for (pugi::xml_node n = root.first_child(); n; n = n.next_sibling()) {
     if (n.type() != pugi::node_element) continue;
     const std::string name = n.name();
-    if (name == "attached_geometry" || name == "VisibleObject" || name == "geometry") {
+    if (name == "attached_geometry" || name == "geometry") {
       for (pugi::xml_node g = n.first_child(); g; g = g.next_sibling())
         if (g.type() == pugi::node_element) ++counts[g.name()];
+      continue;
+    }
+    if (name == "VisibleObject") {  // 3.3 and 30501: the DisplayGeometry of its GeometrySet
+      if (pugi::xml_node set = n.child("GeometrySet"))
+        for (const auto& g : set_objects(set)) ++counts[g.name()];
       continue;
     }
     if (name == "WrapObjectSet")
@@ -123,7 +198,7 @@ void skip_set(Context& c, const pugi::xml_node& model, const char* set) {
     for (const auto& o : set_objects(s)) c.skipped.push_back(label(o));
 }
 
-void read_bodies(Context& c, const pugi::xml_node& model, bool& nested_layout) {
+void read_bodies(Context& c, const pugi::xml_node& model, bool legacy_inertia, bool& nested_layout) {
   const pugi::xml_node bodyset = model.child("BodySet");
   if (!bodyset) c.doc.fail(model, "the model has no <BodySet>");
   std::vector<std::pair<pugi::xml_node, std::string>> nested;
@@ -131,7 +206,7 @@ void read_bodies(Context& c, const pugi::xml_node& model, bool& nested_layout) {
     if (std::string(node.name()) != "Body") c.doc.fail(node, std::string("unsupported body type ") + node.name());
     const std::string name = node.attribute("name").value();
     if (name == kGroundBodyName && !node.child("Joint").first_child()) continue;  // 3.3: ground is a Body
-    c.model.bodies.push_back(read_body(c.doc, node));
+    c.model.bodies.push_back(read_body(c, node, legacy_inertia));
     FrameRef self{name, {}};
     c.frames["/bodyset/" + name] = self;
     c.frames[name] = self;
@@ -231,7 +306,9 @@ OsimImport parse_osim(const std::string& text, const std::string& origin, const 
       for (pugi::xml_node f = comps.child("PhysicalOffsetFrame"); f; f = f.next_sibling("PhysicalOffsetFrame"))
         c.frames[std::string("/ground/") + f.attribute("name").value()] = c.offset_frame(f, "/ground");
   bool nested = false;
-  read_bodies(c, model, nested);
+  // OpenSim's document version (OpenSimDocument Version="40000"; 0 when absent).
+  const int version = root ? root.attribute("Version").as_int(0) : 0;
+  read_bodies(c, model, version > 0 && version < 30500, nested);
   if (pugi::xml_node js = model.child("JointSet")) read_joints(c, js);
   read_markers(c, model);
   read_forces(c, model);
