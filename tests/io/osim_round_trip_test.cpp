@@ -106,6 +106,34 @@ void expect_same_peaks(const Peaks& a, const Peaks& b, const char* what) {
   EXPECT_NEAR(b.linear_acceleration_mps2, a.linear_acceleration_mps2, 1e-3 * a.linear_acceleration_mps2) << what;
 }
 
+// A still fall (the torso held still, the head falling from neutral onto the chest, no
+// settling phase) of reference infants and lambs, from the TOML model and through its
+// exported .osim text read back: the same peaks to 1e-5, both integrated tightly on Simbody.
+TEST(OsimRoundTrip, InfantsAndLambsFallStillToTheSamePeaksThroughOsim) {
+  for (const char* name : {"infant-4.5mo", "infant-newborn", "lamb1", "lamb6"}) {
+    const Model original = io::load_model(name);
+    const Model back = io::parse_osim(io::format_osim(original), std::string(name) + ".osim").model;
+    auto still_fall = [](const Model& m) {
+      Protocol p = Protocol::for_model(m, 1.0);
+      p.settle_duration_s = 0.0;
+      p.output_step_s = 1e-3;
+      SolverOptions o;
+      o.accuracy = 1e-9;
+      FixedBaseMotion still;
+      const RunResult r = make_engine("simbody")->run(m, still, p, o);
+      EXPECT_TRUE(r.ok) << r.failure;
+      return r.peaks;
+    };
+    const Peaks a = still_fall(original), b = still_fall(back);
+    EXPECT_GT(a.angular_velocity_rad_per_s, 1.0) << name;  // the head does fall
+    EXPECT_NEAR(b.angular_velocity_rad_per_s, a.angular_velocity_rad_per_s, 1e-5 * a.angular_velocity_rad_per_s) << name;
+    EXPECT_NEAR(b.angular_acceleration_rad_per_s2, a.angular_acceleration_rad_per_s2,
+                1e-5 * a.angular_acceleration_rad_per_s2)
+        << name;
+    EXPECT_NEAR(b.linear_acceleration_mps2, a.linear_acceleration_mps2, 1e-5 * a.linear_acceleration_mps2) << name;
+  }
+}
+
 TEST(OsimRoundTrip, ReferenceInfantThroughOpenSimSimulatesToTheSamePeaks) {
   const Model original = io::load_model("infant-4.5mo");
   ahtsim_test::TempFile file("infant.osim");

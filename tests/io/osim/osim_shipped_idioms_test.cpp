@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 
+#include "ahtsim/engine/engine.h"
 #include "ahtsim/engine/simbody/simbody_system.h"
 #include "ahtsim/error.h"
 #include "ahtsim/io/osim/osim_reader.h"
@@ -90,6 +91,44 @@ TEST(OsimShippedBodies, MasslessBodyIsAcceptedWithZeroInertia) {
   EXPECT_NE(error_of(with_body(R"(<Body name="b"><mass>-1</mass><inertia>1 1 1 0 0 0</inertia></Body>)"))
                 .find("<Body name=\"b\">: body b has a negative mass (-1 kg)"),
             std::string::npos);
+}
+
+RunResult still_run(const Model& m) {
+  Protocol p = Protocol::for_model(m, 0.05);
+  p.output_step_s = 0.01;
+  FixedBaseMotion still;
+  return make_engine("simbody")->run(m, still, p, SolverOptions{});
+}
+
+TEST(OsimShippedBodies, AJointMovingOnlyMasslessBodiesIsRefusedBeforeSimulating) {
+  // Imported as OpenSim loads it; its coordinate moves nothing with mass, so there is no
+  // forward dynamics: refused with the joint, coordinate and body named.
+  const Model alone =
+      io::parse_osim(with_body(R"(<Body name="b"><mass>0</mass><inertia>0 0 0 0 0 0</inertia></Body>)"), "m.osim").model;
+  try {
+    still_run(alone);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("joint j (coordinate q) moves only massless bodies (b): the mass matrix is singular"),
+              std::string::npos)
+        << e.what();
+  }
+  // A massless body carrying a massive one (the soccer kick's swivel): it simulates, and a
+  // pendulum of 1 kg, 0.3 m below the pin, swings from q = 0.2 as gravity says.
+  std::string carried = with_body(R"(<Body name="b"><mass>0</mass><inertia>0 0 0 0 0 0</inertia></Body>
+<Body name="c"><mass>1</mass><mass_center>0 -0.3 0</mass_center><inertia>0 0 0 0 0 0</inertia></Body>)");
+  carried.replace(carried.find("</objects></JointSet>"), 0,
+                  R"(<WeldJoint name="w"><socket_parent_frame>/bodyset/b</socket_parent_frame><socket_child_frame>/bodyset/c</socket_child_frame></WeldJoint>)");
+  Model m = io::parse_osim(carried, "carried.osim").model;
+  m.joints[m.find_joint("j")].coordinates[0].default_value = 0.2;
+  FixedBaseMotion still;
+  SimbodySystem sys(m, still);
+  SimTK::State s = sys.make_state(m, 0.0);
+  sys.system.realize(s, SimTK::Stage::Acceleration);
+  const double qdd = sys.joint_mobods[m.find_joint("j")].getOneUDot(s, SimTK::MobilizerUIndex(0));
+  EXPECT_NEAR(qdd, -kG / 0.3 * std::sin(0.2), 1e-10);
+  const RunResult r = still_run(m);
+  EXPECT_TRUE(r.ok) << r.failure;
 }
 
 TEST(OsimShippedBodies, OpenSim33InertiaElementsLeftOutAreOne) {
@@ -208,7 +247,7 @@ TEST(OsimVersion30501, AConnectorMissingIsAnErrorNamingTheElement) {
 <Connector_PhysicalFrame_ name="parent_body"><connectee_name>../ground</connectee_name></Connector_PhysicalFrame_>
 </connectors><CoordinateSet><objects><Coordinate name="q"/></objects></CoordinateSet></PinJoint></objects></JointSet>
 </Model></OpenSimDocument>)");
-  EXPECT_NE(e.find("bad.osim:4: <connectors>: needs a connector named child_body"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad.osim:3: <connectors>: needs a connector named child_body"), std::string::npos) << e;
 }
 
 }  // namespace
