@@ -43,7 +43,8 @@ std::vector<std::string> corpus_files() {
 }
 
 // A still simulation: ground held still, every coordinate from its default value and speed.
-// 50 ms at accuracy 1e-4 keeps the 39 runs within about half a minute on one core; the test
+// 50 ms at accuracy 1e-4 keeps the 39 runs short (2.3 s in all measured on a quiet core,
+// 11 s on a loaded machine; the DynamicJumperModel, with foot contacts, takes longest); the test
 // is that each model runs on Simbody, not how accurately (the physics tests do that).
 RunResult still_run(const Model& m) {
   Protocol p = Protocol::for_model(m, 0.05);
