@@ -70,8 +70,7 @@ TEST(ImuCli, AnalyzesAMappedRecordingIntoJsonTableAndPage) {
     EXPECT_LT(p["value_mps2"].get<double>(), 1.002 * 250.3);
   }
 
-  if (!fs::exists(ahtsim::testing::kChromium))
-    GTEST_SKIP() << "Debian's chromium is not installed (scripts/test.sh installs it)";
+  AHTSIM_REQUIRE_CHROMIUM_OR_SKIP();
   const std::string dom = ahtsim::testing::render_dom(html, d.path / "profile");
   auto attribute = [&](const std::string& name) { return ahtsim::testing::dom_attribute(dom, name); };
   EXPECT_EQ(attribute("data-charts-expected"), "time0,time1,time2,time3,spectrum0,spectrum1,spectrum2");

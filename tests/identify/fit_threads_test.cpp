@@ -1,13 +1,17 @@
 // The fit's threads (identify/fit.h, identify/parallel.h): idle threads are lent to the
-// running starts' finite-difference Jacobians, never more threads work than asked for, and the
-// result is bit for bit the same on 1 thread and on 3 — for an analytic function and for the
-// simulation objective (the phantom).
+// running starts' finite-difference Jacobians — observed as more evaluations of one start
+// running at once than the one thread a start owns, both with threads idle from the outset
+// and with the thread of a start that finished —, never more threads work than asked for, and
+// the result is bit for bit the same on 1 thread and on 3 — for an analytic function and for
+// the simulation objective (the phantom).
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -65,6 +69,69 @@ class Counting final : public ResidualFunction {
   mutable std::atomic<int> running_{0}, most_{0};
 };
 
+// The residuals of Counting, with truth θ* = (0.7, 3.0, 0.2) (r(θ*) = 0 exactly), observing
+// how many evaluations of the start that began far from θ* run at once. "Far": some
+// coordinate more than 0.1 % from θ*, so the evaluations of a start begun at θ* (converged at
+// once) and those of the final Jacobian at the optimum (fit.cpp, on every thread, outside the
+// starts) never count. The Jacobian's evaluations (points differing from the last other far
+// point in one coordinate by a finite-difference step) meet at a barrier of `group`
+// evaluations, waiting at most 100 ms for the group to fill: evaluations that can run at once
+// then do, and without lending every wait times out, so the count stays 1.
+class LendingProbe final : public ResidualFunction {
+ public:
+  explicit LendingProbe(int group) : group_(group) {
+    for (int i = 0; i < 50; ++i) t_.push_back(0.04 * i), y_.push_back(std::exp(-0.7 * 0.04 * i) * std::sin(3.0 * 0.04 * i) + 0.2 * 0.04 * i);
+  }
+  int parameter_count() const override { return 3; }
+  int residual_count() const override { return static_cast<int>(t_.size()); }
+  bool evaluate(const std::vector<double>& th, std::vector<double>& r) const override {
+    const std::vector<double> truth = {0.7, 3.0, 0.2};
+    bool far = false;
+    for (int j = 0; j < 3; ++j) far = far || std::abs(th[j] - truth[j]) > 1e-3 * std::abs(truth[j]);
+    if (far) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      most_far_ = std::max(most_far_, ++far_running_);
+      if (is_perturbation_of_base(th)) {
+        const long round = round_;
+        if (++arrived_ >= group_) {
+          arrived_ = 0;
+          ++round_;
+          released_.notify_all();
+        } else if (!released_.wait_for(lock, std::chrono::milliseconds(100), [&] { return round_ != round; })) {
+          --arrived_;  // timed out: leave the barrier
+        }
+      } else {
+        base_ = th;
+      }
+    }
+    r.resize(t_.size());
+    for (size_t i = 0; i < t_.size(); ++i) r[i] = std::exp(-th[0] * t_[i]) * std::sin(th[1] * t_[i]) + th[2] * t_[i] - y_[i];
+    if (far) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      --far_running_;
+    }
+    return true;
+  }
+  /// Most evaluations of the far start seen running at once.
+  int most_far() const { return most_far_; }
+
+ private:
+  bool is_perturbation_of_base(const std::vector<double>& th) const {
+    if (base_.empty()) return false;
+    int differing = 0;
+    for (int j = 0; j < 3; ++j)
+      if (th[j] != base_[j]) differing += std::abs(th[j] - base_[j]) <= 1e-4 * std::max(std::abs(base_[j]), 1e-2) ? 1 : 2;
+    return differing == 1;
+  }
+  int group_;
+  std::vector<double> t_, y_;
+  mutable std::mutex mutex_;
+  mutable std::condition_variable released_;
+  mutable std::vector<double> base_;
+  mutable int far_running_ = 0, most_far_ = 0, arrived_ = 0;
+  mutable long round_ = 0;
+};
+
 void expect_identical(const FitResult& a, const FitResult& b) {
   ASSERT_EQ(a.starts.size(), b.starts.size());
   for (size_t s = 0; s < a.starts.size(); ++s) {
@@ -94,6 +161,34 @@ TEST(FitThreads, SameResultOnOneAndThreeThreadsAndNeverMoreThanAskedFor) {
   }
   for (const auto& st : results[0].starts) EXPECT_NEAR(st.fitted[0], 0.7, 1e-5);  // the truth
   expect_identical(results[0], results[1]);
+}
+
+TEST(FitThreads, IdleThreadsAreLentToTheRunningStartsJacobians) {
+  FitSettings s;
+  s.central_differences = true;  // 6 evaluations per Jacobian
+  s.relative_step = 1e-5;
+  const std::vector<double> lower = {0.0, 1.0, -1.0}, upper = {2.0, 5.0, 1.0};
+  const std::vector<double> far_start = {1.5, 3.5, 0.5}, truth = {0.7, 3.0, 0.2};
+  {
+    // One start on 3 threads: the 2 threads no start uses are idle from the outset, and the
+    // fair share ⌈3/1⌉ − 1 = 2 lets its Jacobians run on 3.
+    const LendingProbe f(3);
+    s.threads = 3;
+    const FitResult r = fit_least_squares(f, {far_start}, lower, upper, s);
+    EXPECT_NEAR(r.best_start().fitted[0], 0.7, 1e-5);
+    EXPECT_EQ(f.most_far(), 3) << "a start owns one thread; more at once means lent threads";
+  }
+  {
+    // Two starts on 2 threads, none idle at first: the start at the truth converges at once
+    // and its worker, out of starts, gives its thread to the budget; the far start's later
+    // Jacobians borrow it (⌈2/1⌉ − 1 = 1) and run on 2.
+    const LendingProbe f(2);
+    s.threads = 2;
+    const FitResult r = fit_least_squares(f, {truth, far_start}, lower, upper, s);
+    EXPECT_LE(r.starts[0].iterations, 1);
+    EXPECT_NEAR(r.starts[1].fitted[0], 0.7, 1e-5);
+    EXPECT_EQ(f.most_far(), 2) << "the finished start's thread was not lent";
+  }
 }
 
 TEST(FitThreads, PhantomFitIsBitIdenticalOnOneAndThreeThreads) {

@@ -5,6 +5,10 @@
 //    and pull at the fixture, the torso fixed on its side, 0.5 mm marker noise), k, B_f and
 //    B_e fitted from spread starts, recovered within 1 %, inside their 95 % intervals, the
 //    optimum's marker RMSE at the noise floor √3 σ;
+//  - the README's figure on the shipped synthetic files themselves (not regenerated): from a
+//    spread start the fit finds the recipe's truth within the README's 0.16 % and within 3
+//    standard errors, the marker RMSE at the noise floor √3 · 0.5 mm, and k strongly
+//    anti-correlated with B_f and B_e (thesis §4.4.3);
 //  - bad files (unknown marker, missing load column, window outside the record, missing
 //    frame field) give errors naming file, field and value, and the CLI writes nothing.
 #include <cmath>
@@ -164,6 +168,31 @@ TEST_F(QuasiStatic, RecoversLambStiffnessFromSpreadStarts) {
   ASSERT_EQ(r.markers_final.markers.size(), 6u);
   EXPECT_NEAR(r.markers_final.total_m, std::sqrt(3.0) * 0.0005, 0.1 * std::sqrt(3.0) * 0.0005);
   EXPECT_GT(r.markers_first.total_m, 20 * r.markers_final.total_m);
+}
+
+TEST_F(QuasiStatic, ShippedSyntheticDataGiveTheReadmeFigure) {
+  // The example file where it is, so its data are the shipped lamb-quasistatic-*.{csv,trc}.
+  Identification id = io::read_identification_file(std::string(AHTSIM_SOURCE_DIR) + "/examples/identify/lamb-quasistatic.toml");
+  id.fit.threads = 2;
+  // One of the file's four starts (k 0.5, B_f 25, B_e 20: twice and 1.5–1.7 times the truth).
+  ASSERT_EQ(id.parameters.size(), 3u);
+  id.parameters[0].starts = {0.5};
+  id.parameters[1].starts = {25.0};
+  id.parameters[2].starts = {20.0};
+  const IdentificationResult r = run_identification(id);
+  const std::vector<double> truth = {0.25, 17.0, 12.0};  // the file's [synthetic] truth
+  const StartResult& fit = r.fit.best_start();
+  EXPECT_TRUE(fit.converged) << fit.termination;
+  for (size_t j = 0; j < truth.size(); ++j) {
+    EXPECT_NEAR(fit.fitted[j], truth[j], 0.0016 * truth[j]) << r.parameters[j];  // measured: 0.057 % (k)
+    EXPECT_NEAR(fit.fitted[j], truth[j], 3 * r.identifiability.standard_errors[j]) << r.parameters[j];
+  }
+  // 801 frames × 6 markers of 3-D Gaussian noise σ = 0.5 mm: RMSE √3 σ = 0.866 mm, with a
+  // sampling sd of about 0.6 %; measured 0.8687 mm.
+  EXPECT_NEAR(r.markers_final.total_m, std::sqrt(3.0) * 0.0005, 0.02 * std::sqrt(3.0) * 0.0005);
+  // The interdependence of k and B the thesis reports (measured: −0.996, −0.997).
+  EXPECT_LT(r.identifiability.correlation(0, 1), -0.98);
+  EXPECT_LT(r.identifiability.correlation(0, 2), -0.98);
 }
 
 TEST_F(QuasiStatic, BadFilesNameFileFieldAndValue) {

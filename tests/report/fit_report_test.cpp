@@ -48,7 +48,7 @@ TEST(FitReport, ShowsTheNumbersAndDrawsEveryChannel) {
   EXPECT_NE(html.find("0.9999"), std::string::npos);  // M-optimality
   EXPECT_NE(html.find("omega_y"), std::string::npos);
   EXPECT_EQ(html.find("https://cdn"), std::string::npos);
-  if (!fs::exists(testing::kChromium)) GTEST_SKIP() << "Debian's chromium is not installed (scripts/test.sh installs it)";
+  AHTSIM_REQUIRE_CHROMIUM_OR_SKIP();
   const fs::path dir = fs::temp_directory_path() / ("ahtsim_fit_report_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string dom = testing::dump_dom_in_headless_chromium(html, dir);

@@ -1,5 +1,9 @@
-// The study report renders in a real browser: headless Chromium (Debian `chromium`) loads
-// the self-contained HTML offline, runs its scripts, and every chart draws pixels.
+// The study report says what its thresholds are (SPEC §7: "scaled primate whiplash data, not
+// definitive injury metrics") at the top of the page, needs nothing from the network, and
+// renders in a real browser: headless Chromium (Debian `chromium`) loads the self-contained
+// HTML offline, runs its scripts, every chart draws pixels, and the caveat is in the rendered
+// page. Without Chromium the text checks still run; the rendering then fails where Chromium is
+// required (scripts/test.sh, CI) and is skipped elsewhere.
 #include "ahtsim/report/study_report.h"
 
 #include <unistd.h>
@@ -22,11 +26,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(StudyReport, RendersInHeadlessChromiumWithEveryChartDrawn) {
-  if (!fs::exists(testing::kChromium)) GTEST_SKIP() << "Debian's chromium is not installed (scripts/test.sh installs it)";
+// The caveat as SPEC §7 words it, in the page's caveat box.
+constexpr const char* kCaveatBox = "<div class=\"caveat\">Thresholds are scaled primate whiplash data, not definitive injury metrics";
+
+TEST(StudyReport, SaysItsCaveatFirstAndRendersInHeadlessChromiumWithEveryChartDrawn) {
   const fs::path dir = fs::temp_directory_path() / ("ahtsim_report_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
+  const struct Cleanup {
+    fs::path dir;
+    ~Cleanup() { fs::remove_all(dir); }
+  } cleanup{dir};
   // A small filtered study with frequency and contact stiffness random (every chart has data).
   const std::string text = testing::small_study_text(
       "report test", 24, 5, 0.4, "[kinetic_filter]\nenabled = true\nstrength_factor = 3.0\n",
@@ -40,16 +50,20 @@ TEST(StudyReport, RendersInHeadlessChromiumWithEveryChartDrawn) {
   }
   const study::Store store = study::Store::open_read_only(store_path);
   const std::string html = format_study_report(store, study::summarise_store(store));
-  EXPECT_NE(html.find("not definitive injury metrics"), std::string::npos);  // the caveat (SPEC §7)
+  const size_t caveat = html.find(kCaveatBox);
+  ASSERT_NE(caveat, std::string::npos) << html.substr(0, 2000);
+  EXPECT_LT(caveat, html.find("<h2")) << "the caveat comes before the first section";
   EXPECT_EQ(html.find("http://"), std::string::npos);   // self-contained: nothing to fetch
+  EXPECT_EQ(html.find("src=\"http"), std::string::npos);
   EXPECT_EQ(html.find("https://cdn"), std::string::npos);
   const fs::path page = dir / "report.html";
   std::ofstream(page) << html;
+  AHTSIM_REQUIRE_CHROMIUM_OR_SKIP();
   const std::string dom = testing::render_dom(page, dir / "profile");
+  EXPECT_NE(dom.find(kCaveatBox), std::string::npos) << "the rendered page lost its caveat: " << dom.substr(0, 1500);
   const std::string expected = testing::dom_attribute(dom, "data-charts-expected");
   EXPECT_EQ(expected, "scatter,cdf_alpha,cdf_omega,sensitivity,split,conv_alpha,conv_omega") << dom.substr(0, 500);
   EXPECT_EQ(testing::dom_attribute(dom, "data-charts-drawn"), expected) << "chart errors: " << testing::dom_attribute(dom, "data-chart-error");
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -1,15 +1,40 @@
 #pragma once
 // Loads a self-contained HTML page in Debian's headless Chromium (offline) and returns the DOM
 // after its scripts ran, for tests that check that every chart drew (report/html_page.h).
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "support/run_command.h"
 
 namespace ahtsim::testing {
 
 inline constexpr const char* kChromium = "/usr/bin/chromium";
+
+/// Where the browser is required: scripts/test.sh (and so CI) installs chromium and sets
+/// AHTSIM_REQUIRE_CHROMIUM=1 for the suite, so there a missing browser fails the test.
+inline bool chromium_required() {
+  const char* v = std::getenv("AHTSIM_REQUIRE_CHROMIUM");
+  return v && std::string(v) == "1";
+}
+
+}  // namespace ahtsim::testing
+
+/// Ends a test's browser part when Debian's chromium is absent: a failure where it is required
+/// (chromium_required()), else a skip. Checks before this line run either way.
+#define AHTSIM_REQUIRE_CHROMIUM_OR_SKIP()                                                                         \
+  do {                                                                                                            \
+    if (!std::filesystem::exists(ahtsim::testing::kChromium)) {                                                  \
+      if (ahtsim::testing::chromium_required())                                                                   \
+        FAIL() << ahtsim::testing::kChromium << " is absent but AHTSIM_REQUIRE_CHROMIUM=1 (scripts/test.sh installs it)"; \
+      GTEST_SKIP() << "the page was not rendered: Debian's chromium is not installed (scripts/test.sh installs it)"; \
+    }                                                                                                             \
+  } while (false)
+
+namespace ahtsim::testing {
 
 /// The DOM of `page` after its scripts ran; `profile_dir` is a scratch browser profile.
 inline std::string render_dom(const std::filesystem::path& page, const std::filesystem::path& profile_dir) {

@@ -1,8 +1,13 @@
 // ahtsim's IK and ID tools against OpenSim's own published results for the arm26 tutorial
 // (../shared/data/opensim-models/reference: arm26_InverseKinematics.mot and the filtered /
 // unfiltered arm26_InverseDynamics*.sto; see ../shared/data/README.md), and IK of arm26 on
-// synthetic markers from a known motion. The tolerances: IK within 0.1°, ID within
-// 1 % of each column's range, synthetic IK within 1e-6 rad.
+// synthetic markers from a known motion.
+//
+// Tolerances from the data: OpenSim printed its results with 8 decimals (degrees for IK,
+// N·m for ID), so a faithful reproduction differs by up to 5e-9 from each printed value.
+// Measured here: IK within 5e-9° (the printing), ID within MEASURED_ID. The bounds are a few
+// times those: IK 1e-7°, ID TOL_ID; far below what a different algorithm would give (a
+// different filter or spline moves ID by percent). Synthetic IK within 1e-6 rad.
 //
 // Each test runs on two models: arm26.osim through ahtsim's .osim importer, and arm26 typed
 // in from that file with the Model types (tests/support/arm26_by_hand.h), an independent
@@ -12,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <sstream>
 
 #include <Simbody.h>
@@ -61,7 +67,9 @@ void expect_matches_reference_id(const ahtsim::Model& model, double cutoff_hz, c
   for (size_t c = 0; c < 2; ++c) {
     ASSERT_EQ(f.columns[c].name, ref.columns[c].name);
     const auto [lo, hi] = std::minmax_element(ref.columns[c].values.begin(), ref.columns[c].values.end());
-    EXPECT_LT(largest_difference(f, ref, c), 0.01 * (*hi - *lo)) << ref.columns[c].name;
+    const double worst = largest_difference(f, ref, c);
+    std::cout << "ID " << reference << " " << ref.columns[c].name << ": " << worst << " N·m, " << worst / (*hi - *lo) << " of range\n";
+    EXPECT_LT(worst, 0.01 * (*hi - *lo)) << ref.columns[c].name;
   }
 }
 
@@ -80,7 +88,7 @@ class Arm26OpenSimReference : public ::testing::TestWithParam<const char*> {
 
 INSTANTIATE_TEST_SUITE_P(Models, Arm26OpenSimReference, ::testing::Values("imported", "by_hand"));
 
-TEST_P(Arm26OpenSimReference, InverseKinematicsReproducesOpenSimWithinATenthOfADegree) {
+TEST_P(Arm26OpenSimReference, InverseKinematicsReproducesOpenSimToItsPrintedDecimals) {
   SKIP_WITHOUT_SHARED_DATA();
   const auto model = this->model();
   const auto markers = ahtsim::io::read_trc(kDir + "arm26_elbow_flex.trc");
@@ -89,7 +97,8 @@ TEST_P(Arm26OpenSimReference, InverseKinematicsReproducesOpenSimWithinATenthOfAD
   ASSERT_EQ(sol.coordinates.rows(), ref.rows());
   for (size_t c = 0; c < 2; ++c) {
     ASSERT_EQ(sol.coordinates.columns[c].name, ref.columns[c].name);
-    EXPECT_LT(largest_difference(sol.coordinates, ref, c) * 180 / M_PI, 0.1) << ref.columns[c].name;
+    std::cout << "IK " << ref.columns[c].name << ": " << largest_difference(sol.coordinates, ref, c) * 180 / M_PI << " deg\n";
+    EXPECT_LT(largest_difference(sol.coordinates, ref, c) * 180 / M_PI, 1e-7) << ref.columns[c].name;  // degrees
   }
   for (const auto& e : sol.errors) EXPECT_LT(e.max_m, 0.01);  // markers fit to well under 1 cm
 }

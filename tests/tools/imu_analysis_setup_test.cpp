@@ -1,9 +1,17 @@
 // Setup files of `ahtsim imu analyze` (tools/imu_analysis_setup.h): every field read, paths
 // relative to the setup file, and bad fields are errors naming the file, the field and the value.
+// The shipped setup (examples/imu/lamb1-shake.toml) gives the README's figure, checked against
+// the synthetic recording's truth: the recipe's shaking frequency, the noise-free |a| of the
+// model that made it at the same instants, the accelerometer's saturation, and thesis Tables
+// 5.1/5.2.
 #include "ahtsim/tools/imu_analysis_setup.h"
+
+#include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "ahtsim/identify/simulation_objective.h"
+#include "ahtsim/io/identification_file.h"
 #include "../io/temp_file.h"
 
 namespace ahtsim::tools {
@@ -95,6 +103,38 @@ TEST(ImuAnalysisSetup, BadFieldsNameTheFileTheFieldAndTheValue) {
   expect(error("name = \"wy\"", "name = \"ax\""), {"channel 'ax' is declared twice"});
   expect(error("ahtsim-imu-analysis/1", "ahtsim-identify/1"), {"shake.toml", "format"});
   expect(error("[data]\nfile = \"../rec/shake.csv\"", "[data]"), {"data.file", "is required"});
+}
+
+TEST(ImuAnalysisSetup, ShippedLambShakeGivesTheReadmeFigure) {
+  const std::string src = AHTSIM_SOURCE_DIR;
+  const ImuAnalysis a = run_imu_analyze(read_imu_analysis_setup(src + "/examples/imu/lamb1-shake.toml").settings).analysis;
+  // The recording was made at 1.8 Hz (examples/identify/lamb1.toml [synthetic]); the 3.3-s
+  // window resolves 0.30 Hz, refined between bins. Thesis Table 5.1: 1.4–2.1 Hz.
+  EXPECT_NEAR(a.fundamental.frequency_hz, 1.8, 0.05);  // measured 1.8175 Hz
+  EXPECT_GE(a.fundamental.frequency_hz, 1.4);
+  EXPECT_LE(a.fundamental.frequency_hz, 2.1);
+  // The truth: the lamb1 model at its own values (the recipe's truth) under the same base
+  // motion, sampled noise-free on the analysis's 100 Hz grid by the identification objective.
+  const identify::Identification id = io::read_identification_file(src + "/examples/identify/lamb1.toml");
+  const identify::SimulationObjective o = identify::prepare_objective(id);
+  const identify::SimulatedChannels truth = o.simulate_model(o.base_model());
+  ASSERT_TRUE(truth.ok) << truth.failure;
+  ASSERT_EQ(a.contact_peaks.size(), 2u);  // measured: 218.0 and 180.4 m/s² at 1.79 and 2.89 s
+  double largest = 0;
+  for (const auto& p : a.contact_peaks) {
+    size_t i = 0;
+    while (i < o.data().time_s.size() && std::abs(o.data().time_s[i] - p.time_s) > 1e-6) ++i;
+    ASSERT_LT(i, o.data().time_s.size()) << p.time_s;
+    const double true_magnitude = std::hypot(truth.channels[0][i], truth.channels[1][i]);
+    // Noise σ 0.1 / 0.17 m/s² per axis and the anti-aliasing filter (flat to 40 Hz).
+    EXPECT_NEAR(p.value, true_magnitude, 0.02 * true_magnitude) << p.time_s << " s";
+    // The accelerometer saturates at ±160 m/s² per axis (model lamb1, as the thesis's did).
+    EXPECT_LT(p.value, 160 * std::sqrt(2.0) + 2.0);
+    largest = std::max(largest, p.value);
+  }
+  // Thesis Table 5.2: the contact peaks of the lambs, 200–250 m/s².
+  EXPECT_GE(largest, 200.0);
+  EXPECT_LE(largest, 250.0);
 }
 
 }  // namespace

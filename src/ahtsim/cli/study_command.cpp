@@ -25,6 +25,7 @@ struct RunOptionsCli {
   std::string store;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   long trials = 0;
+  double busy_timeout_s = study::Store::kDefaultBusyTimeout_s;
 };
 
 std::string default_store(const std::string& file) {
@@ -44,6 +45,7 @@ void run(const RunOptionsCli& o) {
   }
   study::RunOptions ro;
   ro.threads = o.threads;
+  ro.store_busy_timeout_s = o.busy_timeout_s;
   ro.progress = [](long done, long total, double rate) {
     const double eta = rate > 0 ? (total - done) / rate : 0;
     std::cerr << fmt::format("\r  trials {}/{} ({:.1f} %), {:.1f} trials/s, ETA {:.0f} s   ", done, total, 100.0 * done / total, rate, eta)
@@ -59,7 +61,7 @@ void run(const RunOptionsCli& o) {
     study::print_study_summary(std::cout, study::summarise_store(study::Store::open_read_only(store_path)));
     return;
   }
-  study::Store store(store_path, p, io::format_model(p.model));
+  study::Store store(store_path, p, io::format_model(p.model), o.busy_timeout_s);
   const study::RunSummary r = study::run_study(p, store, ro);
   std::cerr << "\n";
   std::cout << fmt::format("ran {} trials ({} already stored) in {:.1f} s ({:.2f} trials/s per thread); {} extreme trials re-checked\n",
@@ -90,11 +92,17 @@ void add_study_command(CLI::App& app) {
   r->footer("Examples:\n  ahtsim study run examples/studies/d-combined-4.5mo.toml --threads 2\n"
             "  ahtsim study run my-study.toml --store out/my.sqlite --trials 100\n"
             "  mpirun -n 2 ahtsim study run my-study.toml --threads 1     # split across MPI ranks\n"
-            "An interrupted run resumes from its store: finished trials are kept, none is run twice.");
+            "An interrupted run resumes from its store: finished trials are kept, none is run twice.\n"
+            "One run at a time per store: a second run on a store in use stops at once with an error\n"
+            "(exit 2); another process writing the file is waited for up to --busy-timeout seconds.");
   r->add_option("file", ro->file, "Study file (.toml)")->required()->check(CLI::ExistingFile);
   r->add_option("--store", ro->store, "SQLite store (default ahtsim-out/studies/<study>.sqlite)");
   r->add_option("--threads", ro->threads, "Worker threads")->check(CLI::Range(1, 1024))->capture_default_str();
   r->add_option("--trials", ro->trials, "Override the study's number of trials (a different study: its own store)")->check(CLI::PositiveNumber);
+  r->add_option("--busy-timeout", ro->busy_timeout_s,
+                "Seconds to wait while another process holds the store's write lock")
+      ->check(CLI::Range(0.0, 86400.0))
+      ->capture_default_str();
   r->callback([ro] { run(*ro); });
   auto store = std::make_shared<std::string>();
   CLI::App* s = c->add_subcommand("summary", "Print a study store's statistics");

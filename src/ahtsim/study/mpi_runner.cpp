@@ -50,7 +50,7 @@ RunSummary run_study_mpi(const MpiSession& mpi, const PreparedStudy& study, cons
   long count = 0;
   if (mpi.rank() == 0) {
     try {
-      store = std::make_unique<Store>(store_path, study, model_text);
+      store = std::make_unique<Store>(store_path, study, model_text, o.store_busy_timeout_s);
     } catch (const Error& e) {
       std::cerr << "ahtsim: error: " << e.what() << "\n";
       MPI_Abort(MPI_COMM_WORLD, 2);

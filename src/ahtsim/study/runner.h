@@ -19,6 +19,8 @@ struct RunOptions {
   int ranks = 1;
   int rank = 0;
   bool check_extremes = true;
+  /// How long the store waits for another process's write lock (study/store.h).
+  double store_busy_timeout_s = Store::kDefaultBusyTimeout_s;
   /// Called about once a second and at the end: done (including earlier runs), total, rate.
   std::function<void(long done, long total, double trials_per_s)> progress;
 };

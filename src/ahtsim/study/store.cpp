@@ -1,8 +1,14 @@
 #include "ahtsim/study/store.h"
 
+#include <fcntl.h>
 #include <sqlite3.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -69,31 +75,101 @@ CREATE TABLE IF NOT EXISTS runs(run INTEGER PRIMARY KEY, finished TEXT, wall_s R
   trials_run INTEGER);
 )sql";
 
-sqlite3* open_db(const std::string& path, int flags) {
+sqlite3* open_db(const std::string& path, int flags, double busy_timeout_s) {
   sqlite3* db = nullptr;
   if (sqlite3_open_v2(path.c_str(), &db, flags, nullptr) != SQLITE_OK) {
     const std::string why = db ? sqlite3_errmsg(db) : "out of memory";
     sqlite3_close(db);
     throw Error(path + ": cannot open the study store (" + why + ")");
   }
-  sqlite3_busy_timeout(db, 10000);
+  // SQLite retries a locked database for this long before it returns SQLITE_BUSY.
+  sqlite3_busy_timeout(db, static_cast<int>(std::lround(1000 * busy_timeout_s)));
   return db;
+}
+
+std::string claim_path(const std::string& store_path) { return store_path + ".lock"; }
+
+// The claim of a read-write store (store.h): an exclusive, non-blocking flock(2) on PATH.lock,
+// which then names its holder. The previous holder removes the file on release, so a lock
+// won on a file no longer at PATH.lock claims nothing: the file is checked after locking and
+// the claim tried again on the new one.
+int claim_store(const std::string& store_path) {
+  const std::string lock_path = claim_path(store_path);
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) throw Error(lock_path + ": cannot create the study store's lock file (" + std::strerror(errno) + ")");
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      const int why = errno;
+      std::string holder(200, '\0');
+      const ssize_t n = ::pread(fd, holder.data(), holder.size(), 0);
+      holder.resize(n > 0 ? static_cast<size_t>(n) : 0);
+      while (!holder.empty() && (holder.back() == '\n' || holder.back() == '\0')) holder.pop_back();
+      ::close(fd);
+      if (why != EWOULDBLOCK) throw Error(lock_path + ": cannot lock the study store (" + std::strerror(why) + ")");
+      throw Error(store_path + ": the store is in use by another ahtsim study run (" +
+                  (holder.empty() ? "it has just claimed " + lock_path : holder + ", per " + lock_path) +
+                  "); let that run finish, or stop it and run again to resume");
+    }
+    struct stat held {}, named {};
+    if (::fstat(fd, &held) == 0 && ::stat(lock_path.c_str(), &named) == 0 && held.st_dev == named.st_dev &&
+        held.st_ino == named.st_ino) {
+      char host[256] = "?";
+      ::gethostname(host, sizeof host - 1);
+      const std::string holder = fmt::format("pid {} on host {}\n", ::getpid(), host);
+      // Without this note the claim still holds; a second run then only says the store is claimed.
+      const bool noted = ::ftruncate(fd, 0) == 0 && ::pwrite(fd, holder.data(), holder.size(), 0) == static_cast<ssize_t>(holder.size());
+      static_cast<void>(noted);
+      return fd;
+    }
+    ::close(fd);
+  }
+  throw Error(lock_path + ": cannot claim the study store (its lock file keeps being replaced)");
+}
+
+// Removes PATH.lock before unlocking it, so no process can win a lock on it afterwards.
+void release_claim(const std::string& store_path, int fd) {
+  if (fd < 0) return;
+  ::unlink(claim_path(store_path).c_str());
+  ::close(fd);
 }
 
 }  // namespace
 
 void Store::exec(const std::string& sql) const {
   char* err = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+  const int rc = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err);
+  if (rc != SQLITE_OK) {
     const std::string why = err ? err : "?";
     sqlite3_free(err);
+    if (rc == SQLITE_BUSY)
+      throw Error(fmt::format("{}: the store is in use by another process: it has held a write lock on the file for "
+                              "over {:g} s (SQLite: {}); try again when it is done",
+                              path_, busy_timeout_s_, why));
     throw Error(path_ + ": SQLite: " + why);
   }
 }
 
-Store::Store(const std::string& path, const PreparedStudy& p, const std::string& model_text) : path_(path) {
-  db_ = open_db(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+Store::Store(const std::string& path, const PreparedStudy& p, const std::string& model_text, double busy_timeout_s)
+    : path_(path), busy_timeout_s_(busy_timeout_s) {
+  if (!(busy_timeout_s >= 0) || busy_timeout_s > 86400)
+    throw Error(fmt::format("{}: busy timeout {} s is not within [0, 86400] s", path, busy_timeout_s));
+  claim_fd_ = claim_store(path);
+  try {
+    open_claimed(p, model_text);
+  } catch (...) {
+    if (db_) sqlite3_close(db_);
+    db_ = nullptr;
+    release_claim(path_, claim_fd_);
+    throw;
+  }
+}
+
+void Store::open_claimed(const PreparedStudy& p, const std::string& model_text) {
+  db_ = open_db(path_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, busy_timeout_s_);
   exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
+  // One write transaction for the schema, the comparison and the provenance: a process
+  // holding the write lock longer than the busy timeout is reported here, before any trial.
+  exec("BEGIN IMMEDIATE");
   exec(kSchema);
   const std::vector<std::pair<std::string, std::string>> meta = {
       {"format", "ahtsim-store/1"},
@@ -123,7 +199,6 @@ Store::Store(const std::string& path, const PreparedStudy& p, const std::string&
       throw Error(path_ + ": this store was made by a different " + key +
                   " (delete it or choose another --store to run this study)");
   }
-  exec("BEGIN");
   for (const auto& [key, value] : meta) {
     Statement ins(db_, "INSERT OR IGNORE INTO meta(key, value) VALUES(?, ?)", path_);
     ins.bind(1, key).bind(2, value).step();
@@ -138,16 +213,21 @@ Store::Store(const std::string& path, const PreparedStudy& p, const std::string&
 }
 
 Store Store::open_read_only(const std::string& path) {
-  Store s(path, open_db(path, SQLITE_OPEN_READONLY));
+  Store s(path, open_db(path, SQLITE_OPEN_READONLY, kDefaultBusyTimeout_s));
   if (s.meta("format") != "ahtsim-store/1") throw Error(path + ": not an ahtsim study store");
   return s;
 }
 
 Store::~Store() {
   if (db_) sqlite3_close(db_);
+  release_claim(path_, claim_fd_);
 }
 
-Store::Store(Store&& o) noexcept : path_(std::move(o.path_)), db_(o.db_) { o.db_ = nullptr; }
+Store::Store(Store&& o) noexcept
+    : path_(std::move(o.path_)), db_(o.db_), busy_timeout_s_(o.busy_timeout_s_), claim_fd_(o.claim_fd_) {
+  o.db_ = nullptr;
+  o.claim_fd_ = -1;
+}
 
 std::set<long> Store::finished_trials() const {
   std::set<long> out;

@@ -11,6 +11,16 @@
 // tighter accuracy; runs(...) — wall times, threads, ranks (bookkeeping, not results).
 // Two stores of the same study hold identical meta, variables, trials, trial_inputs and
 // extremes tables whatever the thread or rank count (results_digest()).
+//
+// One writer at a time: a read-write Store claims its file for its lifetime with an exclusive
+// flock(2) on PATH.lock (which names the holder: pid and host), so a second `study run` on the
+// same store fails at once with an ahtsim::Error saying the store is in use by another run,
+// instead of duplicating its trials. The kernel drops the claim when the holding process ends,
+// even when it is killed, so an interrupted run never blocks its resume; the lock file is
+// removed on release. Any other process writing the SQLite file (e.g. the sqlite3 shell in a
+// transaction) is waited for up to busy_timeout_s (SQLite's busy timeout), then reported as
+// "in use by another process". Readers (summary, export, report) take no claim: WAL lets them
+// read while a run writes.
 #include <memory>
 #include <set>
 #include <string>
@@ -24,9 +34,14 @@ namespace ahtsim::study {
 
 class Store {
  public:
-  /// Opens or creates `path` for `study`. An existing store must have been made by the same
-  /// study text, model and ahtsim version, else ahtsim::Error says what differs.
-  Store(const std::string& path, const PreparedStudy& study, const std::string& model_text);
+  /// Seconds a store waits for another process's write lock on the SQLite file.
+  static constexpr double kDefaultBusyTimeout_s = 10.0;
+  /// Opens or creates `path` for `study`, claiming it (see above). An existing store must
+  /// have been made by the same study text, model and ahtsim version, else ahtsim::Error says
+  /// what differs; a store claimed by another run, or write-locked by another process for
+  /// longer than `busy_timeout_s`, is an ahtsim::Error saying it is in use.
+  Store(const std::string& path, const PreparedStudy& study, const std::string& model_text,
+        double busy_timeout_s = kDefaultBusyTimeout_s);
   /// Opens an existing store read-only (summary, export, report).
   static Store open_read_only(const std::string& path);
   ~Store();
@@ -57,8 +72,11 @@ class Store {
  private:
   Store(std::string path, sqlite3* db) : path_(std::move(path)), db_(db) {}
   void exec(const std::string& sql) const;
+  void open_claimed(const PreparedStudy& study, const std::string& model_text);
   std::string path_;
   sqlite3* db_ = nullptr;
+  double busy_timeout_s_ = kDefaultBusyTimeout_s;
+  int claim_fd_ = -1;  ///< the flock(2)ed PATH.lock of a read-write store, else -1
 };
 
 }  // namespace ahtsim::study
