@@ -4,10 +4,13 @@
 // synthetic markers from a known motion.
 //
 // Tolerances from the data: OpenSim printed its results with 8 decimals (degrees for IK,
-// N·m for ID), so a faithful reproduction differs by up to 5e-9 from each printed value.
-// Measured here: IK within 5e-9° (the printing), ID within MEASURED_ID. The bounds are a few
-// times those: IK 1e-7°, ID TOL_ID; far below what a different algorithm would give (a
-// different filter or spline moves ID by percent). Synthetic IK within 1e-6 rad.
+// N·m for ID), so a faithful reproduction differs from each printed value by up to 5e-9, its
+// rounding; ID reads the same printed IK coordinates OpenSim's ID read. Measured here, on both
+// models: IK within 5.0e-9°, ID within 5.0e-9 N·m (1.8e-9 of each column's range, filtered;
+// 2.0e-9 unfiltered): the rounding. The bounds are 20 times the rounding: IK 1e-7°, ID 5e-8
+// of each column's range (1.3e-7 N·m for ranges of 2.5–2.7 N·m), far below what another
+// algorithm would give (another filter or spline moves ID by percent). Synthetic IK within
+// 1e-6 rad.
 //
 // Each test runs on two models: arm26.osim through ahtsim's .osim importer, and arm26 typed
 // in from that file with the Model types (tests/support/arm26_by_hand.h), an independent
@@ -17,7 +20,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <iostream>
 #include <sstream>
 
 #include <Simbody.h>
@@ -67,9 +69,7 @@ void expect_matches_reference_id(const ahtsim::Model& model, double cutoff_hz, c
   for (size_t c = 0; c < 2; ++c) {
     ASSERT_EQ(f.columns[c].name, ref.columns[c].name);
     const auto [lo, hi] = std::minmax_element(ref.columns[c].values.begin(), ref.columns[c].values.end());
-    const double worst = largest_difference(f, ref, c);
-    std::cout << "ID " << reference << " " << ref.columns[c].name << ": " << worst << " N·m, " << worst / (*hi - *lo) << " of range\n";
-    EXPECT_LT(worst, 0.01 * (*hi - *lo)) << ref.columns[c].name;
+    EXPECT_LT(largest_difference(f, ref, c), 5e-8 * (*hi - *lo)) << ref.columns[c].name;
   }
 }
 
@@ -97,7 +97,6 @@ TEST_P(Arm26OpenSimReference, InverseKinematicsReproducesOpenSimToItsPrintedDeci
   ASSERT_EQ(sol.coordinates.rows(), ref.rows());
   for (size_t c = 0; c < 2; ++c) {
     ASSERT_EQ(sol.coordinates.columns[c].name, ref.columns[c].name);
-    std::cout << "IK " << ref.columns[c].name << ": " << largest_difference(sol.coordinates, ref, c) * 180 / M_PI << " deg\n";
     EXPECT_LT(largest_difference(sol.coordinates, ref, c) * 180 / M_PI, 1e-7) << ref.columns[c].name;  // degrees
   }
   for (const auto& e : sol.errors) EXPECT_LT(e.max_m, 0.01);  // markers fit to well under 1 cm

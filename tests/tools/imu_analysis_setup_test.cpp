@@ -126,8 +126,9 @@ TEST(ImuAnalysisSetup, ShippedLambShakeGivesTheReadmeFigure) {
     while (i < o.data().time_s.size() && std::abs(o.data().time_s[i] - p.time_s) > 1e-6) ++i;
     ASSERT_LT(i, o.data().time_s.size()) << p.time_s;
     const double true_magnitude = std::hypot(truth.channels[0][i], truth.channels[1][i]);
-    // Noise σ 0.1 / 0.17 m/s² per axis and the anti-aliasing filter (flat to 40 Hz).
-    EXPECT_NEAR(p.value, true_magnitude, 0.02 * true_magnitude) << p.time_s << " s";
+    // The recording's noise is σ 0.1 / 0.17 m/s² per axis (less after the 100 Hz resampling,
+    // which is flat to 40 Hz): 1 m/s² is over 5 σ. Measured: 0.04 and 0.05 m/s².
+    EXPECT_NEAR(p.value, true_magnitude, 1.0) << p.time_s << " s";
     // The accelerometer saturates at ±160 m/s² per axis (model lamb1, as the thesis's did).
     EXPECT_LT(p.value, 160 * std::sqrt(2.0) + 2.0);
     largest = std::max(largest, p.value);
