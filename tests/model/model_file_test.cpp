@@ -4,9 +4,59 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <tuple>
+
 #include "ahtsim/error.h"
 #include "ahtsim/io/embedded_files.h"
 #include "ahtsim/model/fields.h"
+
+namespace ahtsim {
+// (Comparison operators here, where argument-dependent lookup finds them.)
+// Every member of every model struct, listed here independently of the schema and the
+// field walk, so that a member the reader, the writer or the schema omits shows up as a
+// difference. The size checks catch a member added to a struct but not to this list.
+static auto members(const FrameOffset& f) { return std::tie(f.position_m, f.orientation_rad); }
+static bool operator==(const FrameOffset& a, const FrameOffset& b) { return members(a) == members(b); }
+static auto members(const Body& b) { return std::tie(b.name, b.mass_kg, b.com_m, b.inertia_kgm2); }
+static auto members(const Coordinate& c) {
+  return std::tie(c.name, c.axis, c.default_value, c.default_speed, c.range_min, c.range_max, c.clamped, c.locked,
+                  c.prescribed, c.prescribed_function);
+}
+static auto members(const TransformAxis& t) { return std::tie(t.axis, t.coordinate, t.function, t.coordinate_index); }
+static bool operator==(const TransformAxis& a, const TransformAxis& b) { return members(a) == members(b); }
+static bool operator==(const Coordinate& a, const Coordinate& b) { return members(a) == members(b); }
+static auto members(const Joint& j) {
+  return std::tie(j.name, j.parent, j.child, j.frame_in_parent, j.frame_in_child, j.coordinates, j.spatial_transform,
+                  j.parent_index, j.child_index);
+}
+static auto members(const ExponentialLaw& e) {
+  return std::tie(e.k_extension_Nm, e.B_extension_per_rad, e.k_flexion_Nm, e.B_flexion_per_rad, e.zero_angle_rad,
+                  e.blend_half_width_rad, e.damping_Nms_per_rad);
+}
+static auto members(const LinearLaw& l) { return std::tie(l.stiffness_Nm_per_rad, l.zero_angle_rad, l.damping_Nms_per_rad); }
+static bool operator==(const ExponentialLaw& a, const ExponentialLaw& b) { return members(a) == members(b); }
+static bool operator==(const LinearLaw& a, const LinearLaw& b) { return members(a) == members(b); }
+static auto members(const JointLaw& l) { return std::tie(l.name, l.coordinate, l.law, l.joint_index, l.coordinate_index); }
+static auto members(const ContactSurface& s) {
+  return std::tie(s.name, s.body, s.shape, s.radius_m, s.frame, s.stiffness_Pa, s.dissipation_s_per_m, s.static_friction,
+                  s.dynamic_friction, s.viscous_friction_s_per_m, s.body_index);
+}
+static auto members(const ContactPair& p) { return std::tie(p.name, p.surface1, p.surface2, p.surface1_index, p.surface2_index); }
+static auto members(const Imu& s) { return std::tie(s.name, s.body, s.frame, s.accelerometer_range_mps2, s.body_index); }
+static auto members(const Marker& k) { return std::tie(k.name, k.body, k.position_m, k.body_index); }
+static auto members(const Parameter& p) {
+  return std::tie(p.name, p.value, p.unit, p.source, p.description, p.standard_deviation);
+}
+static_assert(sizeof(Body) == sizeof(std::string) + 10 * sizeof(double), "a Body member is missing above");
+static_assert(sizeof(ExponentialLaw) == 7 * sizeof(double), "an ExponentialLaw member is missing above");
+static_assert(sizeof(LinearLaw) == 3 * sizeof(double), "a LinearLaw member is missing above");
+static_assert(sizeof(Imu) == 2 * sizeof(std::string) + 7 * sizeof(double) + 8, "an Imu member is missing above");
+static_assert(sizeof(Marker) == 2 * sizeof(std::string) + 3 * sizeof(double) + 8, "a Marker member is missing above");
+static_assert(sizeof(ContactSurface) == 2 * sizeof(std::string) + 8 + 12 * sizeof(double) + 8,
+              "a ContactSurface member is missing above");
+
+}  // namespace ahtsim
 
 namespace ahtsim::io {
 namespace {
@@ -75,27 +125,59 @@ TEST(ModelFile, EveryNumberOfTheReferenceModelsHasASource) {
   }
 }
 
+template <class T>
+void expect_same(const std::vector<T>& a, const std::vector<T>& b, const std::string& what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(members(a[i]) == members(b[i])) << what << " " << a[i].name;
+}
+
+void expect_same_model(const Model& a, const Model& b) {
+  EXPECT_EQ(std::tie(a.name, a.description, a.gravity_mps2, a.base_body, a.head_body, a.initial_state.settle_duration_s,
+                     a.sources, a.base_index, a.head_index),
+            std::tie(b.name, b.description, b.gravity_mps2, b.base_body, b.head_body, b.initial_state.settle_duration_s,
+                     b.sources, b.base_index, b.head_index));
+  expect_same(a.bodies, b.bodies, a.name + " body");
+  expect_same(a.joints, b.joints, a.name + " joint");
+  expect_same(a.laws, b.laws, a.name + " law");
+  expect_same(a.surfaces, b.surfaces, a.name + " surface");
+  expect_same(a.pairs, b.pairs, a.name + " pair");
+  expect_same(a.imus, b.imus, a.name + " imu");
+  expect_same(a.markers, b.markers, a.name + " marker");
+  expect_same(a.parameters, b.parameters, a.name + " parameter");
+  EXPECT_TRUE(a.expression_forces.empty() && b.expression_forces.empty() && a.limit_forces.empty() &&
+              b.limit_forces.empty() && a.bushings.empty() && b.bushings.empty());
+  for (size_t i = 0; i < a.parameters.size() && i < b.parameters.size(); ++i) {
+    auto ta = a.parameters[i].targets, tb = b.parameters[i].targets;
+    std::sort(ta.begin(), ta.end()), std::sort(tb.begin(), tb.end());
+    EXPECT_EQ(ta, tb) << a.name << " parameter " << a.parameters[i].name;
+  }
+}
+
 TEST(ModelFile, WriteReadIsLossless) {
   for (const std::string& name : embedded_names("models")) {
     const Model a = load_model(name);
     const std::string text = format_model(a);
     const Model b = parse_model(text, "roundtrip.toml");
     EXPECT_EQ(format_model(b), text) << name;
-    std::vector<std::pair<std::string, double>> fa, fb;
-    for_each_field(a, [&](const std::string& p, double v) { fa.emplace_back(p, v); });
-    for_each_field(b, [&](const std::string& p, double v) { fb.emplace_back(p, v); });
-    EXPECT_EQ(fa, fb) << name;
-    EXPECT_EQ(a.sources, b.sources);
-    ASSERT_EQ(a.parameters.size(), b.parameters.size());
-    for (size_t i = 0; i < a.parameters.size(); ++i) {
-      EXPECT_EQ(a.parameters[i].name, b.parameters[i].name);
-      EXPECT_EQ(a.parameters[i].value, b.parameters[i].value);
-      EXPECT_EQ(a.parameters[i].source, b.parameters[i].source);
-      EXPECT_EQ(a.parameters[i].standard_deviation, b.parameters[i].standard_deviation);
-      auto ta = a.parameters[i].targets, tb = b.parameters[i].targets;
-      std::sort(ta.begin(), ta.end()), std::sort(tb.begin(), tb.end());
-      EXPECT_EQ(ta, tb);
-    }
+    expect_same_model(a, b);
+  }
+}
+
+// Every number of the walk survives write → read with a value of its own (unbound from
+// its parameter, so that the file holds the number itself), seen in the structs directly.
+TEST(ModelFile, EveryFieldSurvivesWriteRead) {
+  for (const std::string& name : embedded_names("models")) {
+    Model a = load_model(name);
+    a.parameters.clear();
+    // Decreasing steps keep dynamic_friction (walked after static_friction) below it.
+    double next = 0.9;
+    for_each_field(a, [&](const std::string& path, double& v) {
+      if (path.find("Ixy") == std::string::npos && path.find("Ixz") == std::string::npos &&
+          path.find("Iyz") == std::string::npos)  // off-diagonal products: keep the inertia valid
+        v += (next -= 1e-4);
+    });
+    const Model b = parse_model(format_model(a), "perturbed.toml");
+    expect_same_model(a, b);
   }
 }
 

@@ -51,15 +51,17 @@ void show(const ShowOptions& o) {
                              j.frame_in_parent.position_m[1], coords.empty() ? "welded" : coords);
   }
   for (const auto& l : m.laws) {
-    if (const auto* e = std::get_if<ExponentialLaw>(&l.law))
-      std::cout << fmt::format("  {:<14} exponential  k_e {:.4g} N·m  B_e {:.4g}/rad  k_f {:.4g} N·m  B_f {:.4g}/rad  c {:.3g} N·m·s/rad  θ0 {:.3g}  δ {:.3g} rad\n",
-                               l.name, e->k_extension_Nm, e->B_extension_per_rad, e->k_flexion_Nm, e->B_flexion_per_rad,
-                               e->damping_Nms_per_rad, e->zero_angle_rad, e->blend_half_width_rad);
-    else {
-      const auto& lin = std::get<LinearLaw>(l.law);
-      std::cout << fmt::format("  {:<14} linear  k {:.4g} N·m/rad  c {:.4g} N·m·s/rad  θ0 {:.3g} rad\n", l.name,
-                               lin.stiffness_Nm_per_rad, lin.damping_Nms_per_rad, lin.zero_angle_rad);
-    }
+    std::cout << std::visit(
+        Overloaded{[&](const ExponentialLaw& e) {
+                     return fmt::format("  {:<14} exponential  k_e {:.4g} N·m  B_e {:.4g}/rad  k_f {:.4g} N·m  B_f {:.4g}/rad  c {:.3g} N·m·s/rad  θ0 {:.3g}  δ {:.3g} rad\n",
+                                        l.name, e.k_extension_Nm, e.B_extension_per_rad, e.k_flexion_Nm, e.B_flexion_per_rad,
+                                        e.damping_Nms_per_rad, e.zero_angle_rad, e.blend_half_width_rad);
+                   },
+                   [&](const LinearLaw& lin) {
+                     return fmt::format("  {:<14} linear  k {:.4g} N·m/rad  c {:.4g} N·m·s/rad  θ0 {:.3g} rad\n", l.name,
+                                        lin.stiffness_Nm_per_rad, lin.damping_Nms_per_rad, lin.zero_angle_rad);
+                   }},
+        l.law);
   }
   for (const auto& f : m.expression_forces)
     std::cout << fmt::format("  {:<14} expression on {}: {}\n", f.name, f.coordinate, f.expression);

@@ -1,5 +1,6 @@
 #include "ahtsim/io/model_file.h"
 
+#include <array>
 #include <functional>
 #include <iostream>
 #include <sstream>
@@ -10,12 +11,17 @@
 #include "ahtsim/io/osim/osim_reader.h"
 #include "ahtsim/io/toml_table.h"
 #include "ahtsim/model/fields.h"
+#include "ahtsim/model/schema.h"
 #include "ahtsim/model/validate.h"
 
 namespace ahtsim::io {
 namespace {
 
 constexpr const char* kFormat = "ahtsim-model/1";
+constexpr const char* kInertiaKeys[6] = {"Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz"};
+
+// The path of field `key` of the entry at `prefix` ("" at the top level).
+std::string join(const std::string& prefix, const char* key) { return prefix.empty() ? key : prefix + "." + key; }
 
 // ---------------------------------------------------------------- reading
 struct Reader {
@@ -61,11 +67,6 @@ struct Reader {
 
   void scalar(TomlTable& t, const std::string& key, const std::string& path, double& out) {
     if (const toml::node* n = t.node(key)) element(t, key, *n, path, out);
-  }
-
-  // The scalar `key` of table t, whose field path is `prefix.key` (the usual case).
-  void field(TomlTable& t, const std::string& prefix, const char* key, double& out) {
-    scalar(t, key, prefix + "." + key, out);
   }
 
   void vec(TomlTable& t, const std::string& key, const std::string& path, Vec3& out) {
@@ -117,150 +118,79 @@ struct Reader {
     }
   }
 
-  void bodies(TomlTable& root) {
-    for (auto& t : root.tables("bodies")) {
-      Body b;
-      const std::string p = named(t, "bodies", b.name);
-      if (!t.has("mass_kg")) t.fail("mass_kg", "is required");
-      field(t, p, "mass_kg", b.mass_kg);
-      vec(t, "com_m", p + ".com_m", b.com_m);
-      auto in = t.table("inertia_kgm2");
-      if (!in) t.fail("inertia_kgm2", "is required: { Ixx = ..., Iyy = ..., Izz = ... }");
-      note_source(*in, p + ".inertia_kgm2");
-      static const char* kKeys[6] = {"Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz"};
-      for (int i = 0; i < 6; ++i) {
-        if (i < 3 && !in->has(kKeys[i])) in->fail(kKeys[i], "is required");
-        scalar(*in, kKeys[i], p + ".inertia_kgm2." + kKeys[i], b.inertia_kgm2[i]);
+  void inertia(TomlTable& t, const std::string& key, const std::string& path, std::array<double, 6>& out) {
+    auto in = t.table(key);
+    if (!in) t.fail(key, "is required: { Ixx = ..., Iyy = ..., Izz = ... }");
+    note_source(*in, path);
+    for (int i = 0; i < 6; ++i) {
+      if (i < 3 && !in->has(kInertiaKeys[i])) in->fail(kInertiaKeys[i], "is required");
+      scalar(*in, kInertiaKeys[i], path + "." + kInertiaKeys[i], out[i]);
+    }
+    in->reject_unknown_keys();
+  }
+
+  // The fields of one entry, over its schema table; `required` is the message for a
+  // missing required number ("is required", "is required for an exponential law").
+  template <class T>
+  void entry(TomlTable& t, const schema::Fields<T>& fields, T& x, const std::string& prefix,
+             const std::string& required = "") {
+    using schema::Kind;
+    for (const auto& f : fields) {
+      const std::string path = join(prefix, f.key);
+      const bool needed = f.presence == schema::Presence::kRequired && (!f.applies || f.applies(x));
+      if (needed && f.kind == Kind::kNumber && !t.has(f.key))
+        t.fail(f.key, required.empty() ? schema::required_message(f.applies_doc) : required);
+      switch (f.kind) {
+        case Kind::kNumber: scalar(t, f.key, path, x.*f.number); break;
+        case Kind::kVector: vec(t, f.key, path, x.*f.vector); break;
+        case Kind::kFrame: frame(t, f.key, path, x.*f.frame); break;
+        case Kind::kInertia: inertia(t, f.key, path, x.*f.inertia); break;
+        case Kind::kText: x.*f.text = needed ? t.required_string(f.key) : t.string(f.key).value_or(""); break;
+        case Kind::kTextPair: {
+          auto two = t.strings(f.key);
+          if (!two || two->size() != 2) t.fail(f.key, "must be an array of exactly two names");
+          x.*f.text = (*two)[0];
+          x.*f.text2 = (*two)[1];
+          break;
+        }
+        case Kind::kChoice: {
+          const std::string word = t.required_string(f.key);
+          if (!f.set_choice(x, word)) t.fail(f.key, "\"" + word + "\" is not " + f.choices);
+          break;
+        }
+        case Kind::kLaw: {
+          const std::string type = t.required_string(f.key);
+          if (!schema::set_law_type(x.*f.law, type))
+            t.fail(f.key, "\"" + type + "\" is not a joint law (" + schema::law_types() + ")");
+          schema::visit_law(x.*f.law, [&](auto& law) {
+            entry(t, schema::fields_of(law), law, prefix, schema::required_for_law(law.kType));
+          });
+          break;
+        }
+        case Kind::kCoordinates:
+          for (auto& c : t.tables(f.key)) {
+            Coordinate q;
+            const std::string qp = named(c, path, q.name);
+            entry(c, schema::coordinate_fields(), q, qp);
+            c.reject_unknown_keys();
+            (x.*f.coordinates).push_back(std::move(q));
+          }
+          break;
       }
-      in->reject_unknown_keys();
-      t.reject_unknown_keys();
-      m.bodies.push_back(std::move(b));
     }
   }
 
-  void joints(TomlTable& root) {
-    for (auto& t : root.tables("joints")) {
-      Joint j;
-      const std::string p = named(t, "joints", j.name);
-      j.parent = t.required_string("parent");
-      j.child = t.required_string("child");
-      frame(t, "frame_in_parent", p + ".frame_in_parent", j.frame_in_parent);
-      frame(t, "frame_in_child", p + ".frame_in_child", j.frame_in_child);
-      for (auto& c : t.tables("coordinates")) {
-        Coordinate q;
-        q.name = c.required_string("name");
-        const std::string a = c.required_string("axis");
-        auto axis = axis_from_string(a);
-        if (!axis)
-          c.fail("axis", "\"" + a + "\" is not one of rotation_x, rotation_y, rotation_z, "
-                          "translation_x, translation_y, translation_z");
-        q.axis = *axis;
-        const std::string qp = p + ".coordinates." + q.name;
-        note_source(c, qp);
-        field(c, qp, "default_value", q.default_value);
-        field(c, qp, "default_speed", q.default_speed);
-        field(c, qp, "range_min", q.range_min);
-        field(c, qp, "range_max", q.range_max);
-        c.reject_unknown_keys();
-        j.coordinates.push_back(std::move(q));
+  void sections(TomlTable& root) {
+    schema::for_each_section([&](const auto& s) {
+      if (!s.in_toml) return;
+      for (auto& t : root.tables(s.key)) {
+        typename std::decay_t<decltype(m.*s.items)>::value_type x;
+        const std::string p = named(t, s.key, x.name);
+        entry(t, s.fields, x, p);
+        t.reject_unknown_keys();
+        (m.*s.items).push_back(std::move(x));
       }
-      t.reject_unknown_keys();
-      m.joints.push_back(std::move(j));
-    }
-  }
-
-  void laws(TomlTable& root) {
-    for (auto& t : root.tables("laws")) {
-      JointLaw l;
-      const std::string p = named(t, "laws", l.name);
-      l.coordinate = t.required_string("coordinate");
-      const std::string type = t.required_string("type");
-      if (type == "exponential") {
-        ExponentialLaw e;
-        const char* req[] = {"k_extension_Nm", "B_extension_per_rad", "k_flexion_Nm", "B_flexion_per_rad"};
-        for (const char* k : req)
-          if (!t.has(k)) t.fail(k, "is required for an exponential law");
-        field(t, p, "k_extension_Nm", e.k_extension_Nm);
-        field(t, p, "B_extension_per_rad", e.B_extension_per_rad);
-        field(t, p, "k_flexion_Nm", e.k_flexion_Nm);
-        field(t, p, "B_flexion_per_rad", e.B_flexion_per_rad);
-        field(t, p, "zero_angle_rad", e.zero_angle_rad);
-        field(t, p, "blend_half_width_rad", e.blend_half_width_rad);
-        field(t, p, "damping_Nms_per_rad", e.damping_Nms_per_rad);
-        l.law = e;
-      } else if (type == "linear") {
-        LinearLaw lin;
-        if (!t.has("stiffness_Nm_per_rad")) t.fail("stiffness_Nm_per_rad", "is required for a linear law");
-        field(t, p, "stiffness_Nm_per_rad", lin.stiffness_Nm_per_rad);
-        field(t, p, "zero_angle_rad", lin.zero_angle_rad);
-        field(t, p, "damping_Nms_per_rad", lin.damping_Nms_per_rad);
-        l.law = lin;
-      } else {
-        t.fail("type", "\"" + type + "\" is not a joint law (exponential, linear)");
-      }
-      t.reject_unknown_keys();
-      m.laws.push_back(std::move(l));
-    }
-  }
-
-  void surfaces(TomlTable& root) {
-    for (auto& t : root.tables("surfaces")) {
-      ContactSurface s;
-      const std::string p = named(t, "surfaces", s.name);
-      s.body = t.required_string("body");
-      const std::string shape = t.required_string("shape");
-      if (shape == "sphere") {
-        s.shape = ShapeKind::kSphere;
-        if (!t.has("radius_m")) t.fail("radius_m", "is required for a sphere");
-      } else if (shape == "half_space") {
-        s.shape = ShapeKind::kHalfSpace;
-      } else {
-        t.fail("shape", "\"" + shape + "\" is not a contact shape (sphere, half_space)");
-      }
-      field(t, p, "radius_m", s.radius_m);
-      frame(t, "frame", p + ".frame", s.frame);
-      if (!t.has("stiffness_Pa")) t.fail("stiffness_Pa", "is required");
-      field(t, p, "stiffness_Pa", s.stiffness_Pa);
-      field(t, p, "dissipation_s_per_m", s.dissipation_s_per_m);
-      field(t, p, "static_friction", s.static_friction);
-      field(t, p, "dynamic_friction", s.dynamic_friction);
-      field(t, p, "viscous_friction_s_per_m", s.viscous_friction_s_per_m);
-      t.reject_unknown_keys();
-      m.surfaces.push_back(std::move(s));
-    }
-  }
-
-  void pairs(TomlTable& root) {
-    for (auto& t : root.tables("pairs")) {
-      ContactPair pr;
-      named(t, "pairs", pr.name);
-      auto s = t.strings("surfaces");
-      if (!s || s->size() != 2) t.fail("surfaces", "must name exactly two contact surfaces");
-      pr.surface1 = (*s)[0];
-      pr.surface2 = (*s)[1];
-      t.reject_unknown_keys();
-      m.pairs.push_back(std::move(pr));
-    }
-  }
-
-  void sensors(TomlTable& root) {
-    for (auto& t : root.tables("imus")) {
-      Imu s;
-      const std::string p = named(t, "imus", s.name);
-      s.body = t.required_string("body");
-      frame(t, "frame", p + ".frame", s.frame);
-      field(t, p, "accelerometer_range_mps2", s.accelerometer_range_mps2);
-      t.reject_unknown_keys();
-      m.imus.push_back(std::move(s));
-    }
-    for (auto& t : root.tables("markers")) {
-      Marker k;
-      const std::string p = named(t, "markers", k.name);
-      k.body = t.required_string("body");
-      vec(t, "position_m", p + ".position_m", k.position_m);
-      t.reject_unknown_keys();
-      m.markers.push_back(std::move(k));
-    }
+    });
   }
 
   void resolve_refs() {
@@ -281,6 +211,7 @@ struct Reader {
 struct Writer {
   const Model& m;
   std::ostringstream out;
+  const char* table_key = "";  ///< the section being written ("joints")
 
   std::string element(const std::string& path, double v) const {
     if (const Parameter* p = binding_of(m, path)) return toml_string(p->name);
@@ -304,15 +235,6 @@ struct Writer {
     return !binding_of(m, path) && !m.sources.count(path);
   }
   void line(const std::string& key, const std::string& value) { out << key << " = " << value << "\n"; }
-  // The line `key = value` of the field at path `prefix.key`; opt_field leaves it out when it
-  // holds its default, unbound and without a source.
-  void field_line(const std::string& prefix, const std::string& key, double v) {
-    line(key, scalar(prefix + "." + key, v));
-  }
-  void opt_field(const std::string& prefix, const std::string& key, double v, double dflt) {
-    const std::string path = prefix + "." + key;
-    if (v != dflt || !is_plain(path)) line(key, scalar(path, v));
-  }
   void source_of(const std::string& path) {
     auto it = m.sources.find(path);
     if (it != m.sources.end()) line("source", toml_string(it->second));
@@ -329,17 +251,63 @@ struct Writer {
     return s + " }";
   }
 
+  template <class T>
+  void entry(const schema::Fields<T>& fields, const T& x, const std::string& prefix) {
+    using schema::Kind;
+    static const T blank{};
+    for (const auto& f : fields) {
+      if (f.applies && !f.applies(x)) continue;
+      const std::string path = join(prefix, f.key);
+      const bool omitted = f.presence == schema::Presence::kOmittedAtDefault;
+      switch (f.kind) {
+        case Kind::kNumber:
+          if (!omitted || x.*f.number != blank.*f.number || !is_plain(path)) line(f.key, scalar(path, x.*f.number));
+          break;
+        case Kind::kVector: line(f.key, vec(path, x.*f.vector)); break;
+        case Kind::kFrame: line(f.key, frame(path, x.*f.frame)); break;
+        case Kind::kInertia: line(f.key, inertia(path, x.*f.inertia)); break;
+        case Kind::kText:
+          if (!omitted || !(x.*f.text).empty()) line(f.key, toml_string(x.*f.text));
+          break;
+        case Kind::kTextPair: line(f.key, "[" + toml_string(x.*f.text) + ", " + toml_string(x.*f.text2) + "]"); break;
+        case Kind::kChoice: line(f.key, toml_string(f.get_choice(x))); break;
+        case Kind::kLaw:
+          line(f.key, toml_string(schema::law_type(x.*f.law)));
+          schema::visit_law(x.*f.law, [&](const auto& law) { entry(schema::fields_of(law), law, prefix); });
+          break;
+        case Kind::kCoordinates:
+          for (const auto& c : x.*f.coordinates) {
+            out << "[[" << table_key << "." << f.key << "]]\n";
+            named(path + "." + c.name, c.name);
+            entry(schema::coordinate_fields(), c, path + "." + c.name);
+          }
+          break;
+      }
+    }
+  }
+  std::string inertia(const std::string& path, const std::array<double, 6>& I) const {
+    std::string in = "{ ";
+    for (int i = 0; i < 6; ++i) {
+      const std::string ip = path + "." + kInertiaKeys[i];
+      if (i < 3 || I[i] != 0 || !is_plain(ip)) in += std::string(i ? ", " : "") + kInertiaKeys[i] + " = " + scalar(ip, I[i]);
+    }
+    auto it = m.sources.find(path);
+    if (it != m.sources.end()) in += ", source = " + toml_string(it->second);
+    return in + " }";
+  }
+  // The `name` line of an entry at `path`, and its source.
+  void named(const std::string& path, const std::string& name) {
+    line("name", toml_string(name));
+    source_of(path);
+  }
+
   std::string run() {
     out << "# ahtsim model file (format " << kFormat << "); see docs/model-format.md\n";
     line("format", toml_string(kFormat));
-    line("name", toml_string(m.name));
-    if (!m.description.empty()) line("description", toml_string(m.description));
-    line("base_body", toml_string(m.base_body));
-    line("head_body", toml_string(m.head_body));
-    line("gravity_mps2", vec("gravity_mps2", m.gravity_mps2));
+    entry(schema::model_fields(), m, "");
     source_of("");
     out << "\n[initial_state]\n";
-    line("settle_duration_s", scalar("initial_state.settle_duration_s", m.initial_state.settle_duration_s));
+    entry(schema::initial_state_fields(), m.initial_state, "initial_state");
     for (const auto& p : m.parameters) {
       out << "\n[parameters." << p.name << "]\n";
       line("value", toml_number(p.value));
@@ -348,106 +316,16 @@ struct Writer {
       if (!p.source.empty()) line("source", toml_string(p.source));
       if (!p.description.empty()) line("description", toml_string(p.description));
     }
-    for (const auto& b : m.bodies) {
-      const std::string p = "bodies." + b.name;
-      out << "\n[[bodies]]\n";
-      line("name", toml_string(b.name));
-      source_of(p);
-      field_line(p, "mass_kg", b.mass_kg);
-      line("com_m", vec(p + ".com_m", b.com_m));
-      static const char* kKeys[6] = {"Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz"};
-      std::string in = "{ ";
-      for (int i = 0; i < 6; ++i) {
-        const std::string ip = p + ".inertia_kgm2." + kKeys[i];
-        if (i < 3 || b.inertia_kgm2[i] != 0 || !is_plain(ip))
-          in += std::string(i ? ", " : "") + kKeys[i] + " = " + scalar(ip, b.inertia_kgm2[i]);
+    schema::for_each_section([&](const auto& s) {
+      if (!s.in_toml) return;
+      table_key = s.key;
+      for (const auto& x : m.*s.items) {
+        out << "\n[[" << s.key << "]]\n";
+        const std::string p = std::string(s.key) + "." + x.name;
+        named(p, x.name);
+        entry(s.fields, x, p);
       }
-      auto it = m.sources.find(p + ".inertia_kgm2");
-      if (it != m.sources.end()) in += ", source = " + toml_string(it->second);
-      line("inertia_kgm2", in + " }");
-    }
-    for (const auto& j : m.joints) {
-      const std::string p = "joints." + j.name;
-      out << "\n[[joints]]\n";
-      line("name", toml_string(j.name));
-      source_of(p);
-      line("parent", toml_string(j.parent));
-      line("child", toml_string(j.child));
-      line("frame_in_parent", frame(p + ".frame_in_parent", j.frame_in_parent));
-      line("frame_in_child", frame(p + ".frame_in_child", j.frame_in_child));
-      for (const auto& c : j.coordinates) {
-        const std::string q = p + ".coordinates." + c.name;
-        out << "[[joints.coordinates]]\n";
-        line("name", toml_string(c.name));
-        line("axis", toml_string(to_string(c.axis)));
-        source_of(q);
-        opt_field(q, "default_value", c.default_value, 0.0);
-        opt_field(q, "default_speed", c.default_speed, 0.0);
-        opt_field(q, "range_min", c.range_min, Coordinate{}.range_min);
-        opt_field(q, "range_max", c.range_max, Coordinate{}.range_max);
-      }
-    }
-    for (const auto& l : m.laws) {
-      const std::string p = "laws." + l.name;
-      out << "\n[[laws]]\n";
-      line("name", toml_string(l.name));
-      source_of(p);
-      line("coordinate", toml_string(l.coordinate));
-      if (auto* e = std::get_if<ExponentialLaw>(&l.law)) {
-        line("type", toml_string("exponential"));
-        field_line(p, "k_extension_Nm", e->k_extension_Nm);
-        field_line(p, "B_extension_per_rad", e->B_extension_per_rad);
-        field_line(p, "k_flexion_Nm", e->k_flexion_Nm);
-        field_line(p, "B_flexion_per_rad", e->B_flexion_per_rad);
-        field_line(p, "zero_angle_rad", e->zero_angle_rad);
-        field_line(p, "blend_half_width_rad", e->blend_half_width_rad);
-        field_line(p, "damping_Nms_per_rad", e->damping_Nms_per_rad);
-      } else {
-        const auto& lin = std::get<LinearLaw>(l.law);
-        line("type", toml_string("linear"));
-        field_line(p, "stiffness_Nm_per_rad", lin.stiffness_Nm_per_rad);
-        field_line(p, "zero_angle_rad", lin.zero_angle_rad);
-        field_line(p, "damping_Nms_per_rad", lin.damping_Nms_per_rad);
-      }
-    }
-    for (const auto& s : m.surfaces) {
-      const std::string p = "surfaces." + s.name;
-      out << "\n[[surfaces]]\n";
-      line("name", toml_string(s.name));
-      source_of(p);
-      line("body", toml_string(s.body));
-      line("shape", toml_string(s.shape == ShapeKind::kSphere ? "sphere" : "half_space"));
-      if (s.shape == ShapeKind::kSphere) field_line(p, "radius_m", s.radius_m);
-      line("frame", frame(p + ".frame", s.frame));
-      field_line(p, "stiffness_Pa", s.stiffness_Pa);
-      field_line(p, "dissipation_s_per_m", s.dissipation_s_per_m);
-      opt_field(p, "static_friction", s.static_friction, 0.0);
-      opt_field(p, "dynamic_friction", s.dynamic_friction, 0.0);
-      opt_field(p, "viscous_friction_s_per_m", s.viscous_friction_s_per_m, 0.0);
-    }
-    for (const auto& pr : m.pairs) {
-      out << "\n[[pairs]]\n";
-      line("name", toml_string(pr.name));
-      source_of("pairs." + pr.name);
-      line("surfaces", "[" + toml_string(pr.surface1) + ", " + toml_string(pr.surface2) + "]");
-    }
-    for (const auto& s : m.imus) {
-      const std::string p = "imus." + s.name;
-      out << "\n[[imus]]\n";
-      line("name", toml_string(s.name));
-      source_of(p);
-      line("body", toml_string(s.body));
-      line("frame", frame(p + ".frame", s.frame));
-      opt_field(p, "accelerometer_range_mps2", s.accelerometer_range_mps2, 0.0);
-    }
-    for (const auto& k : m.markers) {
-      const std::string p = "markers." + k.name;
-      out << "\n[[markers]]\n";
-      line("name", toml_string(k.name));
-      source_of(p);
-      line("body", toml_string(k.body));
-      line("position_m", vec(p + ".position_m", k.position_m));
-    }
+    });
     return out.str();
   }
 };
@@ -463,23 +341,14 @@ Model parse_model_table(const toml::table& doc, const std::string& origin) {
   root.expect_format(kFormat);
   Model m;
   Reader r{m, {}, {}};
-  m.name = root.required_string("name");
-  m.description = root.string("description").value_or("");
-  m.base_body = root.required_string("base_body");
-  m.head_body = root.required_string("head_body");
+  r.entry(root, schema::model_fields(), m, "");
   r.note_source(root, "");
-  r.vec(root, "gravity_mps2", "gravity_mps2", m.gravity_mps2);
   if (auto is = root.table("initial_state")) {
-    r.scalar(*is, "settle_duration_s", "initial_state.settle_duration_s", m.initial_state.settle_duration_s);
+    r.entry(*is, schema::initial_state_fields(), m.initial_state, "initial_state");
     is->reject_unknown_keys();
   }
   r.parameters(root);
-  r.bodies(root);
-  r.joints(root);
-  r.laws(root);
-  r.surfaces(root);
-  r.pairs(root);
-  r.sensors(root);
+  r.sections(root);
   root.reject_unknown_keys();
   r.resolve_refs();
   validate(m, origin);

@@ -74,4 +74,20 @@ double flexion_range_of_motion(const ExponentialLaw& law, double torque) {
   return std::log1p(torque / law.k_flexion_Nm) / law.B_flexion_per_rad;
 }
 
+// ∫₀^φ T(s) ds by 2-point Gauss–Legendre on the blend (exact on its cubics) and by the
+// closed form on the exponential branches.
+double exponential_elastic_energy(const ExponentialLaw& e, double phi) {
+  const double d = e.blend_half_width_rad;
+  auto gauss = [&](double a, double b) {
+    const double m = 0.5 * (a + b), h = 0.5 * (b - a), x = h / std::sqrt(3.0);
+    return h * (exponential_elastic_torque(e, m - x).torque_Nm + exponential_elastic_torque(e, m + x).torque_Nm);
+  };
+  if (std::abs(phi) <= d) return gauss(0.0, phi);
+  const double blend = phi > 0 ? gauss(0.0, d) : gauss(0.0, -d);
+  // Branch beyond ±δ: T = k(e^{Bu} − 1) with u = |φ|; ∫_δ^u = k[(e^{Bu} − e^{Bδ})/B − (u − δ)].
+  const double u = std::abs(phi);
+  const double k = phi > 0 ? e.k_extension_Nm : e.k_flexion_Nm, B = phi > 0 ? e.B_extension_per_rad : e.B_flexion_per_rad;
+  return blend + k * ((std::exp(B * u) - std::exp(B * d)) / B - (u - d));
+}
+
 }  // namespace ahtsim::laws

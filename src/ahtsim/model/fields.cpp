@@ -4,99 +4,79 @@
 #include <cmath>
 
 #include "ahtsim/error.h"
+#include "ahtsim/model/schema.h"
 
 namespace ahtsim {
 using Visit = std::function<void(const std::string&, double&)>;
 namespace {
 
-// The walk over every scalar field. The visitor gets the path in pieces — prefix, leaf
-// name, element index (−1 for a scalar) — and builds the string only when it needs it, so
-// walks that work by position (set_fields, validation) allocate almost nothing.
+// The walk over every scalar field, over the schema (schema.h). The visitor gets the path in
+// pieces — prefix, key, element index (−1 for a scalar) — and builds the string only when
+// it needs it, so walks that work by position (set_fields, validation) allocate almost
+// nothing; `check` is the field's numeric check.
 struct FieldSink {
   virtual ~FieldSink() = default;
-  virtual void field(const std::string& prefix, const char* leaf, int element, double& value) = 0;
+  virtual void field(const std::string& prefix, const char* key, int element, schema::Check check, double& value) = 0;
 };
 
-std::string join(const std::string& prefix, const char* leaf, int element) {
-  std::string p = prefix + leaf;
+std::string join(const std::string& prefix, const char* key, int element) {
+  std::string p = prefix.empty() ? std::string(key) : prefix + "." + key;
   if (element >= 0) p += "[" + std::to_string(element) + "]";
   return p;
 }
 
-void visit_vec(FieldSink& f, const std::string& prefix, const char* leaf, Vec3& v) {
-  for (int i = 0; i < 3; ++i) f.field(prefix, leaf, i, v[i]);
+void visit_vec(FieldSink& f, const std::string& prefix, const char* key, schema::Check check, Vec3& v) {
+  for (int i = 0; i < 3; ++i) f.field(prefix, key, i, check, v[i]);
 }
 
-void visit_frame(FieldSink& f, const std::string& prefix, FrameOffset& fr) {
-  visit_vec(f, prefix, ".position_m", fr.position_m);
-  visit_vec(f, prefix, ".orientation_rad", fr.orientation_rad);
+template <class T>
+void walk_entry(FieldSink& f, const schema::Fields<T>& fields, T& x, const std::string& p) {
+  using schema::Kind;
+  static const char* kInertia[6] = {"Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz"};
+  for (const auto& d : fields) switch (d.kind) {
+      case Kind::kNumber: f.field(p, d.key, -1, d.check, x.*d.number); break;
+      case Kind::kVector: visit_vec(f, p, d.key, d.check, x.*d.vector); break;
+      case Kind::kFrame: {
+        const std::string q = join(p, d.key, -1);
+        visit_vec(f, q, "position_m", d.check, (x.*d.frame).position_m);
+        visit_vec(f, q, "orientation_rad", d.check, (x.*d.frame).orientation_rad);
+        break;
+      }
+      case Kind::kInertia: {
+        const std::string q = join(p, d.key, -1);
+        for (int i = 0; i < 6; ++i) f.field(q, kInertia[i], -1, d.check, (x.*d.inertia)[i]);
+        break;
+      }
+      case Kind::kLaw:
+        schema::visit_law(x.*d.law, [&](auto& law) { walk_entry(f, schema::fields_of(law), law, p); });
+        break;
+      case Kind::kCoordinates:
+        for (auto& c : x.*d.coordinates) walk_entry(f, schema::coordinate_fields(), c, p + ".coordinates." + c.name);
+        break;
+      case Kind::kText:
+      case Kind::kTextPair:
+      case Kind::kChoice: break;
+    }
 }
 
-void visit_law(FieldSink& f, const std::string& p, JointLaw& law) {
-  if (auto* e = std::get_if<ExponentialLaw>(&law.law)) {
-    f.field(p, ".k_extension_Nm", -1, e->k_extension_Nm);
-    f.field(p, ".B_extension_per_rad", -1, e->B_extension_per_rad);
-    f.field(p, ".k_flexion_Nm", -1, e->k_flexion_Nm);
-    f.field(p, ".B_flexion_per_rad", -1, e->B_flexion_per_rad);
-    f.field(p, ".zero_angle_rad", -1, e->zero_angle_rad);
-    f.field(p, ".blend_half_width_rad", -1, e->blend_half_width_rad);
-    f.field(p, ".damping_Nms_per_rad", -1, e->damping_Nms_per_rad);
-  } else {
-    auto& l = std::get<LinearLaw>(law.law);
-    f.field(p, ".stiffness_Nm_per_rad", -1, l.stiffness_Nm_per_rad);
-    f.field(p, ".zero_angle_rad", -1, l.zero_angle_rad);
-    f.field(p, ".damping_Nms_per_rad", -1, l.damping_Nms_per_rad);
-  }
-}
-
+// Positions in this walk are what studies store (field_indices): sections that only an
+// OpenSim import has (limit forces, bushings) come last, after every field of the TOML format.
 void walk(Model& m, FieldSink& f) {
   static const std::string kNone;
-  visit_vec(f, kNone, "gravity_mps2", m.gravity_mps2);
-  f.field(kNone, "initial_state.settle_duration_s", -1, m.initial_state.settle_duration_s);
-  for (auto& b : m.bodies) {
-    const std::string p = "bodies." + b.name;
-    f.field(p, ".mass_kg", -1, b.mass_kg);
-    visit_vec(f, p, ".com_m", b.com_m);
-    static const char* kInertia[6] = {".inertia_kgm2.Ixx", ".inertia_kgm2.Iyy", ".inertia_kgm2.Izz",
-                                      ".inertia_kgm2.Ixy", ".inertia_kgm2.Ixz", ".inertia_kgm2.Iyz"};
-    for (int i = 0; i < 6; ++i) f.field(p, kInertia[i], -1, b.inertia_kgm2[i]);
-  }
-  for (auto& j : m.joints) {
-    const std::string p = "joints." + j.name;
-    visit_frame(f, p + ".frame_in_parent", j.frame_in_parent);
-    visit_frame(f, p + ".frame_in_child", j.frame_in_child);
-    for (auto& c : j.coordinates) {
-      const std::string q = p + ".coordinates." + c.name;
-      f.field(q, ".default_value", -1, c.default_value);
-      f.field(q, ".default_speed", -1, c.default_speed);
-      f.field(q, ".range_min", -1, c.range_min);
-      f.field(q, ".range_max", -1, c.range_max);
-    }
-  }
-  for (auto& l : m.laws) visit_law(f, "laws." + l.name, l);
-  for (auto& s : m.surfaces) {
-    const std::string p = "surfaces." + s.name;
-    f.field(p, ".radius_m", -1, s.radius_m);
-    visit_frame(f, p + ".frame", s.frame);
-    f.field(p, ".stiffness_Pa", -1, s.stiffness_Pa);
-    f.field(p, ".dissipation_s_per_m", -1, s.dissipation_s_per_m);
-    f.field(p, ".static_friction", -1, s.static_friction);
-    f.field(p, ".dynamic_friction", -1, s.dynamic_friction);
-    f.field(p, ".viscous_friction_s_per_m", -1, s.viscous_friction_s_per_m);
-  }
-  for (auto& s : m.imus) {
-    const std::string p = "imus." + s.name;
-    visit_frame(f, p + ".frame", s.frame);
-    f.field(p, ".accelerometer_range_mps2", -1, s.accelerometer_range_mps2);
-  }
-  for (auto& k : m.markers) visit_vec(f, "markers." + k.name, ".position_m", k.position_m);
+  walk_entry(f, schema::model_fields(), m, kNone);
+  walk_entry(f, schema::initial_state_fields(), m.initial_state, "initial_state");
+  schema::for_each_section([&](const auto& s) {
+    for (auto& x : m.*s.items) walk_entry(f, s.fields, x, std::string(s.key) + "." + x.name);
+  });
 }
 
 template <class F>
 struct LambdaSink final : FieldSink {
   F fn;
   explicit LambdaSink(F f) : fn(std::move(f)) {}
-  void field(const std::string& prefix, const char* leaf, int element, double& v) override { fn(prefix, leaf, element, v); }
+  void field(const std::string& prefix, const char* key, int element, schema::Check check, double& v) override {
+    fn(prefix, key, element, check, v);
+  }
 };
 template <class F>
 void walk_with(Model& m, F fn) {
@@ -107,7 +87,9 @@ void walk_with(Model& m, F fn) {
 }  // namespace
 
 void for_each_field(Model& m, const Visit& f) {
-  walk_with(m, [&](const std::string& prefix, const char* leaf, int element, double& v) { f(join(prefix, leaf, element), v); });
+  walk_with(m, [&](const std::string& prefix, const char* key, int element, schema::Check, double& v) {
+    f(join(prefix, key, element), v);
+  });
 }
 
 void for_each_field(const Model& m, const std::function<void(const std::string&, double)>& f) {
@@ -178,7 +160,7 @@ std::vector<int> field_indices(const Model& m, const std::string& name) {
 
 void set_fields(Model& m, const std::vector<std::pair<int, double>>& assignments) {
   int index = 0;
-  walk_with(m, [&](const std::string&, const char*, int, double& v) {
+  walk_with(m, [&](const std::string&, const char*, int, schema::Check, double& v) {
     for (const auto& [i, value] : assignments)
       if (i == index) v = value;
     ++index;
@@ -187,8 +169,8 @@ void set_fields(Model& m, const std::vector<std::pair<int, double>>& assignments
 
 std::optional<std::pair<std::string, double>> first_non_finite_field(const Model& m) {
   std::optional<std::pair<std::string, double>> bad;
-  walk_with(const_cast<Model&>(m), [&](const std::string& prefix, const char* leaf, int element, double& v) {
-    if (!bad && !std::isfinite(v) && std::string(leaf).find("range_") == std::string::npos) bad.emplace(join(prefix, leaf, element), v);
+  walk_with(const_cast<Model&>(m), [&](const std::string& prefix, const char* key, int element, schema::Check check, double& v) {
+    if (!bad && !std::isfinite(v) && check != schema::Check::kUnbounded) bad.emplace(join(prefix, key, element), v);
   });
   return bad;
 }

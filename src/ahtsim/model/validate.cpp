@@ -7,6 +7,7 @@
 
 #include "ahtsim/error.h"
 #include "ahtsim/model/fields.h"
+#include "ahtsim/model/schema.h"
 
 namespace ahtsim {
 namespace {
@@ -44,12 +45,30 @@ struct Checker {
   }
 };
 
+void check_number(const Checker& c, const std::string& path, schema::Check check, double v) {
+  if (check == schema::Check::kPositive) c.positive(path, v);
+  if (check == schema::Check::kNonNegative) c.non_negative(path, v);
+}
+
+// The numeric checks of the schema (positive, non-negative) on one entry at `path`;
+// finiteness of every field is checked last, over the field walk (first_non_finite_field).
+template <class T>
+void check_fields(const Checker& c, const schema::Fields<T>& fields, const T& x, const std::string& path) {
+  for (const auto& f : fields) {
+    if (f.applies && !f.applies(x)) continue;
+    const std::string p = path + "." + f.key;
+    if (f.kind == schema::Kind::kNumber) check_number(c, p, f.check, x.*f.number);
+    // Zero moments are allowed (point masses, as OpenSim models have them); negative are not.
+    if (f.kind == schema::Kind::kInertia)
+      for (int i = 0; i < 3; ++i) check_number(c, p + "." + (i == 0 ? "Ixx" : i == 1 ? "Iyy" : "Izz"), f.check, (x.*f.inertia)[i]);
+    if (f.kind == schema::Kind::kLaw)
+      schema::visit_law(x.*f.law, [&](const auto& law) { check_fields(c, schema::fields_of(law), law, path); });
+  }
+}
+
 void check_inertia(const Checker& c, const Body& b) {
   const auto& I = b.inertia_kgm2;
   const std::string p = "bodies." + b.name + ".inertia_kgm2";
-  // Zero moments are allowed (point masses, as OpenSim models have them); negative are not.
-  for (int i = 0; i < 3; ++i)
-    c.non_negative(p + "." + std::string(i == 0 ? "Ixx" : i == 1 ? "Iyy" : "Izz"), I[i]);
   // Principal moments of a real body obey the triangle inequality (with a relative
   // tolerance for the planar/thin limits that data tables round to).
   const double tol = 1e-9 * (I[0] + I[1] + I[2]);
@@ -112,34 +131,8 @@ std::pair<int, int> find_coordinate(const Checker& c, const Model& m, const std:
   c.fail(path, "\"" + name + "\"", "no joint has this coordinate");
 }
 
-}  // namespace
-
-int count_coordinates(const Model& m) {
-  int n = 0;
-  for (const auto& j : m.joints) n += static_cast<int>(j.coordinates.size());
-  return n;
-}
-
-void validate(Model& m, const std::string& origin) {
-  Checker c{origin};
-  if (m.name.empty()) c.fail("name", "", "the model has no name");
-  c.unique_names(m.bodies, "bodies");
-  c.unique_names(m.joints, "joints");
-  c.unique_names(m.laws, "laws");
-  c.unique_names(m.surfaces, "surfaces");
-  c.unique_names(m.pairs, "pairs");
-  c.unique_names(m.imus, "imus");
-  c.unique_names(m.markers, "markers");
-  c.unique_names(m.parameters, "parameters");
-  if (m.bodies.empty()) c.fail("bodies", "", "the model has no bodies");
-
-  for (const auto& b : m.bodies) {
-    c.non_negative("bodies." + b.name + ".mass_kg", b.mass_kg);
-    check_inertia(c, b);
-  }
-  m.base_index = c.body(m, "base_body", m.base_body);
-  m.head_index = c.body(m, "head_body", m.head_body);
-
+// Joints and coordinates: names, axes, constraints, and the tree they form.
+void resolve_joints(const Checker& c, Model& m) {
   // Joints: each body other than the base is the child of exactly one joint, and every
   // joint chain leads back to the base (a tree rooted at the prescribed base).
   std::vector<int> parent_of(m.bodies.size(), -2);
@@ -179,7 +172,10 @@ void validate(Model& m, const std::string& origin) {
         c.fail("bodies." + m.bodies[i].name, "", "its joints do not lead back to the base body '" + m.base_body + "'");
     }
   }
+}
 
+// Passive laws and the forces of an OpenSim import: their coordinates and numbers.
+void resolve_forces(const Checker& c, Model& m) {
   for (auto& l : m.laws) {
     const std::string p = "laws." + l.name;
     l.joint_index = -1;
@@ -190,23 +186,9 @@ void validate(Model& m, const std::string& origin) {
           l.coordinate_index = static_cast<int>(qi);
         }
     if (l.joint_index < 0) c.fail(p + ".coordinate", "\"" + l.coordinate + "\"", "no joint has this coordinate");
-    if (auto* e = std::get_if<ExponentialLaw>(&l.law)) {
-      c.positive(p + ".k_extension_Nm", e->k_extension_Nm);
-      c.positive(p + ".B_extension_per_rad", e->B_extension_per_rad);
-      c.positive(p + ".k_flexion_Nm", e->k_flexion_Nm);
-      c.positive(p + ".B_flexion_per_rad", e->B_flexion_per_rad);
-      c.positive(p + ".blend_half_width_rad", e->blend_half_width_rad);
-      c.non_negative(p + ".damping_Nms_per_rad", e->damping_Nms_per_rad);
-    } else {
-      const auto& lin = std::get<LinearLaw>(l.law);
-      c.non_negative(p + ".stiffness_Nm_per_rad", lin.stiffness_Nm_per_rad);
-      c.non_negative(p + ".damping_Nms_per_rad", lin.damping_Nms_per_rad);
-    }
+    check_fields(c, schema::law_fields(), l, p);
   }
 
-  c.unique_names(m.expression_forces, "expression_forces");
-  c.unique_names(m.limit_forces, "limit_forces");
-  c.unique_names(m.bushings, "bushings");
   for (auto& f : m.expression_forces) {
     std::tie(f.joint_index, f.coordinate_index) = find_coordinate(c, m, "expression_forces." + f.name + ".coordinate", f.coordinate);
     if (f.expression.empty()) c.fail("expression_forces." + f.name + ".expression", "", "is empty");
@@ -214,27 +196,23 @@ void validate(Model& m, const std::string& origin) {
   for (auto& f : m.limit_forces) {
     const std::string p = "limit_forces." + f.name;
     std::tie(f.joint_index, f.coordinate_index) = find_coordinate(c, m, p + ".coordinate", f.coordinate);
-    c.non_negative(p + ".upper_stiffness", f.upper_stiffness);
-    c.non_negative(p + ".lower_stiffness", f.lower_stiffness);
-    c.non_negative(p + ".damping", f.damping);
-    c.positive(p + ".transition", f.transition);
+    check_fields(c, schema::limit_force_fields(), f, p);
     if (!(f.lower_limit <= f.upper_limit)) c.fail(p + ".lower_limit", Checker::num(f.lower_limit), "must not exceed upper_limit");
   }
   for (auto& b : m.bushings) {
     b.body1_index = c.body(m, "bushings." + b.name + ".body1", b.body1);
     b.body2_index = c.body(m, "bushings." + b.name + ".body2", b.body2);
     if (b.body1_index == b.body2_index) c.fail("bushings." + b.name, "", "both frames are on body '" + b.body1 + "'");
+    check_fields(c, schema::bushing_fields(), b, "bushings." + b.name);
   }
+}
 
+// Contact surfaces and pairs (SPEC §4).
+void resolve_contact(const Checker& c, Model& m) {
   for (auto& s : m.surfaces) {
     const std::string p = "surfaces." + s.name;
     s.body_index = c.body(m, p + ".body", s.body);
-    if (s.shape == ShapeKind::kSphere) c.positive(p + ".radius_m", s.radius_m);
-    c.positive(p + ".stiffness_Pa", s.stiffness_Pa);
-    c.non_negative(p + ".dissipation_s_per_m", s.dissipation_s_per_m);
-    c.non_negative(p + ".static_friction", s.static_friction);
-    c.non_negative(p + ".dynamic_friction", s.dynamic_friction);
-    c.non_negative(p + ".viscous_friction_s_per_m", s.viscous_friction_s_per_m);
+    check_fields(c, schema::surface_fields(), s, p);
     if (s.dynamic_friction > s.static_friction)
       c.fail(p + ".dynamic_friction", Checker::num(s.dynamic_friction), "must not exceed static_friction");
   }
@@ -250,12 +228,40 @@ void validate(Model& m, const std::string& origin) {
     if (s1.shape == ShapeKind::kHalfSpace && s2.shape == ShapeKind::kHalfSpace)
       c.fail(p, "", "two half-spaces cannot be a contact pair");
   }
+}
+
+}  // namespace
+
+int count_coordinates(const Model& m) {
+  int n = 0;
+  for (const auto& j : m.joints) n += static_cast<int>(j.coordinates.size());
+  return n;
+}
+
+void validate(Model& m, const std::string& origin) {
+  Checker c{origin};
+  if (m.name.empty()) c.fail("name", "", "the model has no name");
+  schema::for_each_section([&](const auto& s) { c.unique_names(m.*s.items, s.key); });
+  c.unique_names(m.parameters, "parameters");
+  if (m.bodies.empty()) c.fail("bodies", "", "the model has no bodies");
+
+  for (const auto& b : m.bodies) {
+    check_fields(c, schema::body_fields(), b, "bodies." + b.name);
+    check_inertia(c, b);
+  }
+  m.base_index = c.body(m, "base_body", m.base_body);
+  m.head_index = c.body(m, "head_body", m.head_body);
+
+  resolve_joints(c, m);
+
+  resolve_forces(c, m);
+  resolve_contact(c, m);
   for (auto& s : m.imus) {
     s.body_index = c.body(m, "imus." + s.name + ".body", s.body);
-    c.non_negative("imus." + s.name + ".accelerometer_range_mps2", s.accelerometer_range_mps2);
+    check_fields(c, schema::imu_fields(), s, "imus." + s.name);
   }
   for (auto& k : m.markers) k.body_index = c.body(m, "markers." + k.name + ".body", k.body);
-  c.non_negative("initial_state.settle_duration_s", m.initial_state.settle_duration_s);
+  check_fields(c, schema::initial_state_fields(), m.initial_state, "initial_state");
 
   const std::vector<std::string> paths = all_field_paths(m);
   const std::set<std::string> known(paths.begin(), paths.end());

@@ -19,7 +19,10 @@ PeakExplanation explain_peak(const Model& m, const PeakContext& c) {
     if (c.contact_forces_N[i] > 0) e.contacts_N.emplace_back(m.pairs[i].name, c.contact_forces_N[i]);
   double worst = 0;
   for (const auto& law : m.laws) {
-    const auto* ex = std::get_if<ExponentialLaw>(&law.law);
+    // Only the exponential law has a low-load range of motion (SPEC §3.2).
+    const ExponentialLaw* ex = std::visit(Overloaded{[](const ExponentialLaw& l) { return &l; },
+                                                     [](const LinearLaw&) -> const ExponentialLaw* { return nullptr; }},
+                                          law.law);
     if (!ex) continue;
     int k = 0;  // global coordinate index of the law's coordinate
     for (int ji = 0; ji < law.joint_index; ++ji) k += static_cast<int>(m.joints[ji].coordinates.size());

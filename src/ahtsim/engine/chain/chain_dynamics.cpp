@@ -68,22 +68,6 @@ void sweep_up(const ChainModel& c, std::array<T, kMaxDof>& x) {
     if (const int p = c.joint[k].parent; p > 0) x[p - 1] += x[k];
 }
 
-// Elastic energy of the exponential law: ∫₀^φ T(s) ds by 2-point Gauss–Legendre on each
-// piece (exact on the cubic blend; on the exponential branches by the closed form).
-double exponential_energy(const ExponentialLaw& e, double phi) {
-  const double d = e.blend_half_width_rad;
-  auto gauss = [&](double a, double b) {
-    const double m = 0.5 * (a + b), h = 0.5 * (b - a), x = h / std::sqrt(3.0);
-    return h * (laws::exponential_elastic_torque(e, m - x).torque_Nm + laws::exponential_elastic_torque(e, m + x).torque_Nm);
-  };
-  if (std::abs(phi) <= d) return gauss(0.0, phi);
-  const double blend = phi > 0 ? gauss(0.0, d) : gauss(0.0, -d);
-  // Branch beyond ±δ: T = k(e^{Bu} − 1) with u = |φ|; ∫_δ^u = k[(e^{Bu} − e^{Bδ})/B − (u − δ)].
-  const double u = std::abs(phi);
-  const double k = phi > 0 ? e.k_extension_Nm : e.k_flexion_Nm, B = phi > 0 ? e.B_extension_per_rad : e.B_flexion_per_rad;
-  return blend + k * ((std::exp(B * u) - std::exp(B * d)) / B - (u - d));
-}
-
 }  // namespace
 
 ChainWorkspace::ChainWorkspace(int dof) : mass_matrix(dof, dof), generalized_force(dof), qdd(dof) {
@@ -207,8 +191,7 @@ void compute_body_forces(const ChainModel& c, const double* q, const double* qd,
   for (int i = 0; i < c.laws; ++i) {
     const ChainLaw& l = c.law[i];
     const int k = l.joint;
-    if (const auto* e = std::get_if<ExponentialLaw>(&l.law)) w.joint_torque[k] += laws::exponential_joint_torque(*e, q[k], qd[k]);
-    else w.joint_torque[k] += laws::linear_joint_torque(std::get<LinearLaw>(l.law), q[k], qd[k]);
+    w.joint_torque[k] += laws::joint_torque(l.law, q[k], qd[k]);
   }
 }
 
@@ -302,12 +285,7 @@ ChainEnergy compute_energy(const ChainModel& c, const double* q, const ChainWork
   }
   for (int i = 0; i < c.laws; ++i) {
     const ChainLaw& l = c.law[i];
-    if (const auto* ex = std::get_if<ExponentialLaw>(&l.law)) e.elastic_J += exponential_energy(*ex, q[l.joint] - ex->zero_angle_rad);
-    else {
-      const auto& lin = std::get<LinearLaw>(l.law);
-      const double d = q[l.joint] - lin.zero_angle_rad;
-      e.elastic_J += 0.5 * lin.stiffness_Nm_per_rad * d * d;
-    }
+    e.elastic_J += laws::joint_elastic_energy(l.law, q[l.joint]);
   }
   return e;
 }

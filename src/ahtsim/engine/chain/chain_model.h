@@ -10,7 +10,6 @@
 #include <array>
 #include <optional>
 #include <string>
-#include <variant>
 
 #include <Eigen/Core>
 
@@ -46,7 +45,7 @@ struct ChainJoint {
 
 struct ChainLaw {
   int joint = 0;
-  std::variant<ExponentialLaw, LinearLaw> law;
+  PassiveLaw law;  ///< the model's law variant (model.h)
 };
 
 /// A sphere (radius > 0) or half-space (radius = 0; outward normal in the body frame).

@@ -101,18 +101,19 @@ Joint base_joint(const Model& m) {
 
 void forces(pugi::xml_node set, const Model& m) {
   for (const auto& l : m.laws) {
-    if (const auto* e = std::get_if<ExponentialLaw>(&l.law)) {
-      pugi::xml_node n = named(set, "ExpressionBasedCoordinateForce", l.name);
-      prop(n, "coordinate", l.coordinate);
-      prop(n, "expression", exponential_law_expression(*e));
-    } else {
-      const auto& lin = std::get<LinearLaw>(l.law);
-      pugi::xml_node n = named(set, "SpringGeneralizedForce", l.name);
-      prop(n, "coordinate", l.coordinate);
-      prop(n, "stiffness", number_text(lin.stiffness_Nm_per_rad));
-      prop(n, "rest_length", number_text(lin.zero_angle_rad));
-      prop(n, "viscosity", number_text(lin.damping_Nms_per_rad));
-    }
+    std::visit(Overloaded{[&](const ExponentialLaw& e) {
+                            pugi::xml_node n = named(set, "ExpressionBasedCoordinateForce", l.name);
+                            prop(n, "coordinate", l.coordinate);
+                            prop(n, "expression", exponential_law_expression(e));
+                          },
+                          [&](const LinearLaw& lin) {
+                            pugi::xml_node n = named(set, "SpringGeneralizedForce", l.name);
+                            prop(n, "coordinate", l.coordinate);
+                            prop(n, "stiffness", number_text(lin.stiffness_Nm_per_rad));
+                            prop(n, "rest_length", number_text(lin.zero_angle_rad));
+                            prop(n, "viscosity", number_text(lin.damping_Nms_per_rad));
+                          }},
+               l.law);
   }
   for (const auto& f : m.expression_forces) {
     pugi::xml_node n = named(set, "ExpressionBasedCoordinateForce", f.name);

@@ -1,0 +1,348 @@
+#include "ahtsim/model/schema.h"
+
+#include <sstream>
+
+namespace ahtsim::schema {
+namespace {
+
+constexpr Presence kRequired = Presence::kRequired;
+constexpr Presence kOptional = Presence::kOptional;
+constexpr Presence kOmitted = Presence::kOmittedAtDefault;
+
+template <class T>
+Field<T> number(const char* key, double T::*m, Presence p, const char* unit, Check c, const char* doc) {
+  Field<T> f{key, Kind::kNumber, p, unit, c, doc};
+  f.number = m;
+  return f;
+}
+template <class T>
+Field<T> vector(const char* key, Vec3 T::*m, Presence p, const char* unit, const char* doc) {
+  Field<T> f{key, Kind::kVector, p, unit, Check::kFinite, doc};
+  f.vector = m;
+  return f;
+}
+template <class T>
+Field<T> frame(const char* key, FrameOffset T::*m, const char* doc) {
+  Field<T> f{key, Kind::kFrame, kOptional, "m, rad", Check::kFinite, doc};
+  f.frame = m;
+  return f;
+}
+template <class T>
+Field<T> text(const char* key, std::string T::*m, Presence p, const char* doc) {
+  Field<T> f{key, Kind::kText, p, "", Check::kFinite, doc};
+  f.text = m;
+  return f;
+}
+
+std::string article(const std::string& word) {
+  return (word.find_first_of("aeiou") == 0 ? "an " : "a ") + word;
+}
+
+}  // namespace
+
+const Fields<Model>& model_fields() {
+  static const Fields<Model> f = {
+      text("name", &Model::name, kRequired, "the model's name"),
+      text("description", &Model::description, kOmitted, "one line about the model"),
+      text("base_body", &Model::base_body, kRequired, "the body the base motion moves (prescribed; the torso)"),
+      text("head_body", &Model::head_body, kRequired, "the body whose kinematics are the outputs and study metrics"),
+      vector("gravity_mps2", &Model::gravity_mps2, kOptional, "m/s²", "gravity in ground (SPEC §1)"),
+  };
+  return f;
+}
+
+const Fields<InitialState>& initial_state_fields() {
+  static const Fields<InitialState> f = {
+      number("settle_duration_s", &InitialState::settle_duration_s, kOptional, "s", Check::kNonNegative,
+             "time the base is held still before shaking starts at t = 0 (SPEC §11.1)"),
+  };
+  return f;
+}
+
+const Fields<Body>& body_fields() {
+  Field<Body> inertia{"inertia_kgm2", Kind::kInertia, kRequired, "kg·m²", Check::kNonNegative,
+                      "{ Ixx, Iyy, Izz, Ixy, Ixz, Iyz } about the COM in body axes (products as OpenSim's, "
+                      "default 0); moments ≥ 0, positive definite, triangle inequality"};
+  inertia.inertia = &Body::inertia_kgm2;
+  static const Fields<Body> f = {
+      number("mass_kg", &Body::mass_kg, kRequired, "kg", Check::kNonNegative,
+             "mass (0 only for a welded body or the base)"),
+      vector("com_m", &Body::com_m, kOptional, "m", "centre of mass in the body frame"),
+      inertia,
+  };
+  return f;
+}
+
+const Fields<Joint>& joint_fields() {
+  Field<Joint> coordinates{"coordinates", Kind::kCoordinates, kOptional, "", Check::kFinite,
+                           "`[[joints.coordinates]]` entries (below); none: a weld"};
+  coordinates.coordinates = &Joint::coordinates;
+  static const Fields<Joint> f = {
+      text("parent", &Joint::parent, kRequired, "parent body"),
+      text("child", &Joint::child, kRequired, "child body"),
+      frame("frame_in_parent", &Joint::frame_in_parent, "joint frame in the parent (body-fixed X-Y-Z angles)"),
+      frame("frame_in_child", &Joint::frame_in_child, "joint frame in the child"),
+      coordinates,
+  };
+  return f;
+}
+
+const Fields<Coordinate>& coordinate_fields() {
+  Field<Coordinate> axis{"axis", Kind::kChoice, kRequired, "", Check::kFinite,
+                         "translations, then X-Y-Z body-fixed rotations (OpenSim CustomJoint); at most one per axis"};
+  axis.get_choice = [](const Coordinate& c) { return to_string(c.axis); };
+  axis.set_choice = [](Coordinate& c, const std::string& w) {
+    const auto a = axis_from_string(w);
+    if (a) c.axis = *a;
+    return a.has_value();
+  };
+  axis.choices = "a coordinate axis (rotation_x, rotation_y, rotation_z, translation_x, translation_y, translation_z)";
+  static const Fields<Coordinate> f = {
+      axis,
+      number("default_value", &Coordinate::default_value, kOmitted, "rad or m", Check::kFinite, "initial value"),
+      number("default_speed", &Coordinate::default_speed, kOmitted, "rad/s or m/s", Check::kFinite, "initial speed"),
+      number("range_min", &Coordinate::range_min, kOmitted, "rad or m", Check::kUnbounded,
+             "informative range (OpenSim's); not enforced"),
+      number("range_max", &Coordinate::range_max, kOmitted, "rad or m", Check::kUnbounded, "informative range"),
+  };
+  return f;
+}
+
+const Fields<JointLaw>& law_fields() {
+  Field<JointLaw> type{"type", Kind::kLaw, kRequired, "", Check::kFinite, "the law, with its own fields (below)"};
+  type.law = &JointLaw::law;
+  static const Fields<JointLaw> f = {
+      text("coordinate", &JointLaw::coordinate, kRequired, "the coordinate the law acts on"),
+      type,
+  };
+  return f;
+}
+
+const Fields<ExponentialLaw>& fields_of(const ExponentialLaw&) {
+  using L = ExponentialLaw;
+  static const Fields<L> f = {
+      number("k_extension_Nm", &L::k_extension_Nm, kRequired, "N·m", Check::kPositive, "k_e, gradient in extension (SPEC §3.2)"),
+      number("B_extension_per_rad", &L::B_extension_per_rad, kRequired, "1/rad", Check::kPositive, "B_e, shape in extension"),
+      number("k_flexion_Nm", &L::k_flexion_Nm, kRequired, "N·m", Check::kPositive, "k_f, gradient in flexion"),
+      number("B_flexion_per_rad", &L::B_flexion_per_rad, kRequired, "1/rad", Check::kPositive, "B_f, shape in flexion"),
+      number("zero_angle_rad", &L::zero_angle_rad, kOptional, "rad", Check::kFinite, "θ₀, the unloaded angle"),
+      number("blend_half_width_rad", &L::blend_half_width_rad, kOptional, "rad", Check::kPositive,
+             "δ, half-width of the C¹ blend about θ₀ (SPEC §3.2)"),
+      number("damping_Nms_per_rad", &L::damping_Nms_per_rad, kOptional, "N·m·s/rad", Check::kNonNegative, "c, viscous damping"),
+  };
+  return f;
+}
+
+const Fields<LinearLaw>& fields_of(const LinearLaw&) {
+  using L = LinearLaw;
+  static const Fields<L> f = {
+      number("stiffness_Nm_per_rad", &L::stiffness_Nm_per_rad, kRequired, "N·m/rad", Check::kNonNegative, "k (SPEC §3.1)"),
+      number("zero_angle_rad", &L::zero_angle_rad, kOptional, "rad", Check::kFinite, "θ₀, the unloaded angle"),
+      number("damping_Nms_per_rad", &L::damping_Nms_per_rad, kOptional, "N·m·s/rad", Check::kNonNegative, "c, viscous damping"),
+  };
+  return f;
+}
+
+const Fields<ContactSurface>& surface_fields() {
+  using S = ContactSurface;
+  Field<S> shape{"shape", Kind::kChoice, kRequired, "", Check::kFinite,
+                 "a half-space occupies x > 0 of its frame (outward normal −x)"};
+  shape.get_choice = [](const S& s) { return std::string(s.shape == ShapeKind::kSphere ? "sphere" : "half_space"); };
+  shape.set_choice = [](S& s, const std::string& w) {
+    if (w == "sphere") s.shape = ShapeKind::kSphere;
+    else if (w == "half_space") s.shape = ShapeKind::kHalfSpace;
+    else return false;
+    return true;
+  };
+  shape.choices = "a contact shape (sphere, half_space)";
+  Field<S> radius = number("radius_m", &S::radius_m, kRequired, "m", Check::kPositive, "sphere radius");
+  radius.applies = [](const S& s) { return s.shape == ShapeKind::kSphere; };
+  radius.applies_doc = "a sphere";
+  static const Fields<S> f = {
+      text("body", &S::body, kRequired, "the body it is fixed on"),
+      shape,
+      radius,
+      frame("frame", &S::frame, "sphere centre / half-space frame in the body frame"),
+      number("stiffness_Pa", &S::stiffness_Pa, kRequired, "Pa", Check::kPositive, "per-surface stiffness E (SPEC §4)"),
+      number("dissipation_s_per_m", &S::dissipation_s_per_m, kOptional, "s/m", Check::kNonNegative,
+             "per-surface Hunt–Crossley dissipation c"),
+      number("static_friction", &S::static_friction, kOmitted, "", Check::kNonNegative, "μ_s (0: frictionless)"),
+      number("dynamic_friction", &S::dynamic_friction, kOmitted, "", Check::kNonNegative, "μ_d, at most μ_s"),
+      number("viscous_friction_s_per_m", &S::viscous_friction_s_per_m, kOmitted, "s/m", Check::kNonNegative, "μ_v"),
+  };
+  return f;
+}
+
+const Fields<ContactPair>& pair_fields() {
+  Field<ContactPair> surfaces{"surfaces", Kind::kTextPair, kRequired, "", Check::kFinite,
+                              "the two surfaces, [\"a\", \"b\"]; surfaces touch only within a pair"};
+  surfaces.text = &ContactPair::surface1;
+  surfaces.text2 = &ContactPair::surface2;
+  static const Fields<ContactPair> f = {surfaces};
+  return f;
+}
+
+const Fields<Imu>& imu_fields() {
+  static const Fields<Imu> f = {
+      text("body", &Imu::body, kRequired, "the body it is fixed on"),
+      frame("frame", &Imu::frame, "sensor origin and axes in the body frame"),
+      number("accelerometer_range_mps2", &Imu::accelerometer_range_mps2, kOmitted, "m/s²", Check::kNonNegative,
+             "saturation per axis (0: none)"),
+  };
+  return f;
+}
+
+const Fields<Marker>& marker_fields() {
+  static const Fields<Marker> f = {
+      text("body", &Marker::body, kRequired, "the body it is fixed on"),
+      vector("position_m", &Marker::position_m, kOptional, "m", "position in the body frame"),
+  };
+  return f;
+}
+
+const Fields<ExpressionForce>& expression_force_fields() {
+  static const Fields<ExpressionForce> f = {
+      text("coordinate", &ExpressionForce::coordinate, kRequired, "the coordinate it acts on"),
+      text("expression", &ExpressionForce::expression, kRequired, "generalized force in q and qdot (model.h)"),
+  };
+  return f;
+}
+
+const Fields<CoordinateLimitForce>& limit_force_fields() {
+  using F = CoordinateLimitForce;
+  static const Fields<F> f = {
+      text("coordinate", &F::coordinate, kRequired, "the coordinate it acts on"),
+      number("upper_stiffness", &F::upper_stiffness, kRequired, "N·m/rad or N/m", Check::kNonNegative, "beyond upper_limit"),
+      number("upper_limit", &F::upper_limit, kRequired, "rad or m", Check::kFinite, "upper limit"),
+      number("lower_stiffness", &F::lower_stiffness, kRequired, "N·m/rad or N/m", Check::kNonNegative, "beyond lower_limit"),
+      number("lower_limit", &F::lower_limit, kRequired, "rad or m", Check::kFinite, "lower limit, at most upper_limit"),
+      number("damping", &F::damping, kRequired, "N·m·s/rad or N·s/m", Check::kNonNegative, "damping beyond the limits"),
+      number("transition", &F::transition, kRequired, "rad or m", Check::kPositive, "width of the quintic switch-on"),
+  };
+  return f;
+}
+
+const Fields<Bushing>& bushing_fields() {
+  using B = Bushing;
+  static const Fields<B> f = {
+      text("body1", &B::body1, kRequired, "first body"),
+      text("body2", &B::body2, kRequired, "second body"),
+      frame("frame1", &B::frame1, "frame on body1"),
+      frame("frame2", &B::frame2, "frame on body2"),
+      vector("rotational_stiffness_Nm_per_rad", &B::rotational_stiffness_Nm_per_rad, kOptional, "N·m/rad", "per X-Y-Z angle"),
+      vector("translational_stiffness_N_per_m", &B::translational_stiffness_N_per_m, kOptional, "N/m", "per axis"),
+      vector("rotational_damping_Nms_per_rad", &B::rotational_damping_Nms_per_rad, kOptional, "N·m·s/rad", "per X-Y-Z angle"),
+      vector("translational_damping_Ns_per_m", &B::translational_damping_Ns_per_m, kOptional, "N·s/m", "per axis"),
+  };
+  return f;
+}
+
+const char* law_type(const PassiveLaw& law) {
+  return visit_law(law, [](const auto& l) { return std::decay_t<decltype(l)>::kType; });
+}
+
+namespace {
+template <size_t... I>
+bool set_law_type_impl(PassiveLaw& law, const std::string& word, std::index_sequence<I...>) {
+  return ((word == std::variant_alternative_t<I, PassiveLaw>::kType ? (law.emplace<I>(), true) : false) || ...);
+}
+template <size_t... I>
+std::string law_types_impl(std::index_sequence<I...>) {
+  std::string out;
+  ((out += (I ? ", " : "") + std::string(std::variant_alternative_t<I, PassiveLaw>::kType)), ...);
+  return out;
+}
+constexpr auto kLawIndices = std::make_index_sequence<std::variant_size_v<PassiveLaw>>{};
+}  // namespace
+
+bool set_law_type(PassiveLaw& law, const std::string& word) { return set_law_type_impl(law, word, kLawIndices); }
+std::string law_types() { return law_types_impl(kLawIndices); }
+
+std::string required_message(const char* applies_doc) {
+  return applies_doc ? std::string("is required for ") + applies_doc : std::string("is required");
+}
+
+std::string required_for_law(const char* type) { return "is required for " + article(std::string(type) + " law"); }
+
+// ---------------------------------------------------------------- documentation
+namespace {
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+template <class T>
+std::string default_of(const Field<T>& f) {
+  static const T blank{};
+  switch (f.kind) {
+    case Kind::kNumber: return number_text(blank.*f.number);
+    case Kind::kVector: {
+      const Vec3& v = blank.*f.vector;
+      return "[" + number_text(v[0]) + ", " + number_text(v[1]) + ", " + number_text(v[2]) + "]";
+    }
+    case Kind::kFrame: return "identity";
+    case Kind::kInertia: return "";
+    case Kind::kText:
+    case Kind::kTextPair:
+    case Kind::kChoice:
+    case Kind::kLaw:
+    case Kind::kCoordinates: return "";
+  }
+  return "";
+}
+
+const char* check_text(Check c) {
+  switch (c) {
+    case Check::kFinite: return "finite";
+    case Check::kPositive: return "> 0";
+    case Check::kNonNegative: return "≥ 0";
+    case Check::kUnbounded: return "any";
+  }
+  return "";
+}
+
+template <class T>
+void table(std::ostringstream& out, const std::string& title, const Fields<T>& fields) {
+  out << "\n### " << title << "\n\n| key | unit | given | default | check | meaning |\n|---|---|---|---|---|---|\n";
+  for (const auto& f : fields) {
+    const bool numeric = f.kind == Kind::kNumber || f.kind == Kind::kVector || f.kind == Kind::kFrame || f.kind == Kind::kInertia;
+    std::string given = f.presence == Presence::kRequired ? "required" : "optional";
+    if (f.applies_doc) given += " for " + std::string(f.applies_doc);
+    std::string meaning = f.doc;
+    if (f.kind == Kind::kChoice) meaning = std::string("one of ") + f.choices + "; " + meaning;
+    if (f.kind == Kind::kLaw) meaning = "one of " + law_types() + "; " + meaning;
+    if (f.kind == Kind::kVector) meaning = "vector; " + meaning;
+    out << "| `" << f.key << "` | " << f.unit << " | " << given << " | "
+        << (f.presence == Presence::kRequired ? "" : default_of(f)) << " | " << (numeric ? check_text(f.check) : "")
+        << " | " << meaning << " |\n";
+  }
+}
+
+template <class... L>
+void law_tables(std::ostringstream& out, std::variant<L...>*) {
+  (table(out, "`type = \"" + std::string(L::kType) + "\"`", fields_of(L{})), ...);
+}
+
+}  // namespace
+
+std::string format_field_tables() {
+  std::ostringstream out;
+  out << "\nEvery table below has `name` (required, unique within its section) and may carry `source`. "
+         "A field's path, for `--set`, parameters and studies, is `<section>.<name>.<key>` "
+         "(`ahtsim model show NAME --fields` lists them).\n";
+  table(out, "Top level", model_fields());
+  table(out, "`[initial_state]`", initial_state_fields());
+  for_each_section([&](const auto& s) {
+    std::string title = "`[[" + std::string(s.key) + "]]`: " + s.doc;
+    if (!s.in_toml) title = "`" + std::string(s.key) + "`: " + s.doc + " (OpenSim import only; not in the TOML format)";
+    table(out, title, s.fields);
+    if (std::string(s.key) == "joints") table(out, "`[[joints.coordinates]]`", coordinate_fields());
+    if (std::string(s.key) == "laws") law_tables(out, static_cast<PassiveLaw*>(nullptr));
+  });
+  return out.str();
+}
+
+}  // namespace ahtsim::schema
