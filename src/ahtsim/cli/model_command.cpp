@@ -11,6 +11,7 @@
 #include "ahtsim/model/fields.h"
 #include "ahtsim/model/validate.h"
 #include "ahtsim/tools/contact_onset.h"
+#include "ahtsim/model/schema.h"
 
 namespace ahtsim::cli {
 namespace {

@@ -163,7 +163,7 @@ struct Reader {
           if (!schema::set_law_type(x.*f.law, type))
             t.fail(f.key, "\"" + type + "\" is not a joint law (" + schema::law_types() + ")");
           schema::visit_law(x.*f.law, [&](auto& law) {
-            entry(t, schema::fields_of(law), law, prefix, schema::required_for_law(law.kType));
+            entry(t, schema::law_table(law).fields, law, prefix, schema::required_for_law(schema::law_table(law).type));
           });
           break;
         }
@@ -273,7 +273,7 @@ struct Writer {
         case Kind::kChoice: line(f.key, toml_string(f.get_choice(x))); break;
         case Kind::kLaw:
           line(f.key, toml_string(schema::law_type(x.*f.law)));
-          schema::visit_law(x.*f.law, [&](const auto& law) { entry(schema::fields_of(law), law, prefix); });
+          schema::visit_law(x.*f.law, [&](const auto& law) { entry(schema::law_table(law).fields, law, prefix); });
           break;
         case Kind::kCoordinates:
           for (const auto& c : x.*f.coordinates) {

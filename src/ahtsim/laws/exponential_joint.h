@@ -25,15 +25,8 @@ TorqueAndSlope exponential_elastic_torque(const ExponentialLaw& law, double phi_
 /// Generalized torque on the child coordinate: −T(θ − θ₀) − c θ̇ (N·m).
 double exponential_joint_torque(const ExponentialLaw& law, double angle_rad, double rate_rad_per_s);
 
-inline double joint_torque(const ExponentialLaw& law, double angle_rad, double rate_rad_per_s) {
-  return exponential_joint_torque(law, angle_rad, rate_rad_per_s);
-}
-
 /// Elastic energy ∫₀^φ T(s) ds at φ = θ − θ₀ (J).
 double exponential_elastic_energy(const ExponentialLaw& law, double phi_rad);
-inline double joint_elastic_energy(const ExponentialLaw& law, double angle_rad) {
-  return exponential_elastic_energy(law, angle_rad - law.zero_angle_rad);
-}
 
 /// Partial derivatives of exponential_joint_torque with respect to θ and θ̇.
 struct TorquePartials {

@@ -1,13 +1,30 @@
 #pragma once
-// Dispatch over the passive joint laws (model.h PassiveLaw) by std::visit: each law's header
-// gives joint_torque(law, θ, θ̇) and joint_elastic_energy(law, θ) for its struct, so a law
-// in PassiveLaw without them does not compile.
+// Dispatch over the passive joint laws (PassiveLaw, model/schema.h) by std::visit: each law
+// has joint_torque(law, θ, θ̇) and joint_elastic_energy(law, θ) here, so a law added to the
+// variant without them does not compile.
 #include <variant>
 
 #include "ahtsim/laws/exponential_joint.h"
 #include "ahtsim/laws/linear_joint.h"
+#include "ahtsim/model/schema.h"
 
 namespace ahtsim::laws {
+
+inline double joint_torque(const ExponentialLaw& law, double angle_rad, double rate_rad_per_s) {
+  return exponential_joint_torque(law, angle_rad, rate_rad_per_s);
+}
+inline double joint_elastic_energy(const ExponentialLaw& law, double angle_rad) {
+  return exponential_elastic_energy(law, angle_rad - law.zero_angle_rad);
+}
+
+inline double joint_torque(const LinearLaw& law, double angle_rad, double rate_rad_per_s) {
+  return linear_joint_torque(law, angle_rad, rate_rad_per_s);
+}
+/// k (θ − θ₀)² / 2 (SPEC §3.1).
+inline double joint_elastic_energy(const LinearLaw& law, double angle_rad) {
+  const double d = angle_rad - law.zero_angle_rad;
+  return 0.5 * law.stiffness_Nm_per_rad * d * d;
+}
 
 /// Generalized torque of any passive law (N·m), τ(θ, θ̇).
 inline double joint_torque(const PassiveLaw& law, double angle_rad, double rate_rad_per_s) {

@@ -10,14 +10,5 @@ inline double linear_joint_torque(const LinearLaw& law, double angle_rad, double
   return -law.stiffness_Nm_per_rad * (angle_rad - law.zero_angle_rad) -
          law.damping_Nms_per_rad * rate_rad_per_s;
 }
-inline double joint_torque(const LinearLaw& law, double angle_rad, double rate_rad_per_s) {
-  return linear_joint_torque(law, angle_rad, rate_rad_per_s);
-}
-
-/// Elastic energy k (θ − θ₀)² / 2 (J).
-inline double joint_elastic_energy(const LinearLaw& law, double angle_rad) {
-  const double d = angle_rad - law.zero_angle_rad;
-  return 0.5 * law.stiffness_Nm_per_rad * d * d;
-}
 
 }  // namespace ahtsim::laws

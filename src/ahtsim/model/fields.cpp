@@ -10,7 +10,9 @@ namespace ahtsim {
 using Visit = std::function<void(const std::string&, double&)>;
 namespace {
 
-// The walk over every scalar field, over the schema (schema.h). The visitor gets the path in
+// The walk over every scalar field, over the schema (schema.h): the paths of fields.h,
+// including those of an OpenSim import's limit forces and bushings
+// (`limit_forces.<name>.upper_stiffness`, `bushings.<name>.rotational_stiffness_Nm_per_rad[0]`). The visitor gets the path in
 // pieces — prefix, key, element index (−1 for a scalar) — and builds the string only when
 // it needs it, so walks that work by position (set_fields, validation) allocate almost
 // nothing; `check` is the field's numeric check.
@@ -48,7 +50,7 @@ void walk_entry(FieldSink& f, const schema::Fields<T>& fields, T& x, const std::
         break;
       }
       case Kind::kLaw:
-        schema::visit_law(x.*d.law, [&](auto& law) { walk_entry(f, schema::fields_of(law), law, p); });
+        schema::visit_law(x.*d.law, [&](auto& law) { walk_entry(f, schema::law_table(law).fields, law, p); });
         break;
       case Kind::kCoordinates:
         for (auto& c : x.*d.coordinates) walk_entry(f, schema::coordinate_fields(), c, p + ".coordinates." + c.name);

@@ -88,14 +88,8 @@ struct Joint {
   int child_index = -1;
 };
 
-// Passive joint laws. Each law is a struct with its TOML `type` name (kType); its fields
-// are described by its table in schema.h, its torque and energy by laws/joint_law.h. A law
-// is added to PassiveLaw below, and every dispatch (std::visit) then fails to compile
-// until it handles the new law.
-
 /// Exponential flexion/extension law with a C¹ Hermite blend on [-δ, +δ] (SPEC §3.2).
 struct ExponentialLaw {
-  static constexpr const char* kType = "exponential";
   double k_extension_Nm = 0.0;      ///< k_e, gradient coefficient in extension (N·m)
   double B_extension_per_rad = 0.0; ///< B_e, shape coefficient in extension (1/rad)
   double k_flexion_Nm = 0.0;        ///< k_f (N·m)
@@ -107,29 +101,16 @@ struct ExponentialLaw {
 
 /// Linear torsional spring-damper (SPEC §3.1).
 struct LinearLaw {
-  static constexpr const char* kType = "linear";
   double stiffness_Nm_per_rad = 0.0;  ///< k
   double zero_angle_rad = 0.0;        ///< θ₀
   double damping_Nms_per_rad = 0.0;   ///< c
 };
 
-/// Every passive joint law; the one list of them (the chain engine compiles from it too).
-using PassiveLaw = std::variant<ExponentialLaw, LinearLaw>;
-
-/// A visitor from one lambda per law, for std::visit over PassiveLaw: a law without its
-/// lambda does not compile.
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
-
 /// A passive generalized force acting on one coordinate of a joint.
 struct JointLaw {
   std::string name;
   std::string coordinate;  ///< coordinate name
-  PassiveLaw law;
+  std::variant<ExponentialLaw, LinearLaw> law;
   // Resolved by validate():
   int joint_index = -1;
   int coordinate_index = -1;  ///< index within the joint's coordinates

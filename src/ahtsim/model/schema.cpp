@@ -1,6 +1,7 @@
 #include "ahtsim/model/schema.h"
 
 #include <sstream>
+#include <type_traits>
 
 namespace ahtsim::schema {
 namespace {
@@ -118,9 +119,9 @@ const Fields<JointLaw>& law_fields() {
   return f;
 }
 
-const Fields<ExponentialLaw>& fields_of(const ExponentialLaw&) {
+const LawTable<ExponentialLaw>& law_table(const ExponentialLaw&) {
   using L = ExponentialLaw;
-  static const Fields<L> f = {
+  static const LawTable<L> f = {"exponential", {
       number("k_extension_Nm", &L::k_extension_Nm, kRequired, "N·m", Check::kPositive, "k_e, gradient in extension (SPEC §3.2)"),
       number("B_extension_per_rad", &L::B_extension_per_rad, kRequired, "1/rad", Check::kPositive, "B_e, shape in extension"),
       number("k_flexion_Nm", &L::k_flexion_Nm, kRequired, "N·m", Check::kPositive, "k_f, gradient in flexion"),
@@ -129,17 +130,17 @@ const Fields<ExponentialLaw>& fields_of(const ExponentialLaw&) {
       number("blend_half_width_rad", &L::blend_half_width_rad, kOptional, "rad", Check::kPositive,
              "δ, half-width of the C¹ blend about θ₀ (SPEC §3.2)"),
       number("damping_Nms_per_rad", &L::damping_Nms_per_rad, kOptional, "N·m·s/rad", Check::kNonNegative, "c, viscous damping"),
-  };
+  }};
   return f;
 }
 
-const Fields<LinearLaw>& fields_of(const LinearLaw&) {
+const LawTable<LinearLaw>& law_table(const LinearLaw&) {
   using L = LinearLaw;
-  static const Fields<L> f = {
+  static const LawTable<L> f = {"linear", {
       number("stiffness_Nm_per_rad", &L::stiffness_Nm_per_rad, kRequired, "N·m/rad", Check::kNonNegative, "k (SPEC §3.1)"),
       number("zero_angle_rad", &L::zero_angle_rad, kOptional, "rad", Check::kFinite, "θ₀, the unloaded angle"),
       number("damping_Nms_per_rad", &L::damping_Nms_per_rad, kOptional, "N·m·s/rad", Check::kNonNegative, "c, viscous damping"),
-  };
+  }};
   return f;
 }
 
@@ -238,18 +239,18 @@ const Fields<Bushing>& bushing_fields() {
 }
 
 const char* law_type(const PassiveLaw& law) {
-  return visit_law(law, [](const auto& l) { return std::decay_t<decltype(l)>::kType; });
+  return visit_law(law, [](const auto& l) { return law_table(l).type; });
 }
 
 namespace {
 template <size_t... I>
 bool set_law_type_impl(PassiveLaw& law, const std::string& word, std::index_sequence<I...>) {
-  return ((word == std::variant_alternative_t<I, PassiveLaw>::kType ? (law.emplace<I>(), true) : false) || ...);
+  return ((word == law_table(std::variant_alternative_t<I, PassiveLaw>{}).type ? (law.emplace<I>(), true) : false) || ...);
 }
 template <size_t... I>
 std::string law_types_impl(std::index_sequence<I...>) {
   std::string out;
-  ((out += (I ? ", " : "") + std::string(std::variant_alternative_t<I, PassiveLaw>::kType)), ...);
+  ((out += (I ? ", " : "") + std::string(law_table(std::variant_alternative_t<I, PassiveLaw>{}).type)), ...);
   return out;
 }
 constexpr auto kLawIndices = std::make_index_sequence<std::variant_size_v<PassiveLaw>>{};
@@ -323,7 +324,7 @@ void table(std::ostringstream& out, const std::string& title, const Fields<T>& f
 
 template <class... L>
 void law_tables(std::ostringstream& out, std::variant<L...>*) {
-  (table(out, "`type = \"" + std::string(L::kType) + "\"`", fields_of(L{})), ...);
+  (table(out, "`type = \"" + std::string(law_table(L{}).type) + "\"`", law_table(L{}).fields), ...);
 }
 
 }  // namespace

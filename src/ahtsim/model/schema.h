@@ -19,6 +19,25 @@
 
 #include "ahtsim/model/model.h"
 
+namespace ahtsim {
+
+/// Every passive joint law: the one variant, JointLaw::law (model.h), that the schema, the
+/// engines (the chain engine compiles from it too) and every dispatch visit. A law added to
+/// it needs its table here (law_table) and its torque and energy (laws/joint_law.h); every
+/// std::visit then fails to compile until it handles the new law.
+using PassiveLaw = decltype(JointLaw::law);
+
+/// A visitor from one lambda per alternative, for std::visit over PassiveLaw: a law without
+/// its lambda does not compile.
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+}  // namespace ahtsim
+
 namespace ahtsim::schema {
 
 enum class Kind {
@@ -103,9 +122,15 @@ const Fields<Marker>& marker_fields();
 const Fields<ExpressionForce>& expression_force_fields();
 const Fields<CoordinateLimitForce>& limit_force_fields();
 const Fields<Bushing>& bushing_fields();
-/// Each passive law's own fields (after its `type`); one overload per PassiveLaw alternative.
-const Fields<ExponentialLaw>& fields_of(const ExponentialLaw&);
-const Fields<LinearLaw>& fields_of(const LinearLaw&);
+/// A passive law's TOML `type` word and its own fields (after the `type`).
+template <class L>
+struct LawTable {
+  const char* type;
+  Fields<L> fields;
+};
+/// One overload per PassiveLaw alternative.
+const LawTable<ExponentialLaw>& law_table(const ExponentialLaw&);
+const LawTable<LinearLaw>& law_table(const LinearLaw&);
 
 /// Calls visit(section) for every section, in file order.
 template <class V>

@@ -62,7 +62,7 @@ void check_fields(const Checker& c, const schema::Fields<T>& fields, const T& x,
     if (f.kind == schema::Kind::kInertia)
       for (int i = 0; i < 3; ++i) check_number(c, p + "." + (i == 0 ? "Ixx" : i == 1 ? "Iyy" : "Izz"), f.check, (x.*f.inertia)[i]);
     if (f.kind == schema::Kind::kLaw)
-      schema::visit_law(x.*f.law, [&](const auto& law) { check_fields(c, schema::fields_of(law), law, path); });
+      schema::visit_law(x.*f.law, [&](const auto& law) { check_fields(c, schema::law_table(law).fields, law, path); });
   }
 }
 

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "ahtsim/laws/exponential_joint.h"
+#include "ahtsim/model/schema.h"
 
 namespace ahtsim::tools {
 namespace {

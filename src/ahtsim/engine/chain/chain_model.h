@@ -15,6 +15,7 @@
 
 #include "ahtsim/engine/contact_pair.h"
 #include "ahtsim/model/model.h"
+#include "ahtsim/model/schema.h"
 
 namespace ahtsim::chain {
 
@@ -45,7 +46,7 @@ struct ChainJoint {
 
 struct ChainLaw {
   int joint = 0;
-  PassiveLaw law;  ///< the model's law variant (model.h)
+  PassiveLaw law;  ///< the model's law variant (model/schema.h)
 };
 
 /// A sphere (radius > 0) or half-space (radius = 0; outward normal in the body frame).

@@ -10,6 +10,7 @@
 #include "ahtsim/io/osim/osim_functions.h"
 #include "ahtsim/io/osim/osim_neck_law.h"
 #include "ahtsim/io/osim/osim_text.h"
+#include "ahtsim/model/schema.h"
 
 namespace ahtsim::io {
 namespace {
