@@ -148,7 +148,7 @@ struct Reader {
         case Kind::kText: x.*f.text = needed ? t.required_string(f.key) : t.string(f.key).value_or(""); break;
         case Kind::kTextPair: {
           auto two = t.strings(f.key);
-          if (!two || two->size() != 2) t.fail(f.key, "must be an array of exactly two names");
+          if (!two || two->size() != 2) t.fail(f.key, std::string("must name exactly two ") + f.choices);
           x.*f.text = (*two)[0];
           x.*f.text2 = (*two)[1];
           break;

@@ -128,7 +128,7 @@ const LawTable<ExponentialLaw>& law_table(const ExponentialLaw&) {
       number("B_flexion_per_rad", &L::B_flexion_per_rad, kRequired, "1/rad", Check::kPositive, "B_f, shape in flexion"),
       number("zero_angle_rad", &L::zero_angle_rad, kOptional, "rad", Check::kFinite, "θ₀, the unloaded angle"),
       number("blend_half_width_rad", &L::blend_half_width_rad, kOptional, "rad", Check::kPositive,
-             "δ, half-width of the C¹ blend about θ₀ (SPEC §3.2)"),
+             "δ, half-width of the C¹ blend about θ₀ (default 1°: [assumption] SPEC §3.2)"),
       number("damping_Nms_per_rad", &L::damping_Nms_per_rad, kOptional, "N·m·s/rad", Check::kNonNegative, "c, viscous damping"),
   }};
   return f;
@@ -179,6 +179,7 @@ const Fields<ContactPair>& pair_fields() {
                               "the two surfaces, [\"a\", \"b\"]; surfaces touch only within a pair"};
   surfaces.text = &ContactPair::surface1;
   surfaces.text2 = &ContactPair::surface2;
+  surfaces.choices = "contact surfaces";
   static const Fields<ContactPair> f = {surfaces};
   return f;
 }
@@ -313,7 +314,7 @@ void table(std::ostringstream& out, const std::string& title, const Fields<T>& f
     std::string given = f.presence == Presence::kRequired ? "required" : "optional";
     if (f.applies_doc) given += " for " + std::string(f.applies_doc);
     std::string meaning = f.doc;
-    if (f.kind == Kind::kChoice) meaning = std::string("one of ") + f.choices + "; " + meaning;
+    if (f.kind == Kind::kChoice) meaning = std::string(f.choices) + ": " + meaning;
     if (f.kind == Kind::kLaw) meaning = "one of " + law_types() + "; " + meaning;
     if (f.kind == Kind::kVector) meaning = "vector; " + meaning;
     out << "| `" << f.key << "` | " << f.unit << " | " << given << " | "

@@ -86,7 +86,8 @@ struct Field {
   // kChoice: the word of the stored value, and the value of a word (false: not a choice).
   std::string (*get_choice)(const T&) = nullptr;
   bool (*set_choice)(T&, const std::string&) = nullptr;
-  const char* choices = nullptr;  ///< kChoice: "what (word, word, ...)" for messages and docs
+  /// kChoice: "what (word, word, ...)"; kTextPair: what the two names name. For messages and docs.
+  const char* choices = nullptr;
   /// Where set, the field belongs only to entries for which this is true (a sphere's
   /// radius): it is required, written and checked only there; `applies_doc` says where.
   bool (*applies)(const T&) = nullptr;
