@@ -1,8 +1,10 @@
 #pragma once
 // Every scalar number of a Model has a path, e.g. `bodies.head.mass_kg`,
 // `joints.C2C0.frame_in_parent.position_m[1]`, `laws.C2C0_passive.k_flexion_Nm`,
-// `surfaces.head.stiffness_Pa`. Paths are how `--set`, parameters (model.h) and source
-// annotations name a number. This file is the single place that knows the paths.
+// `surfaces.head.stiffness_Pa`, `limit_forces.<name>.upper_stiffness`,
+// `bushings.<name>.rotational_stiffness_Nm_per_rad[0]`. Paths are how `--set`, parameters
+// (model.h) and source annotations name a number. They are built from the schema
+// (schema.h), in its order.
 #include <functional>
 #include <optional>
 #include <string>
