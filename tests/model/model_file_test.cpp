@@ -10,6 +10,7 @@
 #include "ahtsim/error.h"
 #include "ahtsim/io/embedded_files.h"
 #include "ahtsim/model/fields.h"
+#include "ahtsim/model/validate.h"
 
 namespace ahtsim {
 // (Comparison operators here, where argument-dependent lookup finds them.)
@@ -163,19 +164,49 @@ TEST(ModelFile, WriteReadIsLossless) {
   }
 }
 
-// Every number of the walk survives write → read with a value of its own (unbound from
-// its parameter, so that the file holds the number itself), seen in the structs directly.
-TEST(ModelFile, EveryFieldSurvivesWriteRead) {
+// Gives every number of a model a value of its own, member by member over the lists above
+// (not over the schema or the walk), so that a number the schema, reader or writer omits
+// comes back different. Steps decrease, keeping dynamic_friction (listed after
+// static_friction) below it; inertia products stay, keeping the inertia positive definite.
+struct Perturb {
+  double step = 0.9;
+  void operator()(double& v) { v += (step -= 1e-4); }
+  void operator()(Vec3& v) {
+    for (double& x : v) (*this)(x);
+  }
+  void operator()(std::array<double, 6>& inertia) {
+    for (int i = 0; i < 3; ++i) (*this)(inertia[i]);
+  }
+  void operator()(FrameOffset& f) { all(f); }
+  void operator()(std::vector<Coordinate>& cs) {
+    for (auto& c : cs) all(c);
+  }
+  void operator()(decltype(JointLaw::law)& law) {
+    std::visit([&](auto& l) { all(l); }, law);
+  }
+  template <class X>
+  void operator()(X&) {}  // names, kinds, flags, indices: not numbers of the file
+  template <class T>
+  void all(T& x) {
+    std::apply([&](const auto&... m) { ((*this)(const_cast<std::decay_t<decltype(m)>&>(m)), ...); }, members(x));
+  }
+  template <class T>
+  void all(std::vector<T>& xs) {
+    for (auto& x : xs) all(x);
+  }
+};
+
+TEST(ModelFile, EveryNumberSurvivesWriteRead) {
   for (const std::string& name : embedded_names("models")) {
     Model a = load_model(name);
-    a.parameters.clear();
-    // Decreasing steps keep dynamic_friction (walked after static_friction) below it.
-    double next = 0.9;
-    for_each_field(a, [&](const std::string& path, double& v) {
-      if (path.find("Ixy") == std::string::npos && path.find("Ixz") == std::string::npos &&
-          path.find("Iyz") == std::string::npos)  // off-diagonal products: keep the inertia valid
-        v += (next -= 1e-4);
-    });
+    a.parameters.clear();  // the file then holds each number itself
+    Perturb p;
+    p(a.gravity_mps2);
+    p(a.initial_state.settle_duration_s);
+    p.all(a.bodies), p.all(a.joints), p.all(a.laws), p.all(a.surfaces), p.all(a.imus), p.all(a.markers);
+    for (auto& s : a.surfaces)
+      if (s.shape == ShapeKind::kHalfSpace) s.radius_m = 0;  // a half-space has no radius in the file
+    validate(a, name);
     const Model b = parse_model(format_model(a), "perturbed.toml");
     expect_same_model(a, b);
   }
