@@ -67,7 +67,7 @@ const Fields<Body>& body_fields() {
   inertia.inertia = &Body::inertia_kgm2;
   static const Fields<Body> f = {
       number("mass_kg", &Body::mass_kg, kRequired, "kg", Check::kNonNegative,
-             "mass (0 only for a welded body or the base)"),
+             "mass (a body may be massless, as OpenSim's frame-carrying bodies are)"),
       vector("com_m", &Body::com_m, kOptional, "m", "centre of mass in the body frame"),
       inertia,
   };
