@@ -19,7 +19,7 @@
 #include "ahtsim/identify/fit.h"
 #include "ahtsim/identify/parallel.h"
 #include "ahtsim/identify/simulation_objective.h"
-#include "ahtsim/identify/synthetic.h"
+#include "ahtsim/tools/synthetic.h"
 #include "ahtsim/io/identification_file.h"
 #include "support/phantom_identification.h"
 

@@ -10,7 +10,7 @@
 
 #include "ahtsim/error.h"
 #include "ahtsim/identify/simulation_objective.h"
-#include "ahtsim/identify/synthetic.h"
+#include "ahtsim/tools/synthetic.h"
 #include "ahtsim/io/csv_file.h"
 #include "../io/temp_file.h"
 #include "../support/run_command.h"

@@ -9,7 +9,7 @@
 #include "ahtsim/identify/finite_difference.h"
 #include "ahtsim/identify/fit.h"
 #include "ahtsim/identify/identifiability.h"
-#include "ahtsim/identify/synthetic.h"
+#include "ahtsim/tools/synthetic.h"
 
 namespace ahtsim::identify {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "ahtsim/error.h"
 #include "ahtsim/identify/simulation_objective.h"
-#include "ahtsim/identify/synthetic.h"
+#include "ahtsim/tools/synthetic.h"
 #include "ahtsim/io/base_motion_storage.h"
 #include "ahtsim/io/csv_file.h"
 #include "ahtsim/io/identification_file.h"

@@ -12,8 +12,8 @@
 #include <gtest/gtest.h>
 
 #include "ahtsim/identify/finite_difference.h"
-#include "ahtsim/identify/identify_tool.h"
-#include "ahtsim/identify/synthetic.h"
+#include "ahtsim/tools/identify_tool.h"
+#include "ahtsim/tools/synthetic.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/identification_file.h"
 

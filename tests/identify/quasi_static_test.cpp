@@ -19,10 +19,10 @@
 #include <unistd.h>
 
 #include "ahtsim/error.h"
-#include "ahtsim/identify/identify_tool.h"
+#include "ahtsim/tools/identify_tool.h"
 #include "ahtsim/identify/quasi_static.h"
 #include "ahtsim/identify/simulation_objective.h"
-#include "ahtsim/identify/synthetic.h"
+#include "ahtsim/tools/synthetic.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/identification_file.h"
 #include "../io/temp_file.h"

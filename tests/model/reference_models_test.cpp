@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "ahtsim/io/model_file.h"
-#include "ahtsim/tools/contact_onset.h"
+#include "ahtsim/analysis/contact_onset.h"
 
 namespace ahtsim {
 namespace {

@@ -13,7 +13,7 @@
 
 #include "ahtsim/engine/simbody/simbody_system.h"
 #include "ahtsim/identify/simulation_objective.h"
-#include "ahtsim/identify/synthetic.h"
+#include "ahtsim/tools/synthetic.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/base_motion_storage.h"
 #include "ahtsim/io/csv_file.h"

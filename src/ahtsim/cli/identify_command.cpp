@@ -7,9 +7,9 @@
 
 #include "ahtsim/cli/commands.h"
 #include "ahtsim/cli/identification_options.h"
-#include "ahtsim/identify/identify_tool.h"
-#include "ahtsim/identify/result_writer.h"
-#include "ahtsim/identify/synthetic.h"
+#include "ahtsim/tools/identify_tool.h"
+#include "ahtsim/io/identification_result_file.h"
+#include "ahtsim/tools/synthetic.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/identification_file.h"
 #include "ahtsim/report/fit_report.h"

@@ -6,7 +6,7 @@
 
 #include "ahtsim/cli/commands.h"
 #include "ahtsim/error.h"
-#include "ahtsim/tools/imu_analysis_setup.h"
+#include "ahtsim/io/imu_analysis_setup.h"
 #include "ahtsim/tools/imu_analyze_tool.h"
 
 namespace ahtsim::cli {

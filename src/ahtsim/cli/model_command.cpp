@@ -10,7 +10,7 @@
 #include "ahtsim/io/osim/osim_writer.h"
 #include "ahtsim/model/fields.h"
 #include "ahtsim/model/validate.h"
-#include "ahtsim/tools/contact_onset.h"
+#include "ahtsim/analysis/contact_onset.h"
 #include "ahtsim/model/schema.h"
 
 namespace ahtsim::cli {

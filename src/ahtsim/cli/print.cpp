@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "ahtsim/tools/peak_explanation.h"
+#include "ahtsim/analysis/peak_explanation.h"
 
 namespace ahtsim::cli {
 

@@ -1,5 +1,5 @@
 #pragma once
-// Everything one identification produced, as plain data (written by identify/result_writer.h,
+// Everything one identification produced, as plain data (written by io/identification_result_file.h,
 // drawn by report/fit_report.h): the fit from every start, the spread over starts, the fit
 // metrics per channel (Eqs. 3.3–3.5), the identifiability at the optimum (Eq. 5.3) with the
 // approximate confidence intervals and correlations, and the simulated channels at the first

@@ -1,7 +1,7 @@
 #pragma once
 // The [data] section shared by ahtsim's TOML files that read an IMU recording — identification
 // files (io/identification_file.h) and `ahtsim imu analyze` setup files
-// (tools/imu_analysis_setup.h) — read into io/imu_csv.h's mapping:
+// (io/imu_analysis_setup.h) — read into io/imu_csv.h's mapping:
 //
 //   [data]
 //   file = "lamb1-imu.csv"          # the CSV recording, relative to the TOML file

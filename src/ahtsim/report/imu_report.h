@@ -3,7 +3,7 @@
 // its per-cycle maxima and minima marked, the acceleration magnitude with its contact peaks,
 // and each channel's single-sided amplitude spectrum with the fundamental marked. Built by
 // the one page builder (report/html_page.h). The page takes plain data (numerics types), so
-// that the report layer knows nothing of the tool that computed it (tools/imu_analysis.h).
+// that the report layer knows nothing of the tool that computed it (analysis/imu_analysis.h).
 #include <string>
 #include <vector>
 

@@ -1,12 +1,12 @@
 #pragma once
 // The `ahtsim imu analyze` tool: read an IMU recording (io/imu_csv.h), analyse it
-// (tools/imu_analysis.h), and write the JSON and the HTML page (report/imu_report.h), each
+// (analysis/imu_analysis.h), and write the JSON and the HTML page (report/imu_report.h), each
 // atomically; everything is checked before anything is written.
 #include <string>
 #include <vector>
 
 #include "ahtsim/io/imu_csv.h"
-#include "ahtsim/tools/imu_analysis.h"
+#include "ahtsim/analysis/imu_analysis.h"
 
 namespace ahtsim::tools {
 

@@ -11,7 +11,7 @@
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/io/sto_file.h"
-#include "ahtsim/tools/external_loads.h"
+#include "ahtsim/inverse/external_loads.h"
 #include "ahtsim/tools/opensim_motion.h"
 #include "ahtsim/version.h"
 

@@ -11,7 +11,7 @@
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/numerics/gcv_spline.h"
-#include "ahtsim/tools/model_coordinates.h"
+#include "ahtsim/inverse/model_coordinates.h"
 #include "ahtsim/tools/opensim_motion.h"
 #include "ahtsim/version.h"
 

@@ -3,7 +3,7 @@
 // (io/osim/ik_setup_file.h): the model, the TRC markers, the IKTaskSet weights, the
 // coordinate tasks (default value, manual value, or from coordinate_file through a quintic
 // GCV spline, as OpenSim does), the time range and accuracy; solved by
-// solve_inverse_kinematics (tools/inverse_kinematics.h). Outputs: the .mot (OpenSim's IK
+// solve_inverse_kinematics (inverse/inverse_kinematics.h). Outputs: the .mot (OpenSim's IK
 // format, degrees) and a JSON report of the per-frame marker errors.
 //
 // Markers: a marker is tracked when it is in the model, in the TRC and has an IKMarkerTask
@@ -15,7 +15,7 @@
 #include "ahtsim/io/osim/ik_setup_file.h"
 #include "ahtsim/io/trc_file.h"
 #include "ahtsim/model/model.h"
-#include "ahtsim/tools/inverse_kinematics.h"
+#include "ahtsim/inverse/inverse_kinematics.h"
 
 namespace ahtsim::tools {
 

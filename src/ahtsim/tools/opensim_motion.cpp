@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "ahtsim/io/sto_file.h"
-#include "ahtsim/tools/model_coordinates.h"
+#include "ahtsim/inverse/model_coordinates.h"
 
 namespace ahtsim::tools {
 namespace {

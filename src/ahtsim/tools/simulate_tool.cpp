@@ -17,7 +17,7 @@
 #include "ahtsim/model/fields.h"
 #include "ahtsim/model/validate.h"
 #include "ahtsim/shaker/arm_motion.h"
-#include "ahtsim/tools/peak_explanation.h"
+#include "ahtsim/analysis/peak_explanation.h"
 #include "ahtsim/version.h"
 
 namespace ahtsim::tools {

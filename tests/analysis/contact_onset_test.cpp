@@ -1,7 +1,7 @@
 // Contact onset angles of the infant model (SPEC §11.1): with every joint rotated by the
 // same angle, the head first touches the chest at −6.647° per joint (head −53.18°) and the
 // back at +8.804° per joint (head +70.43°).
-#include "ahtsim/tools/contact_onset.h"
+#include "ahtsim/analysis/contact_onset.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "ahtsim/identify/result_writer.h"
+#include "ahtsim/io/identification_result_file.h"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 #pragma once
 // The identify tool (`ahtsim identify FILE`): prepare the objective (everything checked
 // before anything runs), fit from every start, assess the optimum, collect the curves.
-// Outputs are written by identify/result_writer.h.
+// Outputs are written by io/identification_result_file.h.
 #include <functional>
 #include <string>
 

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "ahtsim/io/imu_csv.h"
-#include "ahtsim/tools/imu_analysis.h"
+#include "ahtsim/analysis/imu_analysis.h"
 #include "ahtsim/tools/simulate_tool.h"
 
 namespace ahtsim::tools {

@@ -1,7 +1,7 @@
 // IMU analysis (Tables 5.1/5.2 quantities) on synthetic signals with known answers: the
 // fundamental frequency, |x|_f0, per-cycle extrema (mean ± sd) and acceleration-magnitude
 // contact peaks.
-#include "ahtsim/tools/imu_analysis.h"
+#include "ahtsim/analysis/imu_analysis.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "ahtsim/tools/inverse_dynamics.h"
+#include "ahtsim/inverse/inverse_dynamics.h"
 
 #include <fmt/format.h>
 
@@ -18,8 +18,8 @@
 #include "ahtsim/numerics/butterworth_lowpass.h"
 #include "ahtsim/numerics/gcv_spline.h"
 #include "ahtsim/numerics/reflection_pad.h"
-#include "ahtsim/tools/external_loads.h"
-#include "ahtsim/tools/model_coordinates.h"
+#include "ahtsim/inverse/external_loads.h"
+#include "ahtsim/inverse/model_coordinates.h"
 
 namespace ahtsim::tools {
 namespace {

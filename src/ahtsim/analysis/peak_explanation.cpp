@@ -1,4 +1,4 @@
-#include "ahtsim/tools/peak_explanation.h"
+#include "ahtsim/analysis/peak_explanation.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "ahtsim/tools/imu_analysis_setup.h"
+#include "ahtsim/io/imu_analysis_setup.h"
 
 #include <cmath>
 #include <filesystem>

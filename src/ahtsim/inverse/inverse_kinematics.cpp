@@ -1,4 +1,4 @@
-#include "ahtsim/tools/inverse_kinematics.h"
+#include "ahtsim/inverse/inverse_kinematics.h"
 
 #include <fmt/format.h>
 
@@ -11,7 +11,7 @@
 #include "ahtsim/engine/simbody/simbody_system.h"
 #include "ahtsim/error.h"
 #include "ahtsim/motion/base_motion.h"
-#include "ahtsim/tools/model_coordinates.h"
+#include "ahtsim/inverse/model_coordinates.h"
 
 namespace ahtsim::tools {
 namespace {

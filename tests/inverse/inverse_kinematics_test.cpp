@@ -1,7 +1,7 @@
 // Inverse kinematics on synthetic markers: markers generated from a known motion of a model
 // (forward kinematics with Simbody, independently of the Assembler) are tracked back to that
 // motion; missing markers are tolerated; bad tasks give clear errors.
-#include "ahtsim/tools/inverse_kinematics.h"
+#include "ahtsim/inverse/inverse_kinematics.h"
 
 #include <gtest/gtest.h>
 

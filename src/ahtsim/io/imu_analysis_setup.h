@@ -15,7 +15,7 @@
 //   name = "a_x"  column = "ax"  unit = "m/s^2"          # negate = true for a reversed axis
 //   [window]  start_s = 0.6  end_s = 3.9    # each optional (default: the whole record)
 //   [spectrum]
-//   band_hz = [0.5, 8.0]                    # plausible band of the fundamental (tools/imu_analysis.h)
+//   band_hz = [0.5, 8.0]                    # plausible band of the fundamental (analysis/imu_analysis.h)
 //   reference = "a_x"                       # optional: the channel that defines f0
 //   window = "rectangular"                  # or "hann"
 //   [contact]                               # contact peaks of |a| (the defaults are [assumption]s)

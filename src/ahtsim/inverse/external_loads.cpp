@@ -1,4 +1,4 @@
-#include "ahtsim/tools/external_loads.h"
+#include "ahtsim/inverse/external_loads.h"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "ahtsim/identify/identify_tool.h"
+#include "ahtsim/tools/identify_tool.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,10 +1,10 @@
-// Setup files of `ahtsim imu analyze` (tools/imu_analysis_setup.h): every field read, paths
+// Setup files of `ahtsim imu analyze` (io/imu_analysis_setup.h): every field read, paths
 // relative to the setup file, and bad fields are errors naming the file, the field and the value.
 // The shipped setup (examples/imu/lamb1-shake.toml) gives the README's figure, checked against
 // the synthetic recording's truth: the recipe's shaking frequency, the noise-free |a| of the
 // model that made it at the same instants, the accelerometer's saturation, and thesis Tables
 // 5.1/5.2.
-#include "ahtsim/tools/imu_analysis_setup.h"
+#include "ahtsim/io/imu_analysis_setup.h"
 
 #include <cmath>
 

@@ -15,7 +15,7 @@
 
 #include "ahtsim/error.h"
 #include "ahtsim/io/sto_file.h"
-#include "ahtsim/tools/external_loads.h"
+#include "ahtsim/inverse/external_loads.h"
 #include "ahtsim/tools/inverse_dynamics_tool.h"
 #include "support/double_pendulum_by_hand.h"
 #include "support/run_command.h"

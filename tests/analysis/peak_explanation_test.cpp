@@ -1,6 +1,6 @@
 // The peak explanation names the pairs in contact and the joint furthest into its stiff
 // range, measured against the closed-form low-load range ln(1 + 0.1/k)/B (SPEC §3.2).
-#include "ahtsim/tools/peak_explanation.h"
+#include "ahtsim/analysis/peak_explanation.h"
 
 #include <cmath>
 

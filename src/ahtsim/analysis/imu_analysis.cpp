@@ -1,4 +1,4 @@
-#include "ahtsim/tools/imu_analysis.h"
+#include "ahtsim/analysis/imu_analysis.h"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "ahtsim/identify/synthetic.h"
+#include "ahtsim/tools/synthetic.h"
 
 #include <cmath>
 #include <filesystem>

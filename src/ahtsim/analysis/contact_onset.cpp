@@ -1,4 +1,4 @@
-#include "ahtsim/tools/contact_onset.h"
+#include "ahtsim/analysis/contact_onset.h"
 
 #include <cmath>
 

@@ -2,7 +2,7 @@
 // the Model types) moving along a known analytic motion needs exactly the torques of its
 // textbook equations of motion, τ = M(q) q̈ + C(q, q̇) q̇ + g(q) (Spong, Hutchinson &
 // Vidyasagar, "Robot Modeling and Control", §7.3, two-link planar arm).
-#include "ahtsim/tools/inverse_dynamics.h"
+#include "ahtsim/inverse/inverse_dynamics.h"
 
 #include <gtest/gtest.h>
 

@@ -22,7 +22,7 @@
 // Then at each time Simbody's SimbodyMatterSubsystem::calcResidualForceIgnoringConstraints
 // with the applied forces of the system (gravity, the model's joint laws and contacts) gives
 // τ, exactly as OpenSim's InverseDynamicsSolver does. The base is prescribed by the model's
-// base pose (held still). External loads (an external_loads_file, tools/external_loads.h)
+// base pose (held still). External loads (an external_loads_file, inverse/external_loads.h)
 // are added to the applied body forces at each time, so τ = τ_without − Jᵀ·F; like OpenSim's
 // ExternalForces (not members of the model's ForceSet) they are never removed by
 // forces_to_exclude.

@@ -1,4 +1,4 @@
-#include "ahtsim/tools/model_coordinates.h"
+#include "ahtsim/inverse/model_coordinates.h"
 
 namespace ahtsim::tools {
 
