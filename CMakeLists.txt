@@ -55,32 +55,87 @@ find_file(AHTSIM_CHARTJS chart.min.js PATHS /usr/share/javascript/chart.js NO_DE
 set(AHTSIM_EMBEDDED_CPP ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp)
 add_custom_command(
   OUTPUT ${AHTSIM_EMBEDDED_CPP}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${AHTSIM_EMBEDDED_CPP} -DSRC=${CMAKE_SOURCE_DIR} -DCHARTJS=${AHTSIM_CHARTJS} -P ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
-  DEPENDS ${AHTSIM_MODEL_FILES} ${AHTSIM_SHAKER_FILES} ${AHTSIM_CHARTJS} ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMAND ${CMAKE_COMMAND} -DOUT=${AHTSIM_EMBEDDED_CPP} -DSRC=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${AHTSIM_MODEL_FILES} ${AHTSIM_SHAKER_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding reference models and shakers")
+set(AHTSIM_CHARTJS_CPP ${CMAKE_BINARY_DIR}/generated/chart_js.cpp)
+add_custom_command(
+  OUTPUT ${AHTSIM_CHARTJS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${AHTSIM_CHARTJS_CPP} -DCHARTJS=${AHTSIM_CHARTJS} -P ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${AHTSIM_CHARTJS} ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding Chart.js")
 
 configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/ahtsim/version.h @ONLY)
 
-file(GLOB_RECURSE AHTSIM_LIB_SOURCES CONFIGURE_DEPENDS src/ahtsim/*.cpp)
-list(FILTER AHTSIM_LIB_SOURCES EXCLUDE REGEX "/cli/")
-add_library(ahtsim_lib ${AHTSIM_LIB_SOURCES} ${AHTSIM_EMBEDDED_CPP})
-# The chain engine's integration loop (issue 3) runs Eigen on fixed-capacity storage whose
-# sizes compile_chain() checks once; Eigen's per-coefficient debug assertions (on, since the
-# build has no NDEBUG, SPEC §13) cost about a third of each evaluation there. EIGEN_NO_DEBUG
+# One library per layer of src/ahtsim, in the order of cmake/layers.cmake (README "Layout"):
+# each layer links the one before it and only the third-party libraries it uses itself, and
+# no layer compiles before cmake/check_layers.cmake has found no upward include.
+include(cmake/layers.cmake)
+file(GLOB_RECURSE AHTSIM_ALL_SOURCES CONFIGURE_DEPENDS src/ahtsim/*.h src/ahtsim/*.cpp)
+set(AHTSIM_LAYER_STAMP ${CMAKE_BINARY_DIR}/layer_check.stamp)
+add_custom_command(
+  OUTPUT ${AHTSIM_LAYER_STAMP}
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR}/src/ahtsim -DSTAMP=${AHTSIM_LAYER_STAMP}
+          -P ${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake
+  DEPENDS ${AHTSIM_ALL_SOURCES} ${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake ${CMAKE_SOURCE_DIR}/cmake/layers.cmake
+  COMMENT "Checking that every include points down the layers (cmake/layers.cmake)")
+add_custom_target(ahtsim_layer_check DEPENDS ${AHTSIM_LAYER_STAMP})
+
+set(AHTSIM_GENERATED_SOURCES_io ${AHTSIM_EMBEDDED_CPP})
+set(AHTSIM_GENERATED_SOURCES_report ${AHTSIM_CHARTJS_CPP})
+set(AHTSIM_LIBRARY_LAYERS "")
+set(previous "")
+foreach(layer IN LISTS AHTSIM_LAYERS)
+  if(layer STREQUAL "cli")  # the executable below
+    continue()
+  endif()
+  if(layer STREQUAL "core")  # error.h and the generated version.h: headers only
+    add_library(ahtsim_core INTERFACE)
+    target_include_directories(ahtsim_core INTERFACE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+  else()
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS src/ahtsim/${layer}/*.cpp)
+    add_library(ahtsim_${layer} STATIC ${sources} ${AHTSIM_GENERATED_SOURCES_${layer}})
+    target_link_libraries(ahtsim_${layer} PUBLIC ahtsim_${previous})
+    add_dependencies(ahtsim_${layer} ahtsim_layer_check)
+  endif()
+  list(APPEND AHTSIM_LIBRARY_LAYERS ahtsim_${layer})
+  set(previous ${layer})
+endforeach()
+
+# Third-party libraries by layer: PUBLIC when a layer's headers include them.
+target_link_libraries(ahtsim_laws PUBLIC Eigen3::Eigen PRIVATE muparser::muparser)
+target_link_libraries(ahtsim_numerics PUBLIC Eigen3::Eigen PRIVATE SimTKmath SimTKcommon fmt::fmt PkgConfig::FFTW3)
+target_link_libraries(ahtsim_motion PRIVATE fmt::fmt)
+target_link_libraries(ahtsim_engine PUBLIC SimTKsimbody SimTKmath SimTKcommon Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS})
+target_include_directories(ahtsim_engine PRIVATE ${SUNDIALS_INCLUDE_DIR})
+# The chain engine's integration loop runs Eigen on fixed-capacity storage whose sizes
+# compile_chain() checks once; Eigen's per-coefficient debug assertions (on, since the build
+# has no NDEBUG, SPEC §13) cost about a third of each evaluation there. EIGEN_NO_DEBUG
 # switches off only Eigen's assertions (no layout change); everywhere else they stay on.
 file(GLOB AHTSIM_CHAIN_SOURCES CONFIGURE_DEPENDS src/ahtsim/engine/chain/*.cpp)
 set_source_files_properties(${AHTSIM_CHAIN_SOURCES} PROPERTIES COMPILE_DEFINITIONS EIGEN_NO_DEBUG)
-set_target_properties(ahtsim_lib PROPERTIES OUTPUT_NAME ahtsim)
-target_include_directories(ahtsim_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(ahtsim_lib PUBLIC SimTKsimbody SimTKmath SimTKcommon Eigen3::Eigen
-                      tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt
-                      SQLite::SQLite3 Boost::headers Threads::Threads MPI::MPI_C ${CMAKE_DL_LIBS}
-                      pugixml::pugixml muparser::muparser Ceres::ceres nanoflann::nanoflann
-                      tinyobjloader::tinyobjloader_double ZLIB::ZLIB PkgConfig::FFTW3)
+target_link_libraries(ahtsim_inverse PRIVATE fmt::fmt)
+target_link_libraries(ahtsim_analysis PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(ahtsim_shaker PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
+target_link_libraries(ahtsim_injury PRIVATE fmt::fmt)
+target_link_libraries(ahtsim_anatomy PUBLIC Eigen3::Eigen PRIVATE fmt::fmt nanoflann::nanoflann)
+target_link_libraries(ahtsim_study PUBLIC Eigen3::Eigen
+                      PRIVATE fmt::fmt Boost::headers SQLite::SQLite3 MPI::MPI_C Threads::Threads)
+target_link_libraries(ahtsim_identify PUBLIC Eigen3::Eigen Threads::Threads
+                      PRIVATE Ceres::ceres fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(ahtsim_report PUBLIC nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+target_link_libraries(ahtsim_io PUBLIC tomlplusplus::tomlplusplus pugixml::pugixml nlohmann_json::nlohmann_json
+                      PRIVATE fmt::fmt tinyobjloader::tinyobjloader_double ZLIB::ZLIB)
+target_link_libraries(ahtsim_tools PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+
+# Every layer in one target, for tests/, bench/ and other programs built on the library.
+add_library(ahtsim_lib INTERFACE)
+target_link_libraries(ahtsim_lib INTERFACE ${AHTSIM_LIBRARY_LAYERS} fmt::fmt)
 
 file(GLOB AHTSIM_CLI_SOURCES CONFIGURE_DEPENDS src/ahtsim/cli/*.cpp)
 add_executable(ahtsim ${AHTSIM_CLI_SOURCES})
-target_link_libraries(ahtsim PRIVATE ahtsim_lib CLI11::CLI11)
+target_link_libraries(ahtsim PRIVATE ahtsim_tools CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+add_dependencies(ahtsim ahtsim_layer_check)
 
 if(AHTSIM_BUILD_TESTS)
   enable_testing()

@@ -29,8 +29,8 @@ const ahtsim::identify::SimulationObjective& phantom_objective() {
     ahtsim::io::write_file_atomically(
         copy, ahtsim::io::read_text_file(std::string(AHTSIM_SOURCE_DIR) + "/examples/identify/phantom-200g.toml"));
     const ahtsim::identify::Identification id = ahtsim::io::read_identification_file(copy);
-    ahtsim::identify::write_synthetic_data(id);
-    auto o = ahtsim::identify::prepare_objective(id);
+    ahtsim::tools::write_synthetic_data(id);
+    auto o = ahtsim::tools::prepare_objective(id);
     fs::remove_all(dir);
     return o;
   }();

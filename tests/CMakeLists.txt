@@ -11,3 +11,9 @@ target_compile_definitions(ahtsim_tests PRIVATE
   AHTSIM_CLI="$<TARGET_FILE:ahtsim>")
 add_dependencies(ahtsim_tests ahtsim)
 gtest_discover_tests(ahtsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# The layer check (cmake/check_layers.cmake) on a fixture with an upward include, and on src/ahtsim.
+add_test(NAME LayerCheck.RejectsUpwardIncludeAcceptsSources
+         COMMAND ${CMAKE_COMMAND} -DCHECKER=${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake
+                 -DFIXTURE=${CMAKE_CURRENT_SOURCE_DIR}/layers/fixture -DSOURCE_ROOT=${CMAKE_SOURCE_DIR}/src/ahtsim
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.cmake)

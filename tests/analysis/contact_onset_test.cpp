@@ -9,7 +9,7 @@
 
 #include "ahtsim/io/model_file.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::analysis {
 namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
@@ -35,4 +35,4 @@ TEST(ContactOnset, InfantModelsMatchSpec) {
 }
 
 }  // namespace
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::analysis

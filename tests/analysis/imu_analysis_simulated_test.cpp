@@ -18,7 +18,7 @@ TimeSeries sagittal_imu(const TimeSeries& run) {
   s.time_s = run.time_s;
   for (const char* name : {"head_imu_accel_x", "head_imu_accel_y", "head_imu_gyro_z"})
     s.columns.push_back(run.columns.at(static_cast<size_t>(run.find(name))));
-  return io::select_time_window(s, 1.0, std::nullopt, "lamb1 shake");
+  return select_time_window(s, 1.0, std::nullopt, "lamb1 shake");
 }
 
 TEST(ImuAnalysisOfASimulatedShake, FundamentalIsTheShakingFrequencyAndSaturationCaps) {
@@ -31,7 +31,7 @@ TEST(ImuAnalysisOfASimulatedShake, FundamentalIsTheShakingFrequencyAndSaturation
     s.output_step_s = 0.004;  // 250 Hz, the thesis's IMU rate
     const SimulateRun run = run_simulate(s);
     ASSERT_TRUE(run.result.ok) << run.result.failure;
-    const ImuAnalysis a = analyze_imu(sagittal_imu(run.result.series), {}, "lamb1 shake");
+    const analysis::ImuAnalysis a = analysis::analyze_imu(sagittal_imu(run.result.series), {}, "lamb1 shake");
     EXPECT_EQ(a.reference_channel, "head_imu_gyro_z");
     // 8 s at 250 Hz: 0.125 Hz bins; the refined peak is within a tenth of a bin.
     EXPECT_NEAR(a.fundamental.frequency_hz, f, 0.0125) << f;

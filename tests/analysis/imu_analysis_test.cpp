@@ -12,7 +12,7 @@
 #include "io/temp_file.h"
 
 using namespace ahtsim;
-using namespace ahtsim::tools;
+using namespace ahtsim::analysis;
 
 namespace {
 

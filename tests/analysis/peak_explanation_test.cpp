@@ -8,7 +8,7 @@
 
 #include "ahtsim/io/model_file.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::analysis {
 namespace {
 
 TEST(PeakExplanation, NamesContactAndLimitingJoint) {
@@ -31,4 +31,4 @@ TEST(PeakExplanation, NamesContactAndLimitingJoint) {
 }
 
 }  // namespace
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::analysis

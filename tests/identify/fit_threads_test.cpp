@@ -21,6 +21,7 @@
 #include "ahtsim/identify/simulation_objective.h"
 #include "ahtsim/tools/synthetic.h"
 #include "ahtsim/io/identification_file.h"
+#include "ahtsim/tools/identify_tool.h"
 #include "support/phantom_identification.h"
 
 namespace ahtsim::identify {
@@ -225,8 +226,8 @@ rate_hz = 100.0
 duration_s = 1.3
 )";
   const Identification id = io::read_identification_file(file);
-  write_synthetic_data(id);
-  const SimulationObjective o = prepare_objective(id);
+  tools::write_synthetic_data(id);
+  const SimulationObjective o = tools::prepare_objective(id);
   FitSettings s = id.fit;
   std::vector<FitResult> results;
   for (int threads : {1, 3}) {

@@ -12,6 +12,7 @@
 #include "ahtsim/identify/simulation_objective.h"
 #include "ahtsim/tools/synthetic.h"
 #include "ahtsim/io/csv_file.h"
+#include "ahtsim/tools/identify_tool.h"
 #include "../io/temp_file.h"
 #include "../support/run_command.h"
 #include "support/phantom_identification.h"
@@ -88,17 +89,17 @@ TEST_F(IdentificationFile, BadFilesNameTheField) {
 
 TEST_F(IdentificationFile, UnknownParameterAndMissingDataFailWhenPrepared) {
   const Identification good = io::read_identification_file(write(small_file()));
-  const std::string missing = message([&] { prepare_objective(good); });
+  const std::string missing = message([&] { tools::prepare_objective(good); });
   EXPECT_NE(missing.find("does not exist"), std::string::npos) << missing;
   EXPECT_NE(missing.find("base.csv"), std::string::npos) << missing;
-  write_synthetic_data(good);
-  EXPECT_NO_THROW(prepare_objective(good));
+  tools::write_synthetic_data(good);
+  EXPECT_NO_THROW(tools::prepare_objective(good));
   const Identification unknown = io::read_identification_file(write(small_file("stifness"), "unknown.toml"));
-  const std::string u = message([&] { prepare_objective(unknown); });
+  const std::string u = message([&] { tools::prepare_objective(unknown); });
   EXPECT_NE(u.find("parameters[0] (stifness)"), std::string::npos) << u;
   EXPECT_NE(u.find("unknown.toml"), std::string::npos) << u;
   fs::remove(dir_ / "imu.csv");
-  const std::string no_imu = message([&] { prepare_objective(good); });
+  const std::string no_imu = message([&] { tools::prepare_objective(good); });
   EXPECT_NE(no_imu.find("imu.csv"), std::string::npos) << no_imu;
   EXPECT_NE(no_imu.find("data.file"), std::string::npos) << no_imu;
 }
@@ -112,14 +113,14 @@ TEST_F(IdentificationFile, NegatedChannelIsMinusTheFileColumn) {
   const Identification plain = io::read_identification_file(write(small_file()));
   const Identification minus = io::read_identification_file(write(negated, "negated.toml"));
   ASSERT_TRUE(minus.channels[0].negate);
-  write_synthetic_data(plain);
-  write_synthetic_data(minus);
+  tools::write_synthetic_data(plain);
+  tools::write_synthetic_data(minus);
   const TimeSeries a = io::read_csv_time_series(plain.data_file), b = io::read_csv_time_series(minus.data_file);
   ASSERT_EQ(a.rows(), b.rows());
   for (size_t r = 0; r < a.rows(); ++r) EXPECT_EQ(b.columns[0].values[r], -a.columns[0].values[r]);
   std::vector<double> ra, rb;
-  ASSERT_TRUE(prepare_objective(plain).evaluate({3.0}, ra));
-  ASSERT_TRUE(prepare_objective(minus).evaluate({3.0}, rb));
+  ASSERT_TRUE(tools::prepare_objective(plain).evaluate({3.0}, ra));
+  ASSERT_TRUE(tools::prepare_objective(minus).evaluate({3.0}, rb));
   EXPECT_EQ(ra, rb);
 }
 

@@ -40,8 +40,8 @@ TEST(LambRecovery, RecoveredAndPoorConditioningReported) {
     ASSERT_EQ(id.parameters[j].name, truth[j].first);
     id.parameters[j].starts = {truth[j].second * offset[j]};
   }
-  write_synthetic_data(id);
-  const IdentificationResult r = run_identification(id);
+  tools::write_synthetic_data(id);
+  const IdentificationResult r = tools::run_identification(id);
   const auto& best = r.fit.best_start();
   EXPECT_LT(best.objective, 0.01 * best.initial_objective);
   const Identifiability& a = r.identifiability;

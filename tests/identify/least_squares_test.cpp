@@ -46,7 +46,7 @@ class Product final : public ResidualFunction {
   int parameter_count() const override { return 2; }
   int residual_count() const override { return 30; }
   bool evaluate(const std::vector<double>& th, std::vector<double>& r) const override {
-    const std::vector<double> noise = gaussian_noise(7, 0, 30, 0.01);
+    const std::vector<double> noise = tools::gaussian_noise(7, 0, 30, 0.01);
     r.resize(30);
     for (int i = 0; i < 30; ++i) r[i] = th[0] * th[1] * 0.1 * i - (6.0 * 0.1 * i + noise[i]);
     return true;
@@ -127,7 +127,7 @@ TEST(LeastSquares, IdentifiabilityFlagsAProductOfTwoParameters) {
   const DampedSine truth;
   std::vector<double> y;
   truth.evaluate({0.7, 3.0}, y);
-  const std::vector<double> noise = gaussian_noise(3, 0, y.size(), 0.01);
+  const std::vector<double> noise = tools::gaussian_noise(3, 0, y.size(), 0.01);
   for (size_t i = 0; i < y.size(); ++i) y[i] += noise[i];
   const DampedSine f(y);
   const FitResult g = fit_least_squares(f, {{1.0, 2.8}}, {0.0, 1.0}, {2.0, 5.0}, s);
@@ -139,7 +139,7 @@ TEST(LeastSquares, IdentifiabilityFlagsAProductOfTwoParameters) {
 }
 
 TEST(SyntheticNoise, GaussianMomentsAndReproducible) {
-  const std::vector<double> a = gaussian_noise(11, 2, 20000, 0.5), b = gaussian_noise(11, 2, 20000, 0.5);
+  const std::vector<double> a = tools::gaussian_noise(11, 2, 20000, 0.5), b = tools::gaussian_noise(11, 2, 20000, 0.5);
   EXPECT_EQ(a, b);
   double m = 0, v = 0;
   for (double x : a) m += x;
@@ -148,7 +148,7 @@ TEST(SyntheticNoise, GaussianMomentsAndReproducible) {
   v /= a.size() - 1;
   EXPECT_NEAR(m, 0.0, 4 * 0.5 / std::sqrt(20000.0));
   EXPECT_NEAR(std::sqrt(v), 0.5, 0.01);
-  EXPECT_NE(gaussian_noise(11, 3, 5, 0.5), gaussian_noise(11, 2, 5, 0.5));
+  EXPECT_NE(tools::gaussian_noise(11, 3, 5, 0.5), tools::gaussian_noise(11, 2, 5, 0.5));
 }
 
 }  // namespace

@@ -11,10 +11,12 @@
 
 #include "ahtsim/error.h"
 #include "ahtsim/identify/simulation_objective.h"
+#include "ahtsim/tools/identify_tool.h"
 #include "ahtsim/tools/synthetic.h"
 #include "ahtsim/io/base_motion_storage.h"
 #include "ahtsim/io/csv_file.h"
 #include "ahtsim/io/identification_file.h"
+#include "ahtsim/io/identification_inputs.h"
 #include "ahtsim/io/sto_file.h"
 #include "../io/temp_file.h"
 #include "support/phantom_identification.h"
@@ -69,7 +71,7 @@ class MeasuredBaseMotion : public ::testing::Test {
   // the rotation in `in_degrees` (columns torso_tx, torso_ty, torso_rz).
   Identification csv_with_mot(bool in_degrees) {
     const Identification csv = write("file = \"base.csv\"", "csv.toml");
-    write_synthetic_data(csv);
+    tools::write_synthetic_data(csv);
     const TimeSeries pose = io::read_planar_pose_csv(csv.base_motion_file);
     TimeSeries mot;
     mot.time_s = pose.time_s;
@@ -96,7 +98,7 @@ TEST_F(MeasuredBaseMotion, MotInDegreesGivesTheSameSplineAndObjectiveAsTheCsv) {
   ASSERT_TRUE(mot.base_columns.has_value());
   EXPECT_EQ((*mot.base_columns)[2], "torso_rz");
 
-  const SimulationObjective a = prepare_objective(csv), b = prepare_objective(mot);
+  const SimulationObjective a = tools::prepare_objective(csv), b = tools::prepare_objective(mot);
   // The same spline (SPEC §5.1): the degrees → radians round trip costs at most an ulp or so.
   EXPECT_EQ(a.base_motion().lambda(), b.base_motion().lambda());
   for (double t = 0.0; t <= 1.2; t += 0.05) {
@@ -126,18 +128,19 @@ TEST_F(MeasuredBaseMotion, RadiansWhenTheHeaderSaysInDegreesNo) {
   csv_with_mot(false);
   const Identification csv = write("file = \"base.csv\"", "csv.toml");
   const Identification mot = write(kMotBase, "mot.toml");
-  const auto a = load_base_motion(csv), b = load_base_motion(mot);
+  const auto a = measured_base_motion(csv, io::read_base_poses(csv)), b = measured_base_motion(mot, io::read_base_poses(mot));
   for (double t = 0.1; t <= 1.2; t += 0.1) EXPECT_NEAR(a->at(t).position.pitch_rad, b->at(t).position.pitch_rad, 1e-15) << t;
   // The default columns (those ending _tx, _ty, _rz) and an explicit format on any file name.
   fs::copy_file(dir_ / "base.mot", dir_ / "base.ik");
-  const auto c = load_base_motion(write("file = \"base.ik\"\nformat = \"mot\"", "ik.toml"));
+  const Identification ik = write("file = \"base.ik\"\nformat = \"mot\"", "ik.toml");
+  const auto c = measured_base_motion(ik, io::read_base_poses(ik));
   EXPECT_NEAR(a->at(0.7).position.y_m, c->at(0.7).position.y_m, 1e-15);
 }
 
 TEST_F(MeasuredBaseMotion, BadColumnsAndFormatsNameTheFileAndTheColumn) {
   csv_with_mot(true);
   const Identification bad = write("file = \"base.mot\"\ncolumns = { x = \"torso_tx\", y = \"torso_ty\", pitch = \"pelvis_tilt\" }", "bad.toml");
-  const std::string e = ahtsim_test::error_of([&] { prepare_objective(bad); });
+  const std::string e = ahtsim_test::error_of([&] { tools::prepare_objective(bad); });
   EXPECT_NE(e.find("bad.toml"), std::string::npos) << e;
   EXPECT_NE(e.find("base.mot"), std::string::npos) << e;
   EXPECT_NE(e.find("'pelvis_tilt' is not in the file (it has: torso_tx, torso_ty, torso_rz)"), std::string::npos) << e;
@@ -162,12 +165,12 @@ TEST_F(MeasuredBaseMotion, BadColumnsAndFormatsNameTheFileAndTheColumn) {
 
 TEST_F(MeasuredBaseMotion, SynthesizeWritesAMotInDegreesThatReadsBackAsThePose) {
   const Identification id = write("file = \"synthetic.mot\"", "synthetic.toml");
-  write_synthetic_data(id);
+  tools::write_synthetic_data(id);
   const io::StorageFile f = io::read_storage(id.base_motion_file);
   EXPECT_EQ(f.in_degrees, std::optional<bool>(true));
   ASSERT_EQ(f.series.columns.size(), 3u);
   EXPECT_EQ(f.series.columns[2].name, "base_rz");
-  const TimeSeries truth = synthetic_base_pose(id.synthetic);
+  const TimeSeries truth = tools::synthetic_base_pose(id.synthetic);
   const TimeSeries read = io::read_planar_pose(id.base_motion_file, std::nullopt);
   ASSERT_EQ(read.rows(), truth.rows());
   for (size_t r = 0; r < truth.rows(); r += 7) {

@@ -35,7 +35,7 @@ Identification synthetic_phantom(const std::string& model, const fs::path& dir) 
   id.parameters[0].starts = {2.0, 6.0, 4.0};
   id.parameters[1].starts = {0.15, 0.025, 0.09};
   id.fit.threads = 2;
-  write_synthetic_data(id);
+  tools::write_synthetic_data(id);
   return id;
 }
 
@@ -48,7 +48,7 @@ class PhantomRecovery : public ::testing::TestWithParam<const char*> {
 TEST_P(PhantomRecovery, EveryStartReachesTheTruth) {
   const Identification id = synthetic_phantom(GetParam(), dir_);
   ASSERT_NEAR(id.synthetic.truth.size(), 2u, 0);
-  const IdentificationResult r = run_identification(id);
+  const IdentificationResult r = tools::run_identification(id);
   ASSERT_EQ(r.parameters[0], "stiffness");
   for (const auto& s : r.fit.starts) {
     EXPECT_TRUE(s.converged) << s.termination;
@@ -75,7 +75,7 @@ TEST(PhantomObjective, JacobianMatchesACentralDifference) {
   Identification id = synthetic_phantom("phantom-200g", dir);
   id.window_end_s = 2.0;  // 1 s of data is enough here
   id.accuracy = 1e-9;     // differences of 1e-3 θ need the integrator's noise well below them
-  const SimulationObjective o = prepare_objective(id);
+  const SimulationObjective o = tools::prepare_objective(id);
   const std::vector<double> theta = {3.5, 0.08};
   std::vector<double> r0;
   ASSERT_TRUE(o.evaluate(theta, r0));

@@ -84,8 +84,8 @@ class QuasiStatic : public ::testing::Test {
 TEST_F(QuasiStatic, ObjectiveIsTheSumOfSquaredMarkerDistances) {
   Identification id = io::read_identification_file(write("qs.toml"));
   id.synthetic.rate_hz = 20.0;
-  write_synthetic_data(id);
-  const SimulationObjective o = prepare_objective(id);
+  tools::write_synthetic_data(id);
+  const SimulationObjective o = tools::prepare_objective(id);
   const std::vector<double> theta = {0.3, 15.0, 10.0};
   std::vector<double> r;
   ASSERT_TRUE(o.evaluate(theta, r));
@@ -110,7 +110,7 @@ TEST_F(QuasiStatic, PrescribedStillTorsoEqualsTheFixedOne) {
   // [base_motion] with a constant measured pose drives the torso exactly like [fixed_base].
   Identification fixed = io::read_identification_file(write("qs.toml"));
   fixed.synthetic.rate_hz = 20.0;
-  write_synthetic_data(fixed);
+  tools::write_synthetic_data(fixed);
   std::ofstream(dir_ / "still.csv") << "time,x,y,pitch\n0,0,0,1.5707963267948966\n8,0,0,1.5707963267948966\n16,0,0,1.5707963267948966\n";
   std::string t = text_;
   const size_t from = t.find("\n[fixed_base]"), to = t.find("\n[window]");
@@ -120,8 +120,8 @@ TEST_F(QuasiStatic, PrescribedStillTorsoEqualsTheFixedOne) {
   const Identification prescribed = io::read_identification_file((dir_ / "prescribed.toml").string());
   const std::vector<double> theta = {0.3, 15.0, 10.0};
   std::vector<double> a, b;
-  ASSERT_TRUE(prepare_objective(fixed).evaluate(theta, a));
-  ASSERT_TRUE(prepare_objective(prescribed).evaluate(theta, b));
+  ASSERT_TRUE(tools::prepare_objective(fixed).evaluate(theta, a));
+  ASSERT_TRUE(tools::prepare_objective(prescribed).evaluate(theta, b));
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) ASSERT_NEAR(a[i], b[i], 1e-6) << i;
 }
@@ -131,11 +131,11 @@ TEST_F(QuasiStatic, ChainAndSimbodyAgreeUnderTheHeadLoad) {
   // against the chain engine's planar equations; the model markers agree to 0.01 mm.
   Identification id = io::read_identification_file(write("qs.toml"));
   id.synthetic.rate_hz = 10.0;
-  write_synthetic_data(id);
+  tools::write_synthetic_data(id);
   id.engine = "chain";
-  const SimulatedChannels chain = prepare_objective(id).simulate({0.3, 15.0, 10.0});
+  const SimulatedChannels chain = tools::prepare_objective(id).simulate({0.3, 15.0, 10.0});
   id.engine = "simbody";
-  const SimulatedChannels simbody = prepare_objective(id).simulate({0.3, 15.0, 10.0});
+  const SimulatedChannels simbody = tools::prepare_objective(id).simulate({0.3, 15.0, 10.0});
   ASSERT_TRUE(chain.ok && simbody.ok);
   EXPECT_EQ(chain.run.engine, "chain");
   EXPECT_EQ(simbody.run.engine, "simbody");
@@ -153,8 +153,8 @@ TEST_F(QuasiStatic, RecoversLambStiffnessFromSpreadStarts) {
   id.parameters[0].starts = {0.1, 0.5};
   id.parameters[1].starts = {10.0, 25.0};
   id.parameters[2].starts = {8.0, 20.0};
-  write_synthetic_data(id);
-  const IdentificationResult r = run_identification(id);
+  tools::write_synthetic_data(id);
+  const IdentificationResult r = tools::run_identification(id);
   const std::vector<double> truth = {0.25, 17.0, 12.0};
   ASSERT_EQ(r.starts_at_optimum, 2);
   for (const auto& s : r.fit.starts)
@@ -197,18 +197,18 @@ TEST_F(QuasiStatic, ShippedSyntheticDataGiveTheReadmeFigure) {
 
 TEST_F(QuasiStatic, BadFilesNameFileFieldAndValue) {
   const Identification good = io::read_identification_file(write("good.toml"));
-  write_synthetic_data(good);
+  tools::write_synthetic_data(good);
   const std::string unknown = error_of([&] {
-    prepare_objective(io::read_identification_file(write("m.toml", "name = \"F6\"\nbody", "name = \"F6\"\ntrc = \"F7\"\nbody")));
+    tools::prepare_objective(io::read_identification_file(write("m.toml", "name = \"F6\"\nbody", "name = \"F6\"\ntrc = \"F7\"\nbody")));
   });
   EXPECT_NE(unknown.find("lamb-quasistatic-markers.trc: marker 'F7'"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("markers.marker F6"), std::string::npos) << unknown;
   const std::string column = error_of([&] {
-    prepare_objective(io::read_identification_file(write("c.toml", "torque_z = \"Tz\"", "torque_z = \"Mz\"")));
+    tools::prepare_objective(io::read_identification_file(write("c.toml", "torque_z = \"Tz\"", "torque_z = \"Mz\"")));
   });
   EXPECT_NE(column.find("lamb-quasistatic-load.csv: column 'Mz' (head_load.torque_z) does not exist"), std::string::npos) << column;
   const std::string window = error_of([&] {
-    prepare_objective(io::read_identification_file(write("w.toml", "end_s = 16.0", "end_s = 17.5")));
+    tools::prepare_objective(io::read_identification_file(write("w.toml", "end_s = 16.0", "end_s = 17.5")));
   });
   EXPECT_NE(window.find("w.toml: window [0.5, 17.5] s"), std::string::npos) << window;
   EXPECT_NE(window.find("outside the marker record [0, 16] s"), std::string::npos) << window;
@@ -216,7 +216,7 @@ TEST_F(QuasiStatic, BadFilesNameFileFieldAndValue) {
   EXPECT_NE(frame.find("head_load.frame"), std::string::npos) << frame;
   EXPECT_NE(frame.find("\"skull\" is not head or ground"), std::string::npos) << frame;
   const std::string model_marker = error_of([&] {
-    prepare_objective(io::read_identification_file(write("mm.toml", "name = \"F6\"\nbody = \"skull\"\nposition_m = [0.12, 0.04, 0.0]", "name = \"F6\"")));
+    tools::prepare_objective(io::read_identification_file(write("mm.toml", "name = \"F6\"\nbody = \"skull\"\nposition_m = [0.12, 0.04, 0.0]", "name = \"F6\"")));
   });
   EXPECT_NE(model_marker.find("markers.marker (F6): model 'lamb1' has no marker 'F6'"), std::string::npos) << model_marker;
   std::string no_base = text_;

@@ -16,8 +16,8 @@
 #include "support/double_pendulum_by_hand.h"
 
 using ahtsim::TimeSeries;
-using ahtsim::tools::IdProblem;
-using ahtsim::tools::solve_inverse_dynamics;
+using ahtsim::inverse::IdProblem;
+using ahtsim::inverse::solve_inverse_dynamics;
 
 namespace {
 

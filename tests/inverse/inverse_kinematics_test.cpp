@@ -14,9 +14,9 @@
 #include "engine/test_models.h"
 #include "io/temp_file.h"
 
-using ahtsim::io::MarkerTrajectories;
-using ahtsim::tools::IkProblem;
-using ahtsim::tools::solve_inverse_kinematics;
+using ahtsim::MarkerTrajectories;
+using ahtsim::inverse::IkProblem;
+using ahtsim::inverse::solve_inverse_kinematics;
 using ahtsim_test::error_of;
 
 namespace {

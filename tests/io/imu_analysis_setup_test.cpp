@@ -14,7 +14,7 @@
 #include "ahtsim/io/identification_file.h"
 #include "../io/temp_file.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::io {
 namespace {
 
 const char* kSetup = R"(format = "ahtsim-imu-analysis/1"
@@ -139,4 +139,4 @@ TEST(ImuAnalysisSetup, ShippedLambShakeGivesTheReadmeFigure) {
 }
 
 }  // namespace
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::io

@@ -12,7 +12,7 @@
 #include "io/temp_file.h"
 
 using ahtsim::io::format_trc;
-using ahtsim::io::MarkerTrajectories;
+using ahtsim::MarkerTrajectories;
 using ahtsim::io::parse_trc;
 using ahtsim::io::read_trc;
 using ahtsim::io::write_trc;

@@ -78,10 +78,10 @@ TEST(ReferenceModels, LambContactOnsetAnglesMatchSpec) {
   struct Expected { const char* name; double flexion_head_deg, extension_head_deg; };
   for (const Expected& e : {Expected{"lamb1", -87.10, 90.55}, Expected{"lamb2", -96.10, 93.47},
                             Expected{"lamb5", -84.54, 78.31}, Expected{"lamb6", -68.56, 99.79}}) {
-    const auto onsets = tools::contact_onsets(io::load_model(e.name));
+    const auto onsets = analysis::contact_onsets(io::load_model(e.name));
     ASSERT_EQ(onsets.size(), 2u);
-    const tools::ContactOnset& flex = onsets[0].pair == "flexion" ? onsets[0] : onsets[1];
-    const tools::ContactOnset& ext = onsets[0].pair == "extension" ? onsets[0] : onsets[1];
+    const analysis::ContactOnset& flex = onsets[0].pair == "flexion" ? onsets[0] : onsets[1];
+    const analysis::ContactOnset& ext = onsets[0].pair == "extension" ? onsets[0] : onsets[1];
     EXPECT_FALSE(flex.touching_at_neutral) << e.name;
     EXPECT_FALSE(ext.touching_at_neutral) << e.name;
     ASSERT_EQ(flex.rotational_joints, 9);

@@ -42,7 +42,7 @@ TEST(StudyReport, SaysItsCaveatFirstAndRendersInHeadlessChromiumWithEveryChartDr
       "report test", 24, 5, 0.4, "[kinetic_filter]\nenabled = true\nstrength_factor = 3.0\n",
       "[[random]]\nname = \"contact_stiffness\"\ndistribution = \"lognormal\"\n"
       "[[random]]\nname = \"head_mass\"\ndistribution = \"normal\"\n");
-  const study::PreparedStudy p = study::prepare_study(io::parse_study(text, (dir / "s.toml").string()));
+  const study::PreparedStudy p = io::prepare_study(io::parse_study(text, (dir / "s.toml").string()));
   const std::string store_path = (dir / "s.sqlite").string();
   {
     study::Store store(store_path, p, io::format_model(p.model));

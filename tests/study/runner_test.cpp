@@ -44,7 +44,7 @@ class StudyRunner : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& n) const { return (dir_ / n).string(); }
   std::string digest_of_run(const std::string& text, const std::string& store, int threads) {
-    const PreparedStudy p = prepare_study(io::parse_study(text, path("study.toml")));
+    const PreparedStudy p = io::prepare_study(io::parse_study(text, path("study.toml")));
     Store s(store, p, io::format_model(p.model));
     RunOptions o;
     o.threads = threads;
@@ -68,7 +68,7 @@ TEST_F(StudyRunner, StoresAreIdenticalForOneAndTwoThreads) {
 
 TEST_F(StudyRunner, ResumeSkipsFinishedTrialsAndMatchesAnUninterruptedRun) {
   const std::string text = small_study(12);
-  const PreparedStudy p = prepare_study(io::parse_study(text, path("study.toml")));
+  const PreparedStudy p = io::prepare_study(io::parse_study(text, path("study.toml")));
   {
     Store s(path("resumed.sqlite"), p, io::format_model(p.model));
     for (long i : {0L, 3L, 7L}) s.put(run_trial(p, i));  // an earlier, partial run
@@ -111,7 +111,7 @@ TEST_F(StudyRunner, KilledWithSigkillAndResumedEqualsUninterrupted) {
   const long before = static_cast<long>(Store::open_read_only(store).finished_trials().size());
   ASSERT_GT(before, 0);
   ASSERT_LT(before, 150);
-  const PreparedStudy p = prepare_study(io::parse_study(text, path("study.toml")));
+  const PreparedStudy p = io::prepare_study(io::parse_study(text, path("study.toml")));
   Store s(store, p, io::format_model(p.model));
   RunOptions o;
   const RunSummary r = run_study(p, s, o);
@@ -125,7 +125,7 @@ TEST_F(StudyRunner, InvalidSamplesAreStoredWithTheirReason) {
   std::string text = small_study(12);
   const std::string from = "name = \"head_mass\"\ndistribution = \"normal\"\n";
   text.replace(text.find(from), from.size(), from + "mean = 2.29\nsd = 5.0\n");
-  const PreparedStudy p = prepare_study(io::parse_study(text, path("study.toml")));
+  const PreparedStudy p = io::prepare_study(io::parse_study(text, path("study.toml")));
   Store s(path("bad.sqlite"), p, io::format_model(p.model));
   run_study(p, s, RunOptions{});
   long invalid = 0;
@@ -139,8 +139,8 @@ TEST_F(StudyRunner, InvalidSamplesAreStoredWithTheirReason) {
 }
 
 TEST_F(StudyRunner, AStoreOfAnotherStudyIsRefused) {
-  const PreparedStudy a = prepare_study(io::parse_study(small_study(4), path("a.toml")));
-  const PreparedStudy b = prepare_study(io::parse_study(small_study(5), path("a.toml")));
+  const PreparedStudy a = io::prepare_study(io::parse_study(small_study(4), path("a.toml")));
+  const PreparedStudy b = io::prepare_study(io::parse_study(small_study(5), path("a.toml")));
   { Store s(path("x.sqlite"), a, io::format_model(a.model)); }
   EXPECT_THROW(Store(path("x.sqlite"), b, io::format_model(b.model)), Error);
 }
@@ -163,7 +163,7 @@ TEST(StudyFile, BadFilesGiveClearErrors) {
     std::string t = good;
     t.replace(t.find(c.from), c.from.size(), c.to);
     try {
-      prepare_study(io::parse_study(t, "s.toml"));
+      io::prepare_study(io::parse_study(t, "s.toml"));
       ADD_FAILURE() << "accepted: " << c.to;
     } catch (const Error& e) {
       for (const auto& s : c.says) EXPECT_NE(std::string(e.what()).find(s), std::string::npos) << s << " not in: " << e.what();
@@ -172,7 +172,7 @@ TEST(StudyFile, BadFilesGiveClearErrors) {
   std::string unknown = good;
   unknown.replace(unknown.find("name = \"damping\""), 16, "name = \"dampnig\"");
   try {
-    prepare_study(io::parse_study(unknown, "s.toml"));
+    io::prepare_study(io::parse_study(unknown, "s.toml"));
     ADD_FAILURE() << "unknown parameter accepted";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("dampnig"), std::string::npos) << e.what();
@@ -184,7 +184,7 @@ TEST(StudyFile, ShippedThesisDesignsParseAndPrepare) {
   for (const auto& entry : fs::directory_iterator(std::string(AHTSIM_SOURCE_DIR) + "/examples/studies")) {
     const Study s = io::read_study_file(entry.path().string());
     EXPECT_EQ(s.trials, 3000) << entry.path();
-    const PreparedStudy p = prepare_study(s);
+    const PreparedStudy p = io::prepare_study(s);
     EXPECT_EQ(p.engine->name(), "chain") << entry.path();
     for (const auto& d : p.distributions) EXPECT_NO_THROW(d.validate("x"));
   }
@@ -202,7 +202,7 @@ TEST(StudyFile, KineticFilterLoadChoosesTheNeckLoadOption) {
   const std::string neck = testing::small_study_text("k", 2, 1, 0.3, "[kinetic_filter]\nenabled = true\nload = \"neck\"\n");
   const Study s = io::parse_study(neck, "k.toml");
   EXPECT_TRUE(s.kinetic_filter.neck_load);
-  EXPECT_EQ(prepare_study(s).protocol.output_step_s, 1e-3);  // the neck load needs the 1-kHz grid
+  EXPECT_EQ(io::prepare_study(s).protocol.output_step_s, 1e-3);  // the neck load needs the 1-kHz grid
   const std::string bad = testing::small_study_text("k", 2, 1, 0.3, "[kinetic_filter]\nload = \"elastic\"\n");
   try {
     io::parse_study(bad, "k.toml");

@@ -41,8 +41,8 @@ const std::string kDir = std::string(AHTSIM_SHARED_DATA_DIR) + "/opensim-models/
   if (!std::filesystem::exists(kDir + "arm26.osim")) \
   GTEST_SKIP() << kDir << " is absent (../shared/data is not checked out here)"
 
-ahtsim::tools::IkProblem arm26_ik_problem(const ahtsim::Model& model, double accuracy) {
-  ahtsim::tools::IkProblem p;  // arm26_Setup_InverseKinematics.xml: weights 1, 0–1 s, 1e-5
+ahtsim::inverse::IkProblem arm26_ik_problem(const ahtsim::Model& model, double accuracy) {
+  ahtsim::inverse::IkProblem p;  // arm26_Setup_InverseKinematics.xml: weights 1, 0–1 s, 1e-5
   p.accuracy = accuracy;
   p.time_range_s = std::array<double, 2>{0.0, 1.0};
   for (const auto& mk : model.markers) p.marker_weights[mk.name] = 1.0;
@@ -57,11 +57,11 @@ double largest_difference(const ahtsim::TimeSeries& a, const ahtsim::TimeSeries&
 
 void expect_matches_reference_id(const ahtsim::Model& model, double cutoff_hz, const std::string& reference) {
   const auto q = ahtsim::tools::read_coordinates_file(kDir + "reference/arm26_InverseKinematics.mot", model, true);
-  ahtsim::tools::IdProblem p;  // arm26_Setup_InverseDynamics.xml
+  ahtsim::inverse::IdProblem p;  // arm26_Setup_InverseDynamics.xml
   p.lowpass_cutoff_hz = cutoff_hz;
   p.time_range_s = std::array<double, 2>{0.0, 1.0};
   p.forces_to_exclude = {"Muscles"};
-  const auto sol = ahtsim::tools::solve_inverse_dynamics(model, q, p);
+  const auto sol = ahtsim::inverse::solve_inverse_dynamics(model, q, p);
   const auto ref = ahtsim::io::read_sto(kDir + "reference/" + reference);
   const auto& f = sol.generalized_forces;
   ASSERT_EQ(f.rows(), ref.rows());
@@ -92,7 +92,7 @@ TEST_P(Arm26OpenSimReference, InverseKinematicsReproducesOpenSimToItsPrintedDeci
   SKIP_WITHOUT_SHARED_DATA();
   const auto model = this->model();
   const auto markers = ahtsim::io::read_trc(kDir + "arm26_elbow_flex.trc");
-  const auto sol = ahtsim::tools::solve_inverse_kinematics(model, markers, arm26_ik_problem(model, 1e-5));
+  const auto sol = ahtsim::inverse::solve_inverse_kinematics(model, markers, arm26_ik_problem(model, 1e-5));
   const auto ref = ahtsim::tools::read_coordinates_file(kDir + "reference/arm26_InverseKinematics.mot", model, true);
   ASSERT_EQ(sol.coordinates.rows(), ref.rows());
   for (size_t c = 0; c < 2; ++c) {
@@ -119,7 +119,7 @@ TEST_P(Arm26OpenSimReference, InverseKinematicsRecoversAKnownMotionFromSynthetic
   ahtsim::FixedBaseMotion base;
   ahtsim::SimbodySystem sys(model, base);
   SimTK::State s = sys.make_state(model, 0);
-  ahtsim::io::MarkerTrajectories data;
+  ahtsim::MarkerTrajectories data;
   for (const auto& mk : model.markers) data.marker_names.push_back(mk.name);
   const int shoulder = model.find_joint("r_shoulder"), elbow = model.find_joint("r_elbow");
   for (int f = 0; f <= 60; ++f) {
@@ -138,7 +138,7 @@ TEST_P(Arm26OpenSimReference, InverseKinematicsRecoversAKnownMotionFromSynthetic
   }
   auto p = arm26_ik_problem(model, 1e-10);
   p.time_range_s.reset();
-  const auto sol = ahtsim::tools::solve_inverse_kinematics(model, data, p);
+  const auto sol = ahtsim::inverse::solve_inverse_kinematics(model, data, p);
   ASSERT_EQ(sol.coordinates.rows(), 61u);
   for (size_t r = 0; r < sol.coordinates.rows(); ++r) {
     const auto q = known(sol.coordinates.time_s[r]);

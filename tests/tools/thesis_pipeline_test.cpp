@@ -21,6 +21,7 @@
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/io/trc_file.h"
 #include "ahtsim/model/validate.h"
+#include "ahtsim/tools/identify_tool.h"
 #include "io/temp_file.h"
 #include "support/run_command.h"
 
@@ -56,11 +57,11 @@ std::array<double, 3> known_pose(double t) {  // x (m), y (m), pitch (rad)
   return {0.05 * std::sin(2 * M_PI * 2 * t), 0.02 * std::sin(2 * M_PI * 3 * t), 0.3 * std::sin(2 * M_PI * 2 * t + 0.5)};
 }
 
-ahtsim::io::MarkerTrajectories torso_markers(const ahtsim::Model& model, double rate, int frames) {
+ahtsim::MarkerTrajectories torso_markers(const ahtsim::Model& model, double rate, int frames) {
   ahtsim::FixedBaseMotion base;
   ahtsim::SimbodySystem sys(model, base);
   SimTK::State s = sys.make_state(model, 0);
-  ahtsim::io::MarkerTrajectories out;
+  ahtsim::MarkerTrajectories out;
   out.data_rate_hz = out.camera_rate_hz = out.orig_data_rate_hz = rate;
   for (const auto& mk : model.markers) out.marker_names.push_back(mk.name);
   for (int f = 0; f < frames; ++f) {
@@ -155,8 +156,8 @@ TEST(ThesisPipeline, TorsoMarkersThroughIkDriveTheSimulatedBase) {
         origin);
   };
   const auto from_truth = identification(true_pose.path(), id_true.path());
-  ahtsim::io::write_file_atomically(imu.path(), ahtsim::io::format_csv(ahtsim::identify::synthetic_recording(from_truth)));
-  const auto from_ik = ahtsim::identify::prepare_objective(identification(mot.path(), id_ik.path()));
+  ahtsim::io::write_file_atomically(imu.path(), ahtsim::io::format_csv(ahtsim::tools::synthetic_recording(from_truth)));
+  const auto from_ik = ahtsim::tools::prepare_objective(identification(mot.path(), id_ik.path()));
   std::vector<double> at_truth, at_wrong;
   ASSERT_TRUE(from_ik.evaluate({3.81}, at_truth));
   ASSERT_TRUE(from_ik.evaluate({3.0}, at_wrong));

@@ -4,7 +4,7 @@
 
 #include "ahtsim/engine/simbody/simbody_system.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::analysis {
 namespace {
 
 struct Posed {
@@ -76,4 +76,4 @@ std::vector<ContactOnset> contact_onsets(const Model& model) {
   return out;
 }
 
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::analysis

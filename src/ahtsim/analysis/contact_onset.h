@@ -9,7 +9,7 @@
 
 #include "ahtsim/model/model.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::analysis {
 
 struct ContactOnset {
   std::string pair;
@@ -21,4 +21,4 @@ struct ContactOnset {
 
 std::vector<ContactOnset> contact_onsets(const Model& model);
 
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::analysis

@@ -9,7 +9,7 @@
 
 #include "ahtsim/error.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::analysis {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -231,4 +231,4 @@ std::string format_imu_analysis_json(const ImuAnalysis& a) {
   return j.dump(2) + "\n";
 }
 
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::analysis

@@ -33,7 +33,7 @@
 #include "ahtsim/numerics/spectrum.h"
 #include "ahtsim/numerics/time_series.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::analysis {
 
 struct ImuAnalysisOptions {
   double band_low_hz = 0.5;   ///< plausible shaking band [assumption]: manual shaking is
@@ -112,4 +112,4 @@ ImuAnalysis analyze_imu(const TimeSeries& recording, const ImuAnalysisOptions& o
 /// the contact peaks), for `ahtsim imu analyze --json`.
 std::string format_imu_analysis_json(const ImuAnalysis& analysis);
 
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::analysis

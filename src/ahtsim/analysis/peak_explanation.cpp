@@ -7,7 +7,7 @@
 #include "ahtsim/laws/exponential_joint.h"
 #include "ahtsim/model/schema.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::analysis {
 namespace {
 constexpr double kLowLoad_Nm = 0.1;  // SPEC §3.2: the low-load range of motion is at |T| = 0.1 N·m
 constexpr double kDeg = 180.0 / M_PI;
@@ -52,4 +52,4 @@ std::string describe(const PeakExplanation& e) {
   return s;
 }
 
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::analysis

@@ -9,7 +9,7 @@
 #include "ahtsim/engine/run_result.h"
 #include "ahtsim/model/model.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::analysis {
 
 struct PeakExplanation {
   double head_angle_rel_torso_rad = 0.0;
@@ -24,4 +24,4 @@ PeakExplanation explain_peak(const Model& model, const PeakContext& context);
 /// One line: "chest contact 'flexion' 1024 N; head -54.2° from neutral; T2T1_angle -16.7° (2.0× its 0.1 N·m range)".
 std::string describe(const PeakExplanation& e);
 
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::analysis

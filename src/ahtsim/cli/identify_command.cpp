@@ -24,19 +24,19 @@ struct IdentifyOptions : IdentificationFileOptions {
 void run(const IdentifyOptions& o) {
   const identify::Identification id = io::read_identification_file(o.file);
   if (o.synthesize) {
-    for (const std::string& p : identify::write_synthetic_data(id)) std::cout << "wrote " << p << " (synthetic)\n";
+    for (const std::string& p : tools::write_synthetic_data(id)) std::cout << "wrote " << p << " (synthetic)\n";
     return;
   }
   std::cerr << fmt::format("identify '{}': {} parameters, {} starts\n", id.name, id.parameters.size(), id.starts());
-  const identify::IdentificationResult r = identify::run_identification(
+  const identify::IdentificationResult r = tools::run_identification(
       id, [](int s, int it, double F) { std::cerr << fmt::format("\r  start {} iteration {:>3}: F = {:<14.8g}", s + 1, it, F) << std::flush; },
       o.threads);
   std::cerr << "\n";
-  identify::print_result_table(std::cout, r);
+  io::print_result_table(std::cout, r);
   const std::string dir = make_output_directory(o, "identify");
-  io::write_file_atomically(dir + "/result.json", identify::format_result_json(r));
+  io::write_file_atomically(dir + "/result.json", io::format_result_json(r));
   io::write_file_atomically(dir + "/fit.html", report::format_fit_report(r));
-  io::write_file_atomically(dir + "/channels.csv", identify::format_channels_csv(r));
+  io::write_file_atomically(dir + "/channels.csv", io::format_channels_csv(r));
   std::cout << "\nwrote " << dir << "/result.json, " << dir << "/fit.html, " << dir << "/channels.csv\n";
 }
 

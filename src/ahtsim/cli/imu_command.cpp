@@ -24,7 +24,7 @@ struct ImuAnalyzeOptions {
   std::vector<double> band;
   std::string reference;
   std::string window = "rectangular";
-  PeakCriteria contact = tools::ImuAnalysisOptions{}.contact;
+  PeakCriteria contact = analysis::ImuAnalysisOptions{}.contact;
   std::string json, html, out;
 };
 
@@ -32,12 +32,12 @@ bool is_setup_file(const std::string& path) { return std::filesystem::path(path)
 
 // The settings: the setup file's (its output folder, or ahtsim-out/imu/<stem>), or the
 // defaults for a bare recording; then every option given on the command line.
-tools::ImuAnalyzeSettings settings_of(const ImuAnalyzeOptions& o, const CLI::App& c) {
-  tools::ImuAnalyzeSettings s;
+io::ImuAnalyzeSettings settings_of(const ImuAnalyzeOptions& o, const CLI::App& c) {
+  io::ImuAnalyzeSettings s;
   if (is_setup_file(o.file)) {
-    const tools::ImuAnalysisSetup setup = tools::read_imu_analysis_setup(o.file);
+    const io::ImuAnalysisSetup setup = io::read_imu_analysis_setup(o.file);
     s = setup.settings;
-    tools::write_into_folder(s, setup.output_folder.value_or("ahtsim-out/imu/" + std::filesystem::path(o.file).stem().string()));
+    io::write_into_folder(s, setup.output_folder.value_or("ahtsim-out/imu/" + std::filesystem::path(o.file).stem().string()));
   } else {
     s.recording = o.file;
   }
@@ -61,14 +61,14 @@ tools::ImuAnalyzeSettings settings_of(const ImuAnalyzeOptions& o, const CLI::App
   if (c.count("--contact-height")) s.options.contact.min_height = o.contact.min_height;
   if (c.count("--contact-prominence")) s.options.contact.min_prominence = o.contact.min_prominence;
   if (c.count("--contact-separation")) s.options.contact.min_separation_s = o.contact.min_separation_s;
-  if (c.count("--out")) tools::write_into_folder(s, o.out);
+  if (c.count("--out")) io::write_into_folder(s, o.out);
   if (c.count("--json")) s.json_path = o.json;
   if (c.count("--html")) s.html_path = o.html;
   return s;
 }
 
 void run(const ImuAnalyzeOptions& o, const CLI::App& c) {
-  const tools::ImuAnalyzeSettings s = settings_of(o, c);
+  const io::ImuAnalyzeSettings s = settings_of(o, c);
   std::cerr << "analysing " << s.recording << " ...\n";
   const tools::ImuAnalyzeRun r = tools::run_imu_analyze(s);
   std::cout << tools::format_imu_analysis_text(r.analysis);

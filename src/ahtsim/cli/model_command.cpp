@@ -79,7 +79,7 @@ void show(const ShowOptions& o) {
                              s.frame.position_m[0], s.frame.position_m[1], s.frame.position_m[2], s.stiffness_Pa,
                              s.dissipation_s_per_m);
   std::cout << "\ncontact onset, every joint rotated by the same angle (SPEC §11.1):\n";
-  for (const auto& on : tools::contact_onsets(m)) {
+  for (const auto& on : analysis::contact_onsets(m)) {
     auto fmt_angle = [&](const std::optional<double>& a) {
       return a ? fmt::format("{:+.3f}° per joint (head {:+.2f}°)", *a * kDeg, *a * kDeg * on.rotational_joints)
                : std::string("none within ±90° per joint");

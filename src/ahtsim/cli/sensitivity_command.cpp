@@ -8,13 +8,14 @@
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/identification_file.h"
 #include "ahtsim/report/fit_report.h"
+#include "ahtsim/tools/identify_tool.h"
 
 namespace ahtsim::cli {
 namespace {
 
 void run(const IdentificationFileOptions& o) {
   const identify::Identification id = io::read_identification_file(o.file);
-  const identify::SimulationObjective objective = identify::prepare_objective(id);
+  const identify::SimulationObjective objective = tools::prepare_objective(id);
   std::cerr << "sensitivity '" << id.name << "': running the sweeps...\n";
   const identify::SensitivityResult r = identify::run_sensitivity(objective, o.threads);
   identify::print_sensitivity_table(std::cout, r);

@@ -35,7 +35,7 @@ std::string default_store(const std::string& file) {
 void run(const RunOptionsCli& o) {
   study::Study s = io::read_study_file(o.file);
   if (o.trials > 0) s.trials = o.trials;
-  const study::PreparedStudy p = study::prepare_study(s);
+  const study::PreparedStudy p = io::prepare_study(s);
   const std::string store_path = o.store.empty() ? default_store(o.file) : o.store;
   const study::MpiSession mpi;  // active only under mpirun
   if (mpi.rank() == 0) {

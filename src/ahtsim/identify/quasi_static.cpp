@@ -1,7 +1,6 @@
 #include "ahtsim/identify/quasi_static.h"
 
 #include <cmath>
-#include <filesystem>
 
 #include <Simbody.h>
 #include <fmt/format.h>
@@ -11,43 +10,9 @@
 #include "ahtsim/error.h"
 #include "ahtsim/identify/fit_metrics.h"
 #include "ahtsim/identify/simulation_objective.h"
-#include "ahtsim/io/csv_file.h"
-#include "ahtsim/io/sto_file.h"
-#include "ahtsim/io/trc_file.h"
 #include "ahtsim/model/validate.h"
 
 namespace ahtsim::identify {
-namespace {
-
-bool is_storage_file(const std::string& path) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  return ext == ".sto" || ext == ".mot";
-}
-
-// Factor to SI of a force or torque unit; the file field wins, else the header's, else SI.
-double si_factor(const std::string& field_unit, const std::string& header_unit, bool torque, const std::string& where) {
-  auto normal = [](std::string u) {
-    if (u == "N.m" || u == "Nm" || u == "N m" || u == "N·m") return std::string("N*m");
-    if (u == "N.mm" || u == "Nmm" || u == "N mm" || u == "N·mm") return std::string("N*mm");
-    return u;
-  };
-  const std::string f = normal(field_unit), h = normal(header_unit);
-  if (!f.empty() && !h.empty() && f != h)
-    throw Error(where + ": the file's header says '" + header_unit + "', the identification file says '" + field_unit + "'");
-  const std::string u = !f.empty() ? f : !h.empty() ? h : (torque ? "N*m" : "N");
-  if (!torque && u == "N") return 1.0;
-  if (torque && u == "N*m") return 1.0;
-  if (torque && u == "N*mm") return 1e-3;
-  throw Error(where + ": unit '" + u + "' is not " + (torque ? "N*m or N*mm" : "N"));
-}
-
-std::string missing_column(const TimeSeries& s, const std::string& path, const std::string& field, const std::string& column) {
-  std::string names;
-  for (const auto& c : s.columns) names += (names.empty() ? "" : ", ") + c.name;
-  return path + ": column '" + column + "' (head_load." + field + ") does not exist; the file has: " + names;
-}
-
-}  // namespace
 
 void add_fixture_markers(const Identification& id, Model& model) {
   const auto& q = id.quasi_static;
@@ -77,10 +42,8 @@ void add_fixture_markers(const Identification& id, Model& model) {
   }
 }
 
-MeasuredData load_marker_data(const Identification& id) {
+MeasuredData marker_data(const Identification& id, const MarkerTrajectories& trc) {
   const auto& q = id.quasi_static;
-  require_file(q.marker_file, id.origin, "markers.file");
-  const io::MarkerTrajectories trc = io::read_trc(q.marker_file);
   if (trc.frames() < 3) throw Error(q.marker_file + ": fewer than 3 frames");
   const double first = trc.time_s.front(), last = trc.time_s.back();
   if (id.window_start_s < first - 1e-9 || id.window_end_s > last + 1e-9)
@@ -118,41 +81,8 @@ MeasuredData load_marker_data(const Identification& id) {
   return d;
 }
 
-TimeSeries read_head_load_file(const Identification& id) {
+std::shared_ptr<const HeadLoad> measured_head_load(const Identification& id, const TimeSeries& s, double t0) {
   const auto& q = id.quasi_static;
-  require_file(q.load_file, id.origin, "head_load.file");
-  TimeSeries raw;
-  if (is_storage_file(q.load_file)) {
-    if (q.load_time_column != "time")
-      throw Error(id.origin + ": head_load.time_column: a storage file's time column is 'time', not '" + q.load_time_column + "'");
-    raw = io::read_sto(q.load_file);
-  } else {
-    raw = io::read_csv_time_series(q.load_file, q.load_time_column);
-  }
-  TimeSeries out;
-  out.time_s = raw.time_s;
-  const struct { const char* field; const std::string& column; const std::string& unit; bool torque; const char* name; } cols[] = {
-      {"force_x", q.force_x_column, q.force_unit, false, "force_x"},
-      {"force_y", q.force_y_column, q.force_unit, false, "force_y"},
-      {"torque_z", q.torque_z_column, q.torque_unit, true, "torque_z"}};
-  for (const auto& c : cols) {
-    const int k = raw.find(c.column);
-    if (k < 0) throw Error(missing_column(raw, q.load_file, c.field, c.column));
-    const double f = si_factor(c.unit, raw.columns[k].unit, c.torque,
-                               q.load_file + ": column '" + c.column + "' (head_load." + c.field + ")");
-    std::vector<double> v = raw.columns[k].values;
-    for (double& x : v) x *= f;
-    out.columns.push_back({c.name, c.torque ? "N*m" : "N", v});
-  }
-  if (out.rows() < 1) throw Error(q.load_file + ": no samples");
-  return out;
-}
-
-double fixed_base_start_time_s(const Identification& id) { return read_head_load_file(id).time_s.front(); }
-
-std::shared_ptr<const HeadLoad> load_head_load(const Identification& id, double t0) {
-  const auto& q = id.quasi_static;
-  const TimeSeries s = read_head_load_file(id);
   if (s.time_s.front() > t0 + 1e-9 || s.time_s.back() < id.window_end_s - 1e-9)
     throw Error(fmt::format("{}: the head load record [{}, {}] s of {} does not cover the simulated span [{}, {}] s "
                             "(simulation start to window.end_s)",

@@ -28,6 +28,7 @@
 #include "ahtsim/identify/identification.h"
 #include "ahtsim/model/model.h"
 #include "ahtsim/motion/head_load.h"
+#include "ahtsim/motion/marker_trajectories.h"
 #include "ahtsim/numerics/time_series.h"
 
 namespace ahtsim::identify {
@@ -39,21 +40,14 @@ struct MeasuredData;
 void add_fixture_markers(const Identification& id, Model& model);
 
 /// The measured marker coordinates (m, lab frame = model ground) of every marker channel, in
-/// the window. Throws for a missing file or marker, a window outside the record or a missing
-/// sample inside it (naming file, marker, frame and time).
-MeasuredData load_marker_data(const Identification& id);
+/// the window, from the marker file's trajectories `trc`. Throws for a missing marker, a
+/// window outside the record or a missing sample inside it (naming file, marker, frame and time).
+MeasuredData marker_data(const Identification& id, const MarkerTrajectories& trc);
 
-/// The head load file read into SI columns force_x [N], force_y [N], torque_z [N*m] on the
-/// recording's clock. CSV (io/csv_file.h, units from the header or the identification file)
-/// or OpenSim .sto (units from the identification file). Throws naming file and column.
-TimeSeries read_head_load_file(const Identification& id);
-
-/// The head load on the simulation clock (recording time − t0_s), checked to cover
-/// [t0_s, window end].
-std::shared_ptr<const HeadLoad> load_head_load(const Identification& id, double t0_s);
-
-/// The simulation's t = 0 on the recording clock when the torso is fixed: the load's first sample.
-double fixed_base_start_time_s(const Identification& id);
+/// The head load on the simulation clock (recording time − t0_s) from the head-load file's
+/// SI columns force_x [N], force_y [N], torque_z [N*m] (io/identification_inputs.h reads
+/// them), checked to cover [t0_s, window end].
+std::shared_ptr<const HeadLoad> measured_head_load(const Identification& id, const TimeSeries& load, double t0_s);
 
 /// Model marker coordinates (m, ground) for every marker channel of `channels` at the times
 /// `sim_times_s` (simulation clock), from the run's base_x, base_y, base_pitch and coordinate

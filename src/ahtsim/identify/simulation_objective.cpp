@@ -2,33 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include <fmt/format.h>
 
 #include "ahtsim/error.h"
-#include "ahtsim/io/base_motion_storage.h"
-#include "ahtsim/io/imu_csv.h"
-#include "ahtsim/io/model_file.h"
 #include "ahtsim/identify/quasi_static.h"
 #include "ahtsim/model/fields.h"
 #include "ahtsim/numerics/resample.h"
+#include "ahtsim/numerics/time_window.h"
 
 namespace ahtsim::identify {
-void require_file(const std::string& path, const std::string& origin, const std::string& key) {
-  if (!std::filesystem::is_regular_file(path))
-    throw Error(origin + ": " + key + ": data file '" + path + "' does not exist");
-}
-
 namespace {
 
-MeasuredData load_data(const Identification& id) {
-  require_file(id.data_file, id.origin, "data.file");
-  io::ImuCsvMapping mapping;
-  mapping.time_column = id.time_column;
-  mapping.time_unit = id.time_unit;
-  for (const Channel& c : id.channels) mapping.columns.push_back({c.file_column, c.name, c.unit, c.negate});
-  TimeSeries series = io::read_imu_csv(id.data_file, mapping);
+MeasuredData measured_channels(const Identification& id, TimeSeries series) {
   MeasuredData d;
   d.original_rate_hz = series.rows() >= 2 ? (series.rows() - 1) / (series.time_s.back() - series.time_s.front()) : 0.0;
   d.resampling = "none";
@@ -42,7 +28,7 @@ MeasuredData load_data(const Identification& id) {
     series = std::move(resampled);
     d.recording_time_s = recording_times;
   }
-  series = io::select_time_window(series, id.window_start_s, id.window_end_s, id.data_file + " (window of " + id.origin + ")");
+  series = select_time_window(series, id.window_start_s, id.window_end_s, id.data_file + " (window of " + id.origin + ")");
   d.time_s = series.time_s;
   d.sample_rate_hz = series.rows() >= 2 ? (series.rows() - 1) / (series.time_s.back() - series.time_s.front()) : 0.0;
   for (const Channel& c : id.channels) {
@@ -88,15 +74,7 @@ std::vector<double> SimulationObjective::magnitude(const std::vector<std::vector
   return m;
 }
 
-std::shared_ptr<const SplineBaseMotion> load_base_motion(const Identification& id) {
-  require_file(id.base_motion_file, id.origin, "base_motion.file");
-  TimeSeries poses;
-  try {  // the reader of `ahtsim simulate --base-motion` (CSV, or .mot/.sto with inDegrees honoured)
-    poses = io::read_planar_pose(id.base_motion_file, id.base_columns,
-                                 io::parse_base_motion_format(id.base_format, "base_motion.format"));
-  } catch (const Error& e) {
-    throw Error(id.origin + ": base_motion: " + e.what());
-  }
+std::shared_ptr<const SplineBaseMotion> measured_base_motion(const Identification& id, const TimeSeries& poses) {
   if (id.base_cutoff_hz)
     return std::make_shared<SplineBaseMotion>(SplineBaseMotion::with_cutoff(poses, *id.base_cutoff_hz, id.base_motion_file));
   return std::make_shared<SplineBaseMotion>(SplineBaseMotion::with_lambda(poses, *id.base_smoothing_lambda, id.base_motion_file));
@@ -158,7 +136,7 @@ SimulatedChannels SimulationObjective::simulate_model(const Model& model) const 
     rec.columns.push_back({c.name, "", std::vector<double>(rec.time_s.size())});
     for (size_t i = 0; i < rec.time_s.size(); ++i)
       rec.columns[0].values[i] = interpolate(s.time_s, s.columns[k].values, rec.time_s[i] - t0);
-    const TimeSeries resampled = io::select_time_window(resample(rec, *id_.resample_hz, id_.data_file), id_.window_start_s,
+    const TimeSeries resampled = select_time_window(resample(rec, *id_.resample_hz, id_.data_file), id_.window_start_s,
                                                         id_.window_end_s, id_.data_file);
     if (resampled.rows() != data_.time_s.size())
       throw Error(id_.origin + ": internal: resampled simulation has " + std::to_string(resampled.rows()) + " samples, data " +
@@ -195,10 +173,10 @@ bool SimulationObjective::residuals_of(const SimulatedChannels& sim, std::vector
   return true;
 }
 
-SimulationObjective prepare_objective(const Identification& id) {
+SimulationObjective prepare_objective(const Identification& id, const IdentificationInputs& inputs) {
   SimulationObjective o;
   o.id_ = id;
-  o.model_ = io::load_model(id.model);
+  o.model_ = inputs.model;
   for (const auto& [name, value] : id.sets) {
     try {
       set_value(o.model_, name, value);
@@ -215,22 +193,23 @@ SimulationObjective prepare_objective(const Identification& id) {
   }
   if (id.objective == ObjectiveKind::kMarkerDistance) add_fixture_markers(id, o.model_);
   if (!id.base_motion_file.empty() || id.objective != ObjectiveKind::kMarkerDistance) {
-    o.base_ = load_base_motion(id);
+    o.base_ = measured_base_motion(id, inputs.base_poses);
     o.drive_ = o.base_;
     o.t0_ = o.base_->start_time_s();
     o.base_description_ = o.base_->describe();
   } else {  // Eq. 4.8 with the torso fixed: t = 0 at the load's first sample
     const auto& p = id.quasi_static.fixed_base_pose;
     o.drive_ = std::make_shared<FixedBaseMotion>(PlanarPose{p[0], p[1], p[2]});
-    o.t0_ = fixed_base_start_time_s(id);
+    if (inputs.head_load.rows() < 1) throw Error(id.quasi_static.load_file + ": no samples");
+    o.t0_ = inputs.head_load.time_s.front();
     o.base_description_ = fmt::format("torso fixed at x = {:g} m, y = {:g} m, pitch = {:g} rad", p[0], p[1], p[2]);
   }
   if (id.objective == ObjectiveKind::kMarkerDistance) {
-    o.data_ = load_marker_data(id);
-    o.head_load_ = load_head_load(id, o.t0_);
+    o.data_ = marker_data(id, inputs.markers);
+    o.head_load_ = measured_head_load(id, inputs.head_load, o.t0_);
     o.base_description_ += "; " + o.head_load_->describe();
   } else {
-    o.data_ = load_data(id);
+    o.data_ = measured_channels(id, inputs.recording);
   }
   const double t0 = o.t0_;
   if (id.window_start_s < t0)

@@ -17,9 +17,10 @@
 // The period's frequency f is the file's shake_frequency_hz, or else the mean frequency of the
 // measured base motion's fore-aft position over the window (its upward mean crossings).
 //
-// prepare_objective() loads and checks everything (model, parameter names, base motion, data
-// file, columns, window) and runs one simulation at the first start, so that a bad file fails
-// before any fitting starts or any output is written.
+// prepare_objective() takes the files' contents already read (IdentificationInputs, read by
+// io/identification_inputs.h), checks everything against the identification (parameter names,
+// base motion, channels, window) and runs one simulation at the first start, so that a bad
+// file fails before any fitting starts or any output is written.
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,10 +29,25 @@
 #include "ahtsim/identify/identification.h"
 #include "ahtsim/identify/residual_function.h"
 #include "ahtsim/model/model.h"
+#include "ahtsim/motion/marker_trajectories.h"
 #include "ahtsim/motion/spline_base_motion.h"
 #include "ahtsim/numerics/time_series.h"
 
 namespace ahtsim::identify {
+
+/// What the files of an identification hold, read but not yet checked against it.
+struct IdentificationInputs {
+  Model model;  ///< the identification's `model`, before its `set` values
+  /// Measured planar base poses (columns x m, y m, pitch rad); no rows when the
+  /// identification has no [base_motion] (the marker objective's fixed torso).
+  TimeSeries base_poses;
+  /// The IMU recording: one column per Identification::channels entry, named after the
+  /// channel, in SI units (Eq. 3.2, Eq. 5.2).
+  TimeSeries recording;
+  MarkerTrajectories markers;  ///< the measured head markers (Eq. 4.8)
+  /// The measured head load (Eq. 4.8): columns force_x, force_y (N) and torque_z (N*m).
+  TimeSeries head_load;
+};
 
 /// The measured channels in the window (SI units, after resampling), on the recording's clock.
 struct MeasuredData {
@@ -89,7 +105,7 @@ class SimulationObjective final : public ResidualFunction {
   /// |a| of simulated channels (Eq. 5.2), over every sample.
   static std::vector<double> magnitude(const std::vector<std::vector<double>>& channels);
 
-  friend SimulationObjective prepare_objective(const Identification& id);
+  friend SimulationObjective prepare_objective(const Identification& id, const IdentificationInputs& inputs);
 
  private:
   SimulationObjective() = default;
@@ -111,14 +127,12 @@ class SimulationObjective final : public ResidualFunction {
   double period_frequency_hz_ = 0.0;
 };
 
-/// Throws ahtsim::Error "origin: key: data file 'path' does not exist" unless `path` is a file.
-void require_file(const std::string& path, const std::string& origin, const std::string& key);
+/// Checks everything; throws ahtsim::Error naming the file and field.
+SimulationObjective prepare_objective(const Identification& id, const IdentificationInputs& inputs);
 
-/// Loads and checks everything; throws ahtsim::Error naming the file and field.
-SimulationObjective prepare_objective(const Identification& id);
-
-/// The measured base motion of an identification (the spline of SPEC §5.1).
-std::shared_ptr<const SplineBaseMotion> load_base_motion(const Identification& id);
+/// The measured base motion of an identification: its base poses smoothed by the spline of
+/// SPEC §5.1 (the identification's cutoff or smoothing λ).
+std::shared_ptr<const SplineBaseMotion> measured_base_motion(const Identification& id, const TimeSeries& base_poses);
 
 /// Mean frequency (Hz) of a signal from its upward crossings of its mean; 0 when it
 /// crosses fewer than twice.

@@ -1,6 +1,7 @@
 #pragma once
-// OpenSim ExternalForces (io/osim/external_loads_file.h) bound to a model and their data,
-// and applied as OpenSim 4's ExternalForce::computeForce applies them:
+// OpenSim ExternalForces bound to a model and their data (by io/external_loads_binding.h,
+// from io/osim/external_loads_file.h), and applied as OpenSim 4's ExternalForce::computeForce
+// applies them:
 //   - each force, point and torque component is a function of time through the data file's
 //     samples, as ExternalForce::extendConnectToModel builds it: one sample → a constant,
 //     two or three → piecewise linear, four or more → an interpolating natural cubic GCV
@@ -24,11 +25,10 @@
 #include <vector>
 
 #include "ahtsim/engine/simbody/simbody_system.h"
-#include "ahtsim/io/osim/external_loads_file.h"
 #include "ahtsim/model/model.h"
 #include "ahtsim/numerics/time_series.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::inverse {
 
 /// A model frame: a body index, or −1 for ground (a model without a body named "ground").
 using FrameIndex = int;
@@ -55,18 +55,9 @@ struct ExternalLoadSet {
   std::vector<std::string> notes;
 };
 
-/// Binds `setup` to `model` and `data` (the datafile's columns; `data_origin` names it in
-/// messages). Throws ahtsim::Error naming the file, the ExternalForce and the value for an
-/// unknown body or frame and for an identifier that does not select exactly three columns.
-ExternalLoadSet bind_external_loads(const Model& model, const io::osim::ExternalLoadsSetup& setup,
-                                    const TimeSeries& data, const std::string& data_origin);
-
-/// Reads the ExternalLoads file and its datafile (io/sto_file) and binds them.
-ExternalLoadSet read_external_loads_for(const Model& model, const std::string& loads_path, const std::string& run_folder);
-
 /// Adds the loads at time `t` (state realized to Position at least) to `body_forces`
 /// (Simbody's rigid-body force vector, spatial forces in ground).
 void apply_external_loads(const ExternalLoadSet& set, const SimbodySystem& sys, const SimTK::State& s, double t,
                           SimTK::Vector_<SimTK::SpatialVec>& body_forces);
 
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::inverse

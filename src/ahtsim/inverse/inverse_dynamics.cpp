@@ -21,7 +21,7 @@
 #include "ahtsim/inverse/external_loads.h"
 #include "ahtsim/inverse/model_coordinates.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::inverse {
 namespace {
 using namespace SimTK;
 
@@ -204,4 +204,4 @@ IdSolution solve_inverse_dynamics(const Model& model, const TimeSeries& coordina
   return out;
 }
 
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::inverse

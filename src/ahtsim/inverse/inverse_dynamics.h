@@ -36,7 +36,7 @@
 #include "ahtsim/model/model.h"
 #include "ahtsim/numerics/time_series.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::inverse {
 
 struct ExternalLoadSet;
 
@@ -74,4 +74,4 @@ struct PreparedCoordinates {
 };
 PreparedCoordinates prepare_coordinates(const TimeSeries& coordinates, double lowpass_cutoff_hz);
 
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::inverse

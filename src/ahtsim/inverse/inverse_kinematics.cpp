@@ -13,11 +13,11 @@
 #include "ahtsim/motion/base_motion.h"
 #include "ahtsim/inverse/model_coordinates.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::inverse {
 namespace {
 using namespace SimTK;
 
-std::vector<size_t> frames_in_range(const io::MarkerTrajectories& m, const IkProblem& p) {
+std::vector<size_t> frames_in_range(const MarkerTrajectories& m, const IkProblem& p) {
   std::vector<size_t> out;
   const double eps = 1e-9;
   for (size_t f = 0; f < m.frames(); ++f)
@@ -35,7 +35,7 @@ struct TrackedMarker {
 
 class Tracker {
  public:
-  Tracker(const Model& model, const io::MarkerTrajectories& data, const IkProblem& p, double first_time_s)
+  Tracker(const Model& model, const MarkerTrajectories& data, const IkProblem& p, double first_time_s)
       : model_(model), data_(data), sys_(model, base_), coords_(model_coordinates(model)) {
     state_ = sys_.make_state(model, first_time_s);
     sys_.system.realize(state_, Stage::Time);
@@ -141,7 +141,7 @@ class Tracker {
   }
 
   const Model& model_;
-  const io::MarkerTrajectories& data_;
+  const MarkerTrajectories& data_;
   FixedBaseMotion base_;
   SimbodySystem sys_;
   std::vector<CoordinateSlot> coords_;
@@ -155,7 +155,7 @@ class Tracker {
 
 }  // namespace
 
-IkSolution solve_inverse_kinematics(const Model& model, const io::MarkerTrajectories& data, const IkProblem& p,
+IkSolution solve_inverse_kinematics(const Model& model, const MarkerTrajectories& data, const IkProblem& p,
                                     const std::function<void(size_t, size_t)>& progress) {
   const std::vector<size_t> frames = frames_in_range(data, p);
   Tracker tracker(model, data, p, data.time_s[frames.front()]);
@@ -173,4 +173,4 @@ IkSolution solve_inverse_kinematics(const Model& model, const io::MarkerTrajecto
   return out;
 }
 
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::inverse

@@ -24,11 +24,11 @@
 #include <string>
 #include <vector>
 
-#include "ahtsim/io/trc_file.h"
+#include "ahtsim/motion/marker_trajectories.h"
 #include "ahtsim/model/model.h"
 #include "ahtsim/numerics/time_series.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::inverse {
 
 struct IkCoordinateGoal {
   std::string coordinate;
@@ -61,8 +61,8 @@ struct IkSolution {
 
 /// Throws ahtsim::Error if no marker can be tracked, a weighted marker or coordinate is not in
 /// the model, or the Assembler fails on a frame (naming the frame and time).
-IkSolution solve_inverse_kinematics(const Model& model, const io::MarkerTrajectories& markers,
+IkSolution solve_inverse_kinematics(const Model& model, const MarkerTrajectories& markers,
                                     const IkProblem& problem,
                                     const std::function<void(size_t, size_t)>& progress = {});
 
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::inverse

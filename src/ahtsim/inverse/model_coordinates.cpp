@@ -1,6 +1,6 @@
 #include "ahtsim/inverse/model_coordinates.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::inverse {
 
 std::vector<CoordinateSlot> model_coordinates(const Model& model) {
   std::vector<CoordinateSlot> out;
@@ -21,4 +21,4 @@ void set_coordinate(const SimbodySystem& sys, SimTK::State& s, const CoordinateS
   sys.joint_mobods[c.joint].setOneU(s, c.index, u);
 }
 
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::inverse

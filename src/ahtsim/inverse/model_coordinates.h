@@ -11,7 +11,7 @@
 #include "ahtsim/engine/simbody/simbody_system.h"
 #include "ahtsim/model/model.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::inverse {
 
 struct CoordinateSlot {
   std::string name;
@@ -27,4 +27,4 @@ std::vector<CoordinateSlot> model_coordinates(const Model& model);
 double coordinate_value(const SimbodySystem& sys, const SimTK::State& s, const CoordinateSlot& c);
 void set_coordinate(const SimbodySystem& sys, SimTK::State& s, const CoordinateSlot& c, double q, double u);
 
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::inverse

@@ -7,7 +7,12 @@
 
 #include "ahtsim/io/csv_file.h"
 
-namespace ahtsim::identify {
+namespace ahtsim::io {
+
+using identify::ChannelMetrics;
+using identify::Identifiability;
+using identify::IdentificationResult;
+
 namespace {
 
 using nlohmann::json;
@@ -168,4 +173,4 @@ std::string format_channels_csv(const IdentificationResult& r) {
   return io::format_csv(s);
 }
 
-}  // namespace ahtsim::identify
+}  // namespace ahtsim::io

@@ -9,11 +9,11 @@
 
 #include "ahtsim/identify/identification_result.h"
 
-namespace ahtsim::identify {
+namespace ahtsim::io {
 
-std::string format_result_json(const IdentificationResult& r);
-void print_result_table(std::ostream& out, const IdentificationResult& r);
+std::string format_result_json(const identify::IdentificationResult& r);
+void print_result_table(std::ostream& out, const identify::IdentificationResult& r);
 /// measured and simulated (first start, optimum) channels on the data times, as CSV.
-std::string format_channels_csv(const IdentificationResult& r);
+std::string format_channels_csv(const identify::IdentificationResult& r);
 
-}  // namespace ahtsim::identify
+}  // namespace ahtsim::io

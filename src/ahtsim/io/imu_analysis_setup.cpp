@@ -8,7 +8,7 @@
 #include "ahtsim/io/relative_path.h"
 #include "ahtsim/io/toml_table.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::io {
 namespace {
 
 double finite(io::TomlTable& t, const std::string& key, double fallback, bool positive) {
@@ -26,7 +26,7 @@ void read_window(io::TomlTable& t, io::ImuCsvMapping& m) {
   t.reject_unknown_keys();
 }
 
-void read_spectrum(io::TomlTable& t, ImuAnalysisOptions& o) {
+void read_spectrum(io::TomlTable& t, analysis::ImuAnalysisOptions& o) {
   if (auto band = t.numbers("band_hz")) {
     if (band->size() != 2 || !((*band)[0] > 0) || !((*band)[1] > (*band)[0]) || !std::isfinite((*band)[1]))
       t.fail("band_hz", "must be [low, high] with 0 < low < high (Hz)");
@@ -85,4 +85,4 @@ void write_into_folder(ImuAnalyzeSettings& s, const std::string& folder) {
   s.html_path = (std::filesystem::path(folder) / "imu-analysis.html").string();
 }
 
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::io

@@ -25,9 +25,19 @@
 #include <optional>
 #include <string>
 
-#include "ahtsim/tools/imu_analyze_tool.h"
+#include "ahtsim/analysis/imu_analysis.h"
+#include "ahtsim/io/imu_csv.h"
 
-namespace ahtsim::tools {
+namespace ahtsim::io {
+
+/// What one `ahtsim imu analyze` run reads, computes and writes (tools/imu_analyze_tool.h).
+struct ImuAnalyzeSettings {
+  std::string recording;  ///< CSV file
+  ImuCsvMapping mapping;
+  analysis::ImuAnalysisOptions options;
+  std::string json_path;  ///< empty: no JSON file
+  std::string html_path;  ///< empty: no page
+};
 
 struct ImuAnalysisSetup {
   std::string name;
@@ -41,4 +51,4 @@ ImuAnalysisSetup read_imu_analysis_setup(const std::string& path);
 /// Points the settings' JSON and page at FOLDER/imu-analysis.json and FOLDER/imu-analysis.html.
 void write_into_folder(ImuAnalyzeSettings& settings, const std::string& folder);
 
-}  // namespace ahtsim::tools
+}  // namespace ahtsim::io

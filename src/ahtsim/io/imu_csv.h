@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "ahtsim/numerics/time_series.h"
+#include "ahtsim/numerics/time_window.h"
 
 namespace ahtsim::io {
 
@@ -67,9 +68,5 @@ TimeSeries parse_imu_csv(const std::string& text, const std::string& origin,
 /// Reads an IMU recording from a CSV file (see above).
 TimeSeries read_imu_csv(const std::string& path, const ImuCsvMapping& mapping);
 
-/// The rows of `series` with start_s ≤ t ≤ end_s; throws ahtsim::Error naming `origin` for an
-/// empty or reversed window or one outside [t_first, t_last].
-TimeSeries select_time_window(const TimeSeries& series, std::optional<double> start_s,
-                              std::optional<double> end_s, const std::string& origin);
 
 }  // namespace ahtsim::io

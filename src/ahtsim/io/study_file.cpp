@@ -5,6 +5,7 @@
 
 #include "ahtsim/error.h"
 #include "ahtsim/io/atomic_file.h"
+#include "ahtsim/io/model_file.h"
 #include "ahtsim/io/relative_path.h"
 #include "ahtsim/io/shaker_file.h"
 #include "ahtsim/io/toml_table.h"
@@ -109,5 +110,9 @@ study::Study parse_study(const std::string& text, const std::string& origin) {
 }
 
 study::Study read_study_file(const std::string& path) { return parse_study(read_text_file(path), path); }
+
+study::PreparedStudy prepare_study(const study::Study& study) {
+  return study::prepare_study(study, load_model(study.model), load_shaker(study.shaker));
+}
 
 }  // namespace ahtsim::io

@@ -21,10 +21,15 @@
 #include <string>
 
 #include "ahtsim/study/study.h"
+#include "ahtsim/study/trial.h"
 
 namespace ahtsim::io {
 
 study::Study parse_study(const std::string& toml_text, const std::string& origin);
 study::Study read_study_file(const std::string& path);
+
+/// The study prepared against its model and shaker, loaded from its `model` and `shaker`
+/// fields (a shipped name or a file, io/model_file.h and io/shaker_file.h).
+study::PreparedStudy prepare_study(const study::Study& study);
 
 }  // namespace ahtsim::io

@@ -141,12 +141,6 @@ void check_writable(const MarkerTrajectories& d) {
 
 }  // namespace
 
-int MarkerTrajectories::find(const std::string& name) const {
-  for (size_t i = 0; i < marker_names.size(); ++i)
-    if (marker_names[i] == name) return static_cast<int>(i);
-  return -1;
-}
-
 double metres_per_unit(const std::string& units, const std::string& origin) {
   if (units == "mm") return 1e-3;
   if (units == "cm") return 1e-2;

@@ -14,29 +14,11 @@
 // A missing marker is three empty fields (or a short line): it reads as NaN. Coordinates are
 // converted to metres on read from the file's Units (mm, cm or m) and written in the units
 // asked for. Errors are ahtsim::Error "file:line: what 'text'".
-#include <array>
 #include <string>
-#include <vector>
+
+#include "ahtsim/motion/marker_trajectories.h"
 
 namespace ahtsim::io {
-
-struct MarkerTrajectories {
-  double data_rate_hz = 0.0;
-  double camera_rate_hz = 0.0;
-  double orig_data_rate_hz = 0.0;
-  int orig_data_start_frame = 1;
-  int orig_num_frames = 0;
-  std::string units = "m";  ///< the file's Units; positions below are always metres
-  std::vector<std::string> marker_names;
-  std::vector<int> frame_numbers;
-  std::vector<double> time_s;
-  /// positions_m[frame][marker] in metres, in the file's (lab) axes; NaN when missing.
-  std::vector<std::vector<std::array<double, 3>>> positions_m;
-
-  size_t frames() const { return time_s.size(); }
-  /// Index of the marker with this name, or -1.
-  int find(const std::string& name) const;
-};
 
 /// Metres per unit of a TRC Units field ("mm", "cm", "m"); throws for anything else.
 double metres_per_unit(const std::string& units, const std::string& origin);

@@ -1,7 +1,6 @@
 #include "ahtsim/report/html_page.h"
 
-#include "ahtsim/error.h"
-#include "ahtsim/io/embedded_files.h"
+#include "ahtsim/report/chart_js.h"
 
 namespace ahtsim::report {
 
@@ -46,8 +45,6 @@ void HtmlPage::details(const std::string& summary, const std::string& text) {
 }
 
 std::string HtmlPage::render() const {
-  const io::EmbeddedFile* js = io::find_embedded("javascript", "chart.min");
-  if (!js) throw Error("this ahtsim was built without Chart.js (Debian package libjs-chart.js)");
   std::string script = "const charts = [\n";
   for (const auto& c : charts_) script += "  [\"" + c.id + "\", " + c.config_json + "],\n";
   script += R"js(];
@@ -78,7 +75,7 @@ document.body.dataset.chartsExpected = charts.map(c => c[0]).join(',');
          "th{background:#f3f3f3}.caveat{background:#fff4e5;border-left:4px solid #e69500;padding:.6em 1em;margin:1em 0}"
          "figure{margin:1.2em 0}.chart{position:relative;height:380px}pre{background:#f7f7f7;padding:1em;overflow:auto;"
          "font-size:.85em}\n</style>\n<script>\n" +
-         std::string(js->text) + "\n</script>\n</head><body>\n<h1>" + escape_html(title_) + "</h1>\n" + body_ +
+         std::string(chart_js()) + "\n</script>\n</head><body>\n<h1>" + escape_html(title_) + "</h1>\n" + body_ +
          "<script>\n" + script + "</script>\n</body></html>\n";
 }
 

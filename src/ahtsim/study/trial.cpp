@@ -1,12 +1,11 @@
 #include "ahtsim/study/trial.h"
 
 #include <cmath>
+#include <utility>
 
 #include <fmt/format.h>
 
 #include "ahtsim/error.h"
-#include "ahtsim/io/model_file.h"
-#include "ahtsim/io/shaker_file.h"
 #include "ahtsim/model/fields.h"
 #include "ahtsim/model/validate.h"
 #include "ahtsim/shaker/arm_kinetics.h"
@@ -36,11 +35,11 @@ std::string to_string(TrialStatus s) {
   return "?";
 }
 
-PreparedStudy prepare_study(const Study& st) {
+PreparedStudy prepare_study(const Study& st, Model model, shaker::ShakerArm arm) {
   PreparedStudy p;
   p.study = st;
-  p.model = io::load_model(st.model);
-  p.arm = io::load_shaker(st.shaker);
+  p.model = std::move(model);
+  p.arm = std::move(arm);
   p.base_shake = st.shake.value_or(p.arm.arc_shake);
   for (const auto& v : st.random) {
     Distribution d = v.distribution;

@@ -31,9 +31,10 @@ struct PreparedStudy {
   Protocol protocol;
 };
 
-/// Throws ahtsim::Error naming the study file and the variable for an unknown name or a
-/// bad distribution.
-PreparedStudy prepare_study(const Study& study);
+/// Resolves `study` against its model and shaker arm, already loaded from the study's
+/// `model` and `shaker` (io/study_file.h loads both). Throws ahtsim::Error naming the study
+/// file and the variable for an unknown name or a bad distribution.
+PreparedStudy prepare_study(const Study& study, Model model, shaker::ShakerArm arm);
 
 enum class TrialStatus { kOk, kInvalidSample, kSolverFailed };
 std::string to_string(TrialStatus status);

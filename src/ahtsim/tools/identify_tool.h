@@ -1,29 +1,20 @@
 #pragma once
-// The identify tool (`ahtsim identify FILE`): prepare the objective (everything checked
-// before anything runs), fit from every start, assess the optimum, collect the curves.
+// The identify tool (`ahtsim identify FILE`): read the files the identification names
+// (io/identification_inputs.h), prepare the objective (everything checked before anything
+// runs), fit from every start and assess the optimum (identify/identification_run.h).
 // Outputs are written by io/identification_result_file.h.
-#include <functional>
-#include <string>
-
 #include "ahtsim/identify/identification_result.h"
+#include "ahtsim/identify/identification_run.h"
 #include "ahtsim/identify/simulation_objective.h"
 
-namespace ahtsim::identify {
+namespace ahtsim::tools {
+
+/// The objective of `id` with its files read; throws ahtsim::Error naming the file and field.
+identify::SimulationObjective prepare_objective(const identify::Identification& id);
 
 /// Fits and assesses; throws ahtsim::Error on bad input (before fitting).
-IdentificationResult run_identification(const Identification& id, const FitProgress& progress = nullptr,
-                                        int threads_override = 0);
+identify::IdentificationResult run_identification(const identify::Identification& id,
+                                                  const identify::FitProgress& progress = nullptr,
+                                                  int threads_override = 0);
 
-/// The same from a prepared objective (tests and benchmarks reuse one).
-IdentificationResult identify_with(const SimulationObjective& objective, const FitSettings& settings,
-                                   const FitProgress& progress = nullptr);
-
-/// A start reached the optimum when its F is within this fraction of the best start's F
-/// (starts that stop in another, worse minimum are listed but left out of the spread).
-inline constexpr double kOptimumTolerance = 0.01;
-bool reached_optimum(const FitResult& fit, const StartResult& start);
-
-/// Spread of each parameter over the starts that reached the optimum.
-std::vector<ParameterSpread> spread_over_starts(const FitResult& fit);
-
-}  // namespace ahtsim::identify
+}  // namespace ahtsim::tools

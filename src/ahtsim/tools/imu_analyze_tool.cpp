@@ -11,19 +11,19 @@
 namespace ahtsim::tools {
 namespace {
 
-std::string mean_sd(const CycleStatistic& s) {
+std::string mean_sd(const analysis::CycleStatistic& s) {
   if (s.values.empty()) return "-";
   const double sd = s.sd < 1e-9 * std::fabs(s.mean) ? 0.0 : s.sd;  // rounding noise of equal values
   return fmt::format("{:.4g} ± {:.3g}", s.mean, sd);
 }
 
-std::vector<Peak> as_marks(const CycleStatistic& s) {
+std::vector<Peak> as_marks(const analysis::CycleStatistic& s) {
   std::vector<Peak> out;
   for (size_t i = 0; i < s.values.size(); ++i) out.push_back({0, s.times_s[i], s.values[i], 0});
   return out;
 }
 
-std::string settings_line(const ImuAnalysis& a) {
+std::string settings_line(const analysis::ImuAnalysis& a) {
   std::string s = fmt::format("{} samples at {:.6g} Hz, t = {:.6g} … {:.6g} s", a.samples, a.sample_rate_hz, a.start_s, a.end_s);
   if (a.resampling)
     s += fmt::format(" (resampled: Kaiser-windowed sinc, zero-phase, cutoff {:.4g} Hz, passband to {:.4g} Hz, "
@@ -33,7 +33,7 @@ std::string settings_line(const ImuAnalysis& a) {
   return s;
 }
 
-std::string fundamental_line(const ImuAnalysis& a) {
+std::string fundamental_line(const analysis::ImuAnalysis& a) {
   return fmt::format("fundamental f0 = {:.4f} Hz (bin {:.4f} Hz, resolution {:.4g} Hz) from '{}', band [{:.3g}, {:.3g}] Hz, {} window",
                      a.fundamental.frequency_hz, a.fundamental.bin_frequency_hz,
                      a.channels.empty() ? 0.0 : a.channels.front().spectrum.resolution_hz, a.reference_channel,
@@ -41,7 +41,7 @@ std::string fundamental_line(const ImuAnalysis& a) {
                      a.options.window == SpectralWindow::kHann ? "Hann" : "rectangular");
 }
 
-std::string contact_line(const ImuAnalysis& a) {
+std::string contact_line(const analysis::ImuAnalysis& a) {
   const auto& c = a.options.contact;
   return fmt::format("contact peaks of |a| (from {}): height ≥ {:.4g} m/s^2, prominence ≥ {:.4g} m/s^2, ≥ {:.3g} s apart",
                      fmt::join(a.magnitude_channels, ", "), c.min_height, c.min_prominence, c.min_separation_s);
@@ -49,7 +49,7 @@ std::string contact_line(const ImuAnalysis& a) {
 
 }  // namespace
 
-ImuSummaryTable imu_summary_table(const ImuAnalysis& a) {
+ImuSummaryTable imu_summary_table(const analysis::ImuAnalysis& a) {
   ImuSummaryTable t;
   t.header = {"channel", "unit", "mean", "|x|_f0", "own peak (Hz)", "cycles", "max (mean ± sd)", "min (mean ± sd)"};
   for (const auto& c : a.channels)
@@ -64,7 +64,7 @@ ImuSummaryTable imu_summary_table(const ImuAnalysis& a) {
   return t;
 }
 
-std::string format_imu_analysis_text(const ImuAnalysis& a) {
+std::string format_imu_analysis_text(const analysis::ImuAnalysis& a) {
   const ImuSummaryTable t = imu_summary_table(a);
   std::vector<size_t> width(t.header.size());
   for (size_t i = 0; i < t.header.size(); ++i) width[i] = t.header[i].size();
@@ -88,7 +88,7 @@ std::string format_imu_analysis_text(const ImuAnalysis& a) {
   return out;
 }
 
-std::string format_imu_analysis_html(const ImuAnalysis& a) {
+std::string format_imu_analysis_html(const analysis::ImuAnalysis& a) {
   report::ImuReport r;
   r.title = "ahtsim IMU analysis: " + a.origin;
   r.paragraphs = {settings_line(a), fundamental_line(a),
@@ -122,15 +122,15 @@ std::string format_imu_analysis_html(const ImuAnalysis& a) {
     m.maxima_label = "contact peaks";
     r.channels.push_back(std::move(m));
   }
-  r.details = format_imu_analysis_json(a);
+  r.details = analysis::format_imu_analysis_json(a);
   return report::format_imu_report(r);
 }
 
-ImuAnalyzeRun run_imu_analyze(const ImuAnalyzeSettings& s) {
+ImuAnalyzeRun run_imu_analyze(const io::ImuAnalyzeSettings& s) {
   const TimeSeries recording = io::read_imu_csv(s.recording, s.mapping);
   ImuAnalyzeRun run;
-  run.analysis = analyze_imu(recording, s.options, s.recording);
-  const std::string json = format_imu_analysis_json(run.analysis);
+  run.analysis = analysis::analyze_imu(recording, s.options, s.recording);
+  const std::string json = analysis::format_imu_analysis_json(run.analysis);
   const std::string html = s.html_path.empty() ? "" : format_imu_analysis_html(run.analysis);
   if (!s.json_path.empty()) {
     io::create_parent_directories(s.json_path);

@@ -5,25 +5,17 @@
 #include <string>
 #include <vector>
 
-#include "ahtsim/io/imu_csv.h"
 #include "ahtsim/analysis/imu_analysis.h"
+#include "ahtsim/io/imu_analysis_setup.h"
 
 namespace ahtsim::tools {
 
-struct ImuAnalyzeSettings {
-  std::string recording;  ///< CSV file
-  io::ImuCsvMapping mapping;
-  ImuAnalysisOptions options;
-  std::string json_path;  ///< empty: no JSON file
-  std::string html_path;  ///< empty: no page
-};
-
 struct ImuAnalyzeRun {
-  ImuAnalysis analysis;
+  analysis::ImuAnalysis analysis;
   std::vector<std::string> written;
 };
 
-ImuAnalyzeRun run_imu_analyze(const ImuAnalyzeSettings& settings);
+ImuAnalyzeRun run_imu_analyze(const io::ImuAnalyzeSettings& settings);
 
 /// The summary table (one row per channel, then the acceleration magnitude), shared by the
 /// text output and the page.
@@ -31,12 +23,12 @@ struct ImuSummaryTable {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
 };
-ImuSummaryTable imu_summary_table(const ImuAnalysis& analysis);
+ImuSummaryTable imu_summary_table(const analysis::ImuAnalysis& analysis);
 
 /// Human-readable summary: the fundamental, the settings, and the table.
-std::string format_imu_analysis_text(const ImuAnalysis& analysis);
+std::string format_imu_analysis_text(const analysis::ImuAnalysis& analysis);
 
 /// The HTML page of an analysis (report/imu_report.h).
-std::string format_imu_analysis_html(const ImuAnalysis& analysis);
+std::string format_imu_analysis_html(const analysis::ImuAnalysis& analysis);
 
 }  // namespace ahtsim::tools

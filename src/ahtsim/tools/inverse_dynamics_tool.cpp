@@ -9,6 +9,7 @@
 
 #include "ahtsim/error.h"
 #include "ahtsim/io/atomic_file.h"
+#include "ahtsim/io/external_loads_binding.h"
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/io/sto_file.h"
 #include "ahtsim/inverse/external_loads.h"
@@ -26,7 +27,7 @@ IdToolRun run_id_tool(const IdToolSettings& st, const std::function<void(size_t,
     const std::string folder = std::filesystem::path(st.setup).parent_path().string();
     run.external_loads_path = *run.setup.external_loads_file;
     run.problem.external_loads =
-        std::make_shared<const ExternalLoadSet>(read_external_loads_for(run.model, *run.external_loads_path, folder));
+        std::make_shared<const inverse::ExternalLoadSet>(io::read_external_loads_for(run.model, *run.external_loads_path, folder));
   }
   if (st.coordinates) run.coordinates_path = *st.coordinates;
   else if (run.setup.coordinates_file) run.coordinates_path = *run.setup.coordinates_file;
@@ -38,7 +39,7 @@ IdToolRun run_id_tool(const IdToolSettings& st, const std::function<void(size_t,
   run.problem.time_range_s = run.setup.time_range_s;
   run.problem.forces_to_exclude = run.setup.forces_to_exclude;
   const TimeSeries q = read_coordinates_file(run.coordinates_path, run.model, run.setup.coordinates_in_degrees.value_or(true));
-  run.solution = solve_inverse_dynamics(run.model, q, run.problem, progress);
+  run.solution = inverse::solve_inverse_dynamics(run.model, q, run.problem, progress);
   return run;
 }
 
@@ -55,7 +56,7 @@ std::string format_id_report_json(const IdToolRun& run) {
   j["forces_to_exclude"] = run.problem.forces_to_exclude;
   j["external_loads_file"] = run.external_loads_path ? nlohmann::json(*run.external_loads_path) : nlohmann::json();
   nlohmann::json loads = nlohmann::json::array();
-  auto frame = [&](FrameIndex i) { return frame_name(run.model, i); };
+  auto frame = [&](inverse::FrameIndex i) { return inverse::frame_name(run.model, i); };
   if (run.problem.external_loads)
     for (const auto& l : run.problem.external_loads->loads) {
       nlohmann::json e = {{"name", l.name}, {"applied_to_body", frame(l.applied_to)}};
@@ -81,7 +82,7 @@ std::string format_id_report_json(const IdToolRun& run) {
 std::vector<std::string> describe_external_loads(const IdToolRun& run) {
   std::vector<std::string> out;
   if (!run.problem.external_loads) return out;
-  auto frame = [&](FrameIndex i) { return frame_name(run.model, i); };
+  auto frame = [&](inverse::FrameIndex i) { return inverse::frame_name(run.model, i); };
   auto cols = [](const std::array<std::string, 3>& c) { return c[0] + " " + c[1] + " " + c[2]; };
   for (const auto& l : run.problem.external_loads->loads) {
     std::string line = fmt::format("external force '{}' on {}:", l.name, frame(l.applied_to));

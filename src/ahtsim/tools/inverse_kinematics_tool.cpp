@@ -26,13 +26,13 @@ std::function<double(double)> from_file(const TimeSeries& q, const std::string& 
 }
 
 double default_value(const Model& model, const std::string& name) {
-  for (const auto& c : model_coordinates(model))
+  for (const auto& c : inverse::model_coordinates(model))
     if (c.name == name) return c.coordinate->default_value;
   throw Error(fmt::format("inverse kinematics: coordinate task '{}' names no coordinate of model '{}'", name, model.name));
 }
 
-IkProblem problem_of(const io::osim::IkSetup& setup, const Model& model) {
-  IkProblem p;
+inverse::IkProblem problem_of(const io::osim::IkSetup& setup, const Model& model) {
+  inverse::IkProblem p;
   p.accuracy = setup.accuracy;
   p.constraint_weight = setup.constraint_weight;
   p.time_range_s = setup.time_range_s;
@@ -73,11 +73,11 @@ IkToolRun run_ik_tool(const IkToolSettings& st, const std::function<void(size_t,
   if (run.motion_path.empty())
     throw Error(fmt::format("{}: no output_motion_file and no --out", st.setup));
   run.report_path = st.report.value_or(with_extension(run.motion_path, ".json"));
-  run.solution = solve_inverse_kinematics(run.model, run.markers, run.problem, progress);
+  run.solution = inverse::solve_inverse_kinematics(run.model, run.markers, run.problem, progress);
   return run;
 }
 
-IkErrorSummary summarise_errors(const IkSolution& s) {
+IkErrorSummary summarise_errors(const inverse::IkSolution& s) {
   IkErrorSummary out;
   out.frames = s.errors.size();
   for (const auto& e : s.errors) {

@@ -3,7 +3,7 @@
 // (io/osim/ik_setup_file.h): the model, the TRC markers, the IKTaskSet weights, the
 // coordinate tasks (default value, manual value, or from coordinate_file through a quintic
 // GCV spline, as OpenSim does), the time range and accuracy; solved by
-// solve_inverse_kinematics (inverse/inverse_kinematics.h). Outputs: the .mot (OpenSim's IK
+// inverse::solve_inverse_kinematics (inverse/inverse_kinematics.h). Outputs: the .mot (OpenSim's IK
 // format, degrees) and a JSON report of the per-frame marker errors.
 //
 // Markers: a marker is tracked when it is in the model, in the TRC and has an IKMarkerTask
@@ -28,9 +28,9 @@ struct IkToolSettings {
 struct IkToolRun {
   io::osim::IkSetup setup;
   Model model;
-  io::MarkerTrajectories markers;
-  IkProblem problem;
-  IkSolution solution;
+  MarkerTrajectories markers;
+  inverse::IkProblem problem;
+  inverse::IkSolution solution;
   std::string motion_path;
   std::string report_path;
 };
@@ -45,7 +45,7 @@ struct IkErrorSummary {
   double max_m = 0, max_time_s = 0;
   std::string max_marker;
 };
-IkErrorSummary summarise_errors(const IkSolution& solution);
+IkErrorSummary summarise_errors(const inverse::IkSolution& solution);
 
 std::string format_ik_report_json(const IkToolRun& run);
 /// Writes the .mot and the JSON report (atomically); returns their paths.

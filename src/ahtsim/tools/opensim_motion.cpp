@@ -9,7 +9,7 @@ namespace ahtsim::tools {
 namespace {
 
 bool is_rotational(const Model& model, const std::string& name) {
-  for (const auto& c : model_coordinates(model))
+  for (const auto& c : inverse::model_coordinates(model))
     if (c.name == name) return c.rotational;
   return false;
 }

@@ -107,7 +107,7 @@ std::string format_summary_json(const SimulateRun& run) {
   j["max_contact_force"] = r.peaks.contact_force_N;
   j["max_contact_force_time"] = r.peaks.contact_force_time_s;
   auto context = [&](const PeakContext& c) {
-    const PeakExplanation e = explain_peak(run.model, c);
+    const analysis::PeakExplanation e = analysis::explain_peak(run.model, c);
     json forces = json::object(), angles = json::object();
     for (const auto& [pair, f] : e.contacts_N) forces[pair] = f;
     size_t k = 0;

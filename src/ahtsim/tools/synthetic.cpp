@@ -9,6 +9,7 @@
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/base_motion_storage.h"
 #include "ahtsim/io/csv_file.h"
+#include "ahtsim/io/identification_inputs.h"
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/identify/quasi_static.h"
 #include "ahtsim/identify/simulation_objective.h"
@@ -16,7 +17,14 @@
 #include "ahtsim/model/fields.h"
 #include "ahtsim/study/sampling.h"
 
-namespace ahtsim::identify {
+namespace ahtsim::tools {
+
+using identify::Channel;
+using identify::Identification;
+using identify::ObjectiveKind;
+using identify::QuasiStaticInputs;
+using identify::SyntheticRecipe;
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -74,7 +82,7 @@ TimeSeries synthetic_recording(const Identification& id) {
       throw Error(id.origin + ": synthetic.truth / set: " + e.what());
     }
   }
-  const auto base = load_base_motion(truth);
+  const auto base = identify::measured_base_motion(truth, io::read_base_poses(truth));
   EngineChoice choice = choose_engine(id.engine, model, IntegratorKind::kCpodes);
   Protocol protocol;
   protocol.settle_duration_s = model.initial_state.settle_duration_s;
@@ -98,7 +106,7 @@ TimeSeries synthetic_recording(const Identification& id) {
     std::vector<double> v(n);
     const double sign = ch.negate ? -1.0 : 1.0;  // the file holds minus the channel
     for (size_t i = 0; i < n; ++i)
-      v[i] = sign * (interpolate(run.series.time_s, run.series.columns[k].values, out.time_s[i] - t0) + noise[i]);
+      v[i] = sign * (identify::interpolate(run.series.time_s, run.series.columns[k].values, out.time_s[i] - t0) + noise[i]);
     out.columns.push_back({ch.file_column, run.series.columns[k].unit == "m/s^2" ? "m/s^2" : run.series.columns[k].unit, v});
   }
   return out;
@@ -141,14 +149,14 @@ std::vector<std::string> write_synthetic_quasi_static(const Identification& id) 
         throw Error(id.origin + ": synthetic.truth / set: " + e.what());
       }
     }
-  add_fixture_markers(id, model);
+  identify::add_fixture_markers(id, model);
   EngineChoice choice = choose_engine(id.engine, model, IntegratorKind::kCpodes);
   Protocol protocol;
   protocol.settle_duration_s = model.initial_state.settle_duration_s;
   protocol.duration_s = load.time_s.back();
   protocol.output_step_s = id.output_step_s;
   protocol.window_end_s = protocol.duration_s;
-  protocol.head_load = load_head_load(id, 0.0);
+  protocol.head_load = identify::measured_head_load(id, io::read_head_load(id), 0.0);
   SolverOptions solver;
   solver.accuracy = id.accuracy;
   const RunResult run = choice.engine->run(model, FixedBaseMotion(PlanarPose{q.fixed_base_pose[0], q.fixed_base_pose[1], q.fixed_base_pose[2]}),
@@ -163,7 +171,7 @@ std::vector<std::string> write_synthetic_quasi_static(const Identification& id) 
       xyz.push_back(c);
     }
   const std::vector<std::vector<double>> pos = simulated_marker_channels(model, run.series, xyz, load.time_s);
-  io::MarkerTrajectories trc;
+  MarkerTrajectories trc;
   trc.data_rate_hz = trc.camera_rate_hz = trc.orig_data_rate_hz = r.rate_hz;
   trc.orig_num_frames = static_cast<int>(n);
   for (const auto& mk : q.markers) trc.marker_names.push_back(mk.trc);
@@ -199,4 +207,4 @@ std::vector<std::string> write_synthetic_data(const Identification& id) {
   return {id.base_motion_file, id.data_file};
 }
 
-}  // namespace ahtsim::identify
+}  // namespace ahtsim::tools

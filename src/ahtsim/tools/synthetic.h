@@ -17,14 +17,14 @@
 #include "ahtsim/identify/identification.h"
 #include "ahtsim/numerics/time_series.h"
 
-namespace ahtsim::identify {
+namespace ahtsim::tools {
 
 /// Columns x [m], y [m], pitch [rad] (io/csv_file.h's planar pose).
-TimeSeries synthetic_base_pose(const SyntheticRecipe& recipe);
+TimeSeries synthetic_base_pose(const identify::SyntheticRecipe& recipe);
 
 /// Columns named by each channel's file column, in SI units, on the recording's clock; the
 /// base motion file of `id` must exist (write synthetic_base_pose first).
-TimeSeries synthetic_recording(const Identification& id);
+TimeSeries synthetic_recording(const identify::Identification& id);
 
 /// Gaussian samples N(0, sd²), reproducible from (seed, stream).
 std::vector<double> gaussian_noise(unsigned long long seed, unsigned long long stream, size_t count, double sd);
@@ -33,12 +33,12 @@ std::vector<double> gaussian_noise(unsigned long long seed, unsigned long long s
 /// knots (columns named as [head_load] says, in its units), written first; then the model with
 /// the truth values, torso fixed, under that load: its markers sampled at rate_hz with
 /// Gaussian noise marker_noise_m (stream = channel index), as a TRC file in mm. Returns the paths.
-std::vector<std::string> write_synthetic_quasi_static(const Identification& id);
+std::vector<std::string> write_synthetic_quasi_static(const identify::Identification& id);
 
 /// Writes the base pose and the recording named by `id` (atomically, with a "SYNTHETIC"
 /// header naming the command; the pose as CSV, or as an OpenSim motion file in degrees when
 /// the base motion file is .mot/.sto — columns base_motion.columns or base_tx, base_ty, base_rz); returns the paths written. Throws ahtsim::Error without a
 /// [synthetic] section.
-std::vector<std::string> write_synthetic_data(const Identification& id);
+std::vector<std::string> write_synthetic_data(const identify::Identification& id);
 
-}  // namespace ahtsim::identify
+}  // namespace ahtsim::tools
