@@ -2,7 +2,7 @@
 // `ahtsim id SETUP.xml`: OpenSim's InverseDynamicsTool from its setup file
 // (io/osim/id_setup_file.h): the model, the coordinates file (degrees per its inDegrees
 // header, else per coordinates_in_degrees), the low-pass cutoff, the time range and the
-// forces to exclude; solved by inverse::solve_inverse_dynamics (inverse/inverse_dynamics.h). Outputs: the
+// forces to exclude; solved by solve_inverse_dynamics (inverse/inverse_dynamics.h). Outputs: the
 // generalized forces as OpenSim's .sto ("Inverse Dynamics Generalized Forces", columns
 // <coordinate>_moment / _force) and a JSON summary. An external_loads_file (OpenSim
 // ExternalLoads, io/osim/external_loads_file.h) is read with its datafile and applied

@@ -3,7 +3,7 @@
 // (io/osim/ik_setup_file.h): the model, the TRC markers, the IKTaskSet weights, the
 // coordinate tasks (default value, manual value, or from coordinate_file through a quintic
 // GCV spline, as OpenSim does), the time range and accuracy; solved by
-// inverse::solve_inverse_kinematics (inverse/inverse_kinematics.h). Outputs: the .mot (OpenSim's IK
+// solve_inverse_kinematics (inverse/inverse_kinematics.h). Outputs: the .mot (OpenSim's IK
 // format, degrees) and a JSON report of the per-frame marker errors.
 //
 // Markers: a marker is tracked when it is in the model, in the TRC and has an IKMarkerTask
