@@ -19,11 +19,11 @@
 #include <set>
 #include <sstream>
 
+#include "ahtsim/inverse/model_coordinates.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/sto_file.h"
 
 #include "ahtsim/tools/inverse_kinematics_tool.h"
-#include "ahtsim/tools/model_coordinates.h"
 #include "ahtsim/tools/opensim_motion.h"
 
 namespace ahtsim {
@@ -38,7 +38,7 @@ const std::string kDir = std::string(AHTSIM_SHARED_DATA_DIR) + "/opensim-corpus/
 TimeSeries opensim_coordinates(const std::string& path, const Model& model) {
   std::istringstream in(io::read_text_file(path));
   std::set<std::string> keep{"time"};
-  for (const auto& slot : tools::model_coordinates(model)) keep.insert(slot.name);
+  for (const auto& slot : inverse::model_coordinates(model)) keep.insert(slot.name);
   std::string text, line;
   bool header = true;
   std::vector<bool> kept;
@@ -74,7 +74,7 @@ TEST(Gait2392OpenSimReference, InverseKinematicsReproducesOpenSimWithinAQuarterD
   ASSERT_NEAR(ours.time_s.front(), 0.5, 1e-12);
   ASSERT_NEAR(ours.time_s.back(), 2.5, 1e-12);
   std::map<std::string, bool> rotational;
-  for (const auto& slot : tools::model_coordinates(run.model)) rotational[slot.name] = slot.rotational;
+  for (const auto& slot : inverse::model_coordinates(run.model)) rotational[slot.name] = slot.rotational;
   size_t compared = 0;
   for (size_t c = 0; c < ours.columns.size(); ++c) {
     const std::string& name = ours.columns[c].name;
