@@ -179,7 +179,7 @@ TEST_F(QuasiStatic, ShippedSyntheticDataGiveTheReadmeFigure) {
   id.parameters[0].starts = {0.5};
   id.parameters[1].starts = {25.0};
   id.parameters[2].starts = {20.0};
-  const IdentificationResult r = run_identification(id);
+  const IdentificationResult r = tools::run_identification(id);
   const std::vector<double> truth = {0.25, 17.0, 12.0};  // the file's [synthetic] truth
   const StartResult& fit = r.fit.best_start();
   EXPECT_TRUE(fit.converged) << fit.termination;

@@ -12,6 +12,8 @@
 
 #include "ahtsim/identify/simulation_objective.h"
 #include "ahtsim/io/identification_file.h"
+#include "ahtsim/tools/identify_tool.h"
+#include "ahtsim/tools/imu_analyze_tool.h"
 #include "../io/temp_file.h"
 
 namespace ahtsim::io {
@@ -107,7 +109,7 @@ TEST(ImuAnalysisSetup, BadFieldsNameTheFileTheFieldAndTheValue) {
 
 TEST(ImuAnalysisSetup, ShippedLambShakeGivesTheReadmeFigure) {
   const std::string src = AHTSIM_SOURCE_DIR;
-  const ImuAnalysis a = run_imu_analyze(read_imu_analysis_setup(src + "/examples/imu/lamb1-shake.toml").settings).analysis;
+  const analysis::ImuAnalysis a = tools::run_imu_analyze(read_imu_analysis_setup(src + "/examples/imu/lamb1-shake.toml").settings).analysis;
   // The recording was made at 1.8 Hz (examples/identify/lamb1.toml [synthetic]); the 3.3-s
   // window resolves 0.30 Hz, refined between bins. Thesis Table 5.1: 1.4–2.1 Hz.
   EXPECT_NEAR(a.fundamental.frequency_hz, 1.8, 0.05);  // measured 1.8175 Hz
@@ -116,7 +118,7 @@ TEST(ImuAnalysisSetup, ShippedLambShakeGivesTheReadmeFigure) {
   // The truth: the lamb1 model at its own values (the recipe's truth) under the same base
   // motion, sampled noise-free on the analysis's 100 Hz grid by the identification objective.
   const identify::Identification id = io::read_identification_file(src + "/examples/identify/lamb1.toml");
-  const identify::SimulationObjective o = identify::prepare_objective(id);
+  const identify::SimulationObjective o = tools::prepare_objective(id);
   const identify::SimulatedChannels truth = o.simulate_model(o.base_model());
   ASSERT_TRUE(truth.ok) << truth.failure;
   ASSERT_EQ(a.contact_peaks.size(), 2u);  // measured: 218.0 and 180.4 m/s² at 1.79 and 2.89 s

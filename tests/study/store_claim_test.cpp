@@ -46,7 +46,7 @@ class StoreClaim : public ::testing::Test {
   PreparedStudy study(int trials) const {
     const std::string text = testing::small_study_text("claim test study", trials, 7, 0.3);
     std::ofstream(path("study.toml")) << text;
-    return prepare_study(io::parse_study(text, path("study.toml")));
+    return io::prepare_study(io::parse_study(text, path("study.toml")));
   }
   fs::path dir_;
 };
