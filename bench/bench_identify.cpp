@@ -1,4 +1,4 @@
-// Wall time of one phantom identification (issue 5): phantom-200g, k and c, the 4-s window
+// Wall time of one phantom identification: phantom-200g, k and c, the 4-s window
 // at 100 Hz (400 samples × 3 channels), 5 starts over the thesis's range, on 1 and 2 threads.
 // Target: ≤ 10 s on 2 cores. Real (wall) time is reported (UseRealTime), with the process's
 // CPU time beside it; threads no start is using are lent to the running starts' Jacobians

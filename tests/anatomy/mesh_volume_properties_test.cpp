@@ -35,7 +35,7 @@ TEST(MeshVolumeProperties, RotatedBoxMatchesTheClosedForm) {
   EXPECT_NEAR(props.mass_kg / m, 1.0, 1e-9);
   EXPECT_LT((props.com_m - p).norm() / sides.norm(), 1e-9);
   EXPECT_LT(relative_error(props.inertia_kgm2, R * I0 * R.transpose()), 1e-9);
-  EXPECT_LT(relative_error(props.inertia_kgm2, R * I0 * R.transpose()), 1e-6);  // issue 7's bar
+  EXPECT_LT(relative_error(props.inertia_kgm2, R * I0 * R.transpose()), 1e-6);  // the bar for "the same inertia"
 }
 
 // A regular n-gon prism has exact closed forms: area A = (n/2) r² sin(2π/n), polar moment

@@ -63,7 +63,7 @@ struct Case {
 };
 
 // Truth: fixed = T·(mesh + noise), noise N(0, (0.1 mm)²) per coordinate; ICP from identity.
-// Tolerances (stated for the issue): rotation within 0.2°, translation within 0.1 mm and no
+// Tolerances (the accuracy asked of ICP): rotation within 0.2°, translation within 0.1 mm and no
 // vertex placed more than 0.2 mm (2 noise sd) from where the true placement puts it; the
 // achieved errors are about 0.01–0.08° and ≤ 0.03 mm (cerv4, 142 vertices) and ≤ 0.007°,
 // ≤ 0.01 mm (skull, 3305 vertices).

@@ -1,4 +1,4 @@
-// Convergence of the reference shakes (SPEC §2, issue: arc and linear peaks change < 1 %
+// Convergence of the reference shakes (SPEC §2: arc and linear peaks change < 1 %
 // when the accuracy is tightened tenfold), plus the settled pose of SPEC §11.1.
 #include <cmath>
 

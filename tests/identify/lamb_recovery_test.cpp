@@ -1,4 +1,4 @@
-// Lamb recovery on synthetic data (issue 5): lamb1 at its Table 5.4 values shaken once hard
+// Lamb recovery on synthetic data (SPEC §9): lamb1 at its Table 5.4 values shaken once hard
 // enough for head–torso contact (|a| ≈ 220 m/s², the thesis's 200–250 m/s²), the
 // accelerometer's a_x, a_z with noise, fitted with the acceleration-magnitude objective of
 // Eq. 5.2 for k, B_f, B_e, c and K_cont. With contact the response is very sensitive to the

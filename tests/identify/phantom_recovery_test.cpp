@@ -1,4 +1,4 @@
-// Recovery on synthetic data (issue 5): phantom-200g and phantom-400g simulated under a
+// Recovery on synthetic data (SPEC §9): phantom-200g and phantom-400g simulated under a
 // recorded-like base motion with the thesis's k = 3.81 N·m/rad and c = 0.073 N·m·s/rad
 // (Table 3.3), Gaussian noise of the stationary sensor σ of SPEC §9 added (0.1 m/s²,
 // 0.17 m/s², 0.005 rad/s at 250 Hz, then 250 → 100 Hz), fitted from starts spread over

@@ -1,5 +1,5 @@
 // .osim export → import is lossless for everything OpenSim can hold, and the reference
-// infant exported to OpenSim and read back simulates to the same peaks (issue 6), also
+// infant exported to OpenSim and read back simulates to the same peaks, also
 // when its neck law comes back as the generic muparser expression instead of being
 // recognised as ahtsim's own law.
 #include <gtest/gtest.h>

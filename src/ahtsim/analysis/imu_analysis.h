@@ -1,5 +1,5 @@
 #pragma once
-// IMU analysis of a shaking recording (issue 5 item 5): the quantities of the thesis's
+// IMU analysis of a shaking recording (docs/imu-analysis.md): the quantities of the thesis's
 // Tables 5.1 and 5.2 (§5.3.1), for a measured or a simulated recording.
 //
 //  - Spectrum: the single-sided amplitude spectrum of every channel (numerics/spectrum.h;

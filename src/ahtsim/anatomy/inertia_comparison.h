@@ -1,5 +1,5 @@
 #pragma once
-// The two mesh inertia methods side by side (issue 7: "say how much they differ"): exact
+// The two mesh inertia methods side by side, to say how much they differ: exact
 // volume integrals of the closed surface (mesh_volume_properties.h) and the thesis's
 // point-cloud approximation of its vertices (Eqs. 4.1–4.2) given the same mass.
 #include <Eigen/Core>

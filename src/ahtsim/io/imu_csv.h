@@ -1,5 +1,5 @@
 #pragma once
-// A measured IMU recording from a CSV file (issue 5 item 2; SPEC §6, §9): the columns named in
+// A measured IMU recording from a CSV file (SPEC §6, §9): the columns named in
 // a mapping, converted to SI, optionally cut to a time window.
 //
 // The file is ahtsim's CSV time series (io/csv_file.h: a header of column names, optional

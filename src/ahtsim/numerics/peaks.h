@@ -1,6 +1,6 @@
 #pragma once
-// Peaks of a sampled signal with a height, prominence and separation criterion (issue 5
-// item 5: the contact peaks of the IMU's acceleration magnitude, thesis §5.3.1, Table 5.2).
+// Peaks of a sampled signal with a height, prominence and separation criterion (the
+// contact peaks of the IMU's acceleration magnitude, thesis §5.3.1, Table 5.2).
 // The definitions follow SciPy's signal.find_peaks, the common reference:
 //  - a peak is a sample higher than its left neighbour and not lower than its right one; a
 //    flat top (a saturated sensor reads a plateau) counts once, at its middle sample; the

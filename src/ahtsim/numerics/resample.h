@@ -1,5 +1,5 @@
 #pragma once
-// Anti-aliased resampling of uniformly sampled signals to any rate (issue 5 item 2; SPEC §9:
+// Anti-aliased resampling of uniformly sampled signals to any rate (SPEC §9:
 // the thesis's IMU data were downsampled 250 → 100 Hz before fitting).
 //
 // Method: band-limited interpolation with a Kaiser-windowed sinc (Smith, "Digital Audio
@@ -30,7 +30,7 @@
 // The output grid starts at the first input time and steps 1/f_out up to the last input
 // time. The input must be uniformly sampled: every step within 1 % of the mean step.
 //
-// Speed (Resampler): when f_in / f_out is a ratio P/Q of small integers (250 → 100 Hz:
+// Resampler (docs/performance.md): when f_in / f_out is a ratio P/Q of small integers (250 → 100 Hz:
 // 5/2), output k sits at input position u_k = k P / Q, so the fractional offsets u_k − n —
 // and hence the kernel weights h and their sum — repeat with period Q in k. A Resampler
 // evaluates h (sinc × Kaiser window, the Bessel I0 being the expensive part) once per output

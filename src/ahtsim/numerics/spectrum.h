@@ -1,5 +1,5 @@
 #pragma once
-// Single-sided amplitude spectrum and spectral peaks (issue 5 item 5; thesis §5.3.1, Table 5.1:
+// Single-sided amplitude spectrum and spectral peaks (thesis §5.3.1, Table 5.1:
 // "the single-sided amplitude spectrum" of each IMU channel and its fundamental frequency).
 //
 // For N samples x_n at rate f_s, an optional window w_n (rectangular: w = 1, the thesis's

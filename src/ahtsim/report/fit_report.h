@@ -1,5 +1,5 @@
 #pragma once
-// The fit report (issue 5): one self-contained HTML page (report/html_page.h) per
+// The fit report (docs/identification.md): one self-contained HTML page (report/html_page.h) per
 // identification — the fitted parameters with their spread over starts and 95 % intervals,
 // the fit metrics per channel, the identifiability measures and correlations, and, per
 // channel, the measured curve overlaid with the simulation at the first start and at the

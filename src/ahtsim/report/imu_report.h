@@ -1,5 +1,5 @@
 #pragma once
-// The IMU analysis page (issue 5 item 5): a summary table, each channel's time series with
+// The IMU analysis page (docs/imu-analysis.md): a summary table, each channel's time series with
 // its per-cycle maxima and minima marked, the acceleration magnitude with its contact peaks,
 // and each channel's single-sided amplitude spectrum with the fundamental marked. Built by
 // the one page builder (report/html_page.h). The page takes plain data (numerics types), so

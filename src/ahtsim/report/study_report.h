@@ -1,5 +1,5 @@
 #pragma once
-// The study report (issue 4 item 6): one self-contained HTML file with the α–ω scatter and
+// The study report (SPEC §7, §8): one self-contained HTML file with the α–ω scatter and
 // the injury regions (thesis Figs 6.7, 6.9, 6.14), the CDFs with threshold lines (Figs 6.8,
 // 6.10), the sensitivity factors (Fig 6.11), the split by frequency and contact stiffness
 // (Fig 6.12), the convergence traces (Fig D.1), the kinetic filter's effect, provenance and

@@ -2,7 +2,7 @@
 // Runs a study's trials on several threads into its store, resuming where an earlier run
 // stopped: trials already in the store are skipped, each finished trial is committed at
 // once, and a failed trial is stored with its reason. Afterwards the most extreme trials
-// are re-simulated at tenfold tighter accuracy (issue 4: solver convergence of the extremes).
+// are re-simulated at tenfold tighter accuracy (SPEC §2: solver convergence of the extremes).
 #include <functional>
 #include <set>
 #include <vector>

@@ -51,7 +51,8 @@ struct Study {
   KineticFilter kinetic_filter;
   std::vector<RandomVariable> random;
   /// Re-simulate the most extreme trials (top fraction by α and by ω, at least `min`) at
-  /// accuracy / 10 and report the change (issue 4: must stay below 1 %).
+  /// accuracy / 10 and report the change (SPEC §2: converged if a tenfold tighter tolerance
+  /// changes the peaks by less than 1 %).
   double extremes_fraction = 0.01;
   int extremes_min = 5;
 };

@@ -1,5 +1,5 @@
 #pragma once
-// What a study store says (SPEC §7, §8; issue 4 item 5): trial counts by status, the
+// What a study store says (SPEC §7, §8): trial counts by status, the
 // kinetic filter's exclusions, empirical CDFs of peak |α| and |ω|, exceedance probabilities
 // of the age-scaled thresholds with 95 % intervals, the fractions inside the injury regions,
 // sensitivity factors, the Appendix D convergence check and the re-checked extremes.

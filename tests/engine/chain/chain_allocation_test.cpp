@@ -1,4 +1,4 @@
-// The chain engine's integration loop allocates nothing per step (issue 3): a shake twice as
+// The chain engine's integration loop allocates nothing per step: a shake twice as
 // long takes thousands more steps but only a handful more heap allocations (the contact
 // event list growing). Counted by replacing the global operator new in the test binary.
 #include <atomic>

@@ -12,7 +12,7 @@
 // forces): both from one backward sweep. Forward dynamics does not form M: it solves
 // M q̈ = Q by the articulated-body recursion (Featherstone 2008, §7.3) in planar spatial
 // vectors about the base origin, O(n) and less than half the cost of forming and
-// factoring M at n = 8 (callgrind: 1.4 k against 3.4 k instructions); M and Q stay available for inspection (and the tests check that
+// factoring M at n = 8 (docs/performance.md); M and Q stay available for inspection (and the tests check that
 // the recursion's q̈ solves M q̈ = Q). Fixed-capacity storage: no allocation.
 // These are pure functions of (model, base kinematics, q, q̇): no solver, no I/O.
 #include <Eigen/Core>

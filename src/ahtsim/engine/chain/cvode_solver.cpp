@@ -76,8 +76,8 @@ constexpr int kMaxHalf = 16;  // largest n of a second-order system with the str
 // evaluations), γ, and the LU factors of S = I − γA_v − γ²A_q with partial pivoting.
 // The n × n LU and its triangular solves are written out (Golub & Van Loan Alg. 3.4.1 on
 // fixed-capacity row-major storage) rather than Eigen::PartialPivLU because at n ≈ 8
-// Eigen's dynamic-size solve path costs about 1.6 k instructions per solve (callgrind), and
-// CVODE solves once per Newton iteration.
+// Eigen's dynamic-size solve path costs more than the factorization itself, and CVODE solves
+// once per Newton iteration (docs/performance.md).
 struct NewtonSystem {
   int n = 0;
   double gamma = 0.0;

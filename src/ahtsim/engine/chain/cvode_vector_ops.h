@@ -1,7 +1,7 @@
 #pragma once
 // Faster arithmetic for CVODE's short serial vectors (the chain state has 2n ≤ 32 entries).
 //
-// Why: CVODE spends most of its own time (about 40 % of a chain run, callgrind) in N_Vector
+// Why: CVODE spends most of its own time (a large share of a chain run, docs/performance.md) in N_Vector
 // operations on these 16-element vectors: linear sums for the Nordsieck prediction, WRMS
 // norms for the error and convergence tests, scaled sums for the step completion. Debian's
 // nvector_serial runs them as scalar loops behind special-case dispatch. SUNDIALS lets a
