@@ -224,7 +224,8 @@ max_iterations = 6
 truth = { stiffness = 3.81, damping = 0.073 }
 rate_hz = 100.0
 duration_s = 1.3
-)";
+seed = 1
+)" + ahtsim_test::synthetic_shake_recipe();
   const Identification id = io::read_identification_file(file);
   tools::write_synthetic_data(id);
   const SimulationObjective o = tools::prepare_objective(id);

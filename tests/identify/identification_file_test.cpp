@@ -40,7 +40,8 @@ name = ")" + parameter + "\"\n" + bounds + "\nstarts = " + starts + R"(
 truth = { stiffness = 3.81 }
 rate_hz = 100.0
 duration_s = 1.2
-)";
+seed = 1
+)" + ahtsim_test::synthetic_shake_recipe();
 }
 
 std::string message(const std::function<void()>& f) { return ahtsim_test::error_of(f); }

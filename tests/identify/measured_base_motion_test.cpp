@@ -1,5 +1,5 @@
-// The measured base motion of an identification file from an OpenSim motion file (issue 5
-// item 2, issue 6 item 6): the same torso motion written as a CSV pose and as a .mot (rotation
+// The measured base motion of an identification file from an OpenSim motion file (e.g. an
+// IK result, docs/identification.md): the same torso motion written as a CSV pose and as a .mot (rotation
 // in degrees, io/sto_file.h's writer) must drive the identification identically — the same
 // base spline (SPEC §5.1), the same residuals — and bad column names or formats are errors
 // naming the file and the column.
@@ -49,7 +49,8 @@ starts = [3.0]
 truth = { stiffness = 3.81 }
 rate_hz = 100.0
 duration_s = 1.2
-)";
+seed = 1
+)" + ahtsim_test::synthetic_shake_recipe();
 }
 
 const char* kMotBase = "file = \"base.mot\"\ncolumns = { x = \"torso_tx\", y = \"torso_ty\", pitch = \"torso_rz\" }";

@@ -27,4 +27,19 @@ sigma = 0.005
   return s;
 }
 
+/// The base-shake numbers of a [synthetic] recipe (all required, io/identification_file.cpp):
+/// a 2.5 Hz, 2 cm fore-aft shake with a 15 % second harmonic, as the phantom examples use.
+inline std::string synthetic_shake_recipe() {
+  return R"(frequency_hz = 2.5
+amplitude_m = 0.02
+second_harmonic = 0.15
+second_harmonic_phase_rad = 0.7
+y_amplitude_ratio = 0.1
+pitch_amplitude_rad = 0.02
+pitch_phase_rad = 0.4
+ramp_s = 0.5
+base_noise_m = 0.0002
+)";
+}
+
 }  // namespace ahtsim_test

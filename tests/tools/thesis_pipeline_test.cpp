@@ -23,6 +23,7 @@
 #include "ahtsim/model/validate.h"
 #include "ahtsim/tools/identify_tool.h"
 #include "io/temp_file.h"
+#include "support/phantom_identification.h"
 #include "support/run_command.h"
 
 using ahtsim::Axis;
@@ -133,7 +134,7 @@ TEST(ThesisPipeline, TorsoMarkersThroughIkDriveTheSimulatedBase) {
   EXPECT_NE(text.find("torso_ik.mot"), std::string::npos);
   std::filesystem::remove_all(out_dir);
 
-  // ... and is the measured base motion of an identification (issue 5 item 2): phantom data
+  // ... and is the measured base motion of an identification: phantom data
   // synthesized (noise-free, k = 3.81) under the true torso pose; the identification driven by
   // the IK .mot instead reproduces them at the truth and not at a wrong k.
   const TempFile true_pose("true_pose.csv"), imu("imu.csv"), id_true("id_true.toml"), id_ik("id_ik.toml");
@@ -152,7 +153,8 @@ TEST(ThesisPipeline, TorsoMarkersThroughIkDriveTheSimulatedBase) {
         "[data]\nfile = \"" + imu.path() + "\"\n[[data.channels]]\nname = \"omega_y\"\ncolumn = \"gy\"\nunit = \"rad/s\"\n"
         "simulated = \"head_imu_gyro_z\"\nsigma = 0.005\n[window]\nstart_s = 0.2\nend_s = 0.9\n"
         "[[parameters]]\nname = \"stiffness\"\nlower = 0.5\nupper = 20.0\nstarts = [3.81]\n"
-        "[synthetic]\ntruth = { stiffness = 3.81 }\nrate_hz = 100.0\nduration_s = 1.0\nnoise_sd = [0.0]\n",
+        "[synthetic]\ntruth = { stiffness = 3.81 }\nrate_hz = 100.0\nduration_s = 1.0\nnoise_sd = [0.0]\nseed = 1\n" +
+            ahtsim_test::synthetic_shake_recipe(),
         origin);
   };
   const auto from_truth = identification(true_pose.path(), id_true.path());

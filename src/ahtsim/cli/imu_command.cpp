@@ -4,6 +4,8 @@
 #include <iostream>
 #include <memory>
 
+#include <fmt/format.h>
+
 #include "ahtsim/cli/commands.h"
 #include "ahtsim/error.h"
 #include "ahtsim/io/imu_analysis_setup.h"
@@ -97,6 +99,10 @@ void add_imu_command(CLI::App& app) {
       "The fundamental is the largest spectral peak in --band of the reference channel (default: the\n"
       "gyroscope channel with the largest in-band peak); cycles are split at the upward zero crossings of\n"
       "each channel's fundamental component; |a| sums every acceleration channel.\n"
+      "The defaults of --band and --contact-* are [assumption]s (docs/imu-analysis.md): the band holds\n"
+      "manual shaking (1-5 Hz, thesis Ch. 6); the contact criteria suit the thesis's lamb data (contact\n"
+      "peaks 200-250 m/s^2, motion peaks below about 160 m/s^2, Table 5.2). The values used are in the\n"
+      "JSON (fundamental.band_hz, acceleration_magnitude.criteria).\n"
       "Examples:\n"
       "  ahtsim imu analyze examples/imu/lamb1-shake.toml\n"
       "  ahtsim imu analyze examples/imu/lamb1-shake.toml --from 1.5 --band 1,4 --out out/lamb1-imu\n"
@@ -115,7 +121,8 @@ void add_imu_command(CLI::App& app) {
   c->add_option("--to", o->to_s, "Window end (s)");
   c->add_option("--resample", o->resample_hz, "Resample (anti-aliased) to this rate first (Hz), e.g. 100")
       ->check(CLI::PositiveNumber);
-  c->add_option("--band", o->band, "Plausible band of the fundamental LOW,HIGH (Hz); default 0.5,8")->delimiter(',');
+  c->add_option("--band", o->band, fmt::format("Plausible band of the fundamental LOW,HIGH (Hz); default {},{}",
+                                                analysis::ImuAnalysisOptions{}.band_low_hz, analysis::ImuAnalysisOptions{}.band_high_hz))->delimiter(',');
   c->add_option("--reference", o->reference, "Channel whose spectral peak defines the fundamental");
   c->add_option("--window", o->window, "Spectral window: rectangular (the thesis's plain FFT) or hann")
       ->check(CLI::IsMember({"rectangular", "hann"}))->capture_default_str();

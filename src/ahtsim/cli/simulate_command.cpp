@@ -98,7 +98,11 @@ void add_simulate_command(CLI::App& app) {
   c->add_option("--base-columns", o->base_columns,
                 "Columns of a .mot/.sto base motion for x, y, pitch (default: the ones ending _tx, _ty, _rz)")
       ->delimiter(',');
-  c->add_option("--base-cutoff", o->settings.base_cutoff_hz, "Smoothing-spline cutoff for --base-csv / --base-motion (Hz)")->check(CLI::PositiveNumber)->capture_default_str();
+  c->add_option("--base-cutoff", o->settings.base_cutoff_hz,
+                "Smoothing-spline cutoff for --base-csv / --base-motion (Hz; SPEC §5.1). The default is an [assumption]: "
+                "above manual shaking and its first harmonic (1-5 Hz, thesis Ch. 6), below marker noise; "
+                "summary.json's base_motion records the value used")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   c->add_flag("--still", o->settings.still_base, "Hold the base at rest instead of shaking it (free motion under gravity)");
   c->add_option("--head", o->settings.head_body, "Body whose kinematics are the outputs (default: the model's head; .osim: last body)");
   c->add_option("--base", o->settings.base_body, "OpenSim models: the body to prescribe, attached to ground (default: ground)");

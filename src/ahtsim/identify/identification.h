@@ -97,29 +97,35 @@ struct SensitivitySettings {
 };
 
 /// How to make the synthetic data an example ships (documented in the file, SPEC-free:
-/// `ahtsim identify FILE --synthesize`). Nothing here is measured.
+/// `ahtsim identify FILE --synthesize`). Nothing here is measured: every number is the
+/// file's [assumption] and io/identification_file.cpp requires it (no default here), so that
+/// the recipe that made a shipped recording is all in that file.
 struct SyntheticRecipe {
   bool present = false;
   std::vector<std::pair<std::string, double>> truth;  ///< parameter values of the "truth"
-  double rate_hz = 250.0;          ///< sample rate of the synthetic recording
-  unsigned long long seed = 1;     ///< Gaussian noise seed
-  std::vector<double> noise_sd;    ///< per channel (SI); default: each channel's σ
-  // Base motion: x(t) = A r(t) [sin(2π f t) + h₂ sin(4π f t + 0.7)], pitch = P r(t) sin(2π f t + 0.4),
-  // r(t) a raised-cosine ramp over ramp_s; sampled at rate_hz with Gaussian marker noise.
-  double frequency_hz = 2.5;
-  double amplitude_m = 0.02;
-  double second_harmonic = 0.15;
-  double pitch_amplitude_rad = 0.02;
-  double ramp_s = 0.5;
-  double duration_s = 6.0;
-  double base_noise_m = 0.0002;
+  double rate_hz = 0;              ///< sample rate of the synthetic recording
+  unsigned long long seed = 0;     ///< Gaussian noise seed
+  std::vector<double> noise_sd;    ///< per channel (SI); empty: each channel's σ
+  double duration_s = 0;
+  // Base motion (tools/synthetic.h): x(t) = A r(t) [sin(2π f t) + h₂ sin(4π f t + φ₂)],
+  // y(t) = ρ A r(t) sin(4π f t), pitch = P r(t) sin(2π f t + φ_P), r(t) a raised-cosine ramp
+  // over ramp_s; sampled at rate_hz with Gaussian marker noise base_noise_m on x and y.
+  double frequency_hz = 0;               ///< f
+  double amplitude_m = 0;                ///< A
+  double second_harmonic = 0;            ///< h₂, relative to A
+  double second_harmonic_phase_rad = 0;  ///< φ₂
+  double y_amplitude_ratio = 0;          ///< ρ: the vertical (second-harmonic) amplitude over A
+  double pitch_amplitude_rad = 0;        ///< P
+  double pitch_phase_rad = 0;            ///< φ_P
+  double ramp_s = 0;
+  double base_noise_m = 0;
   // Quasi-static files (Eq. 4.8): the head load as knots (times and values, linear between
   // them, every list as long as load_time_s; a missing force/torque list is zero), written
   // at rate_hz; the model markers under that load get Gaussian noise marker_noise_m (m) on
   // every coordinate. The base is the file's fixed pose (no base-motion file is written).
   std::vector<double> load_time_s;
   std::vector<double> load_force_x_N, load_force_y_N, load_torque_z_Nm;
-  double marker_noise_m = 0.0;
+  double marker_noise_m = 0;
 };
 
 struct Identification {

@@ -230,27 +230,51 @@ void read_sensitivity(TomlTable& t, Identification& id) {
   t.reject_unknown_keys();
 }
 
+// A number of the synthetic recipe: required, as every one is the file's own [assumption]
+// (identify/identification.h); `positive` or ≥ 0, finite.
+double recipe_number(TomlTable& t, const std::string& key, bool positive) {
+  const std::optional<double> v = t.number(key);
+  if (!v) t.fail(key, "is required: the [synthetic] recipe states every number it uses (docs/identification.md)");
+  if (!std::isfinite(*v) || (positive ? !(*v > 0) : !(*v >= 0)))
+    t.fail(key, std::string("must be a ") + (positive ? "positive" : "non-negative") + " number, not " + toml_number(*v));
+  return *v;
+}
+
+// A phase or signed factor of the recipe: required, finite.
+double recipe_real(TomlTable& t, const std::string& key) {
+  const std::optional<double> v = t.number(key);
+  if (!v) t.fail(key, "is required: the [synthetic] recipe states every number it uses (docs/identification.md)");
+  if (!std::isfinite(*v)) t.fail(key, "must be a finite number, not " + toml_number(*v));
+  return *v;
+}
+
 void read_synthetic(TomlTable& t, Identification& id) {
   identify::SyntheticRecipe& r = id.synthetic;
   r.present = true;
   r.truth = assignments(t, "truth");
-  r.rate_hz = positive(t, "rate_hz", r.rate_hz);
-  const double seed = t.number("seed").value_or(1);
-  if (!(seed >= 0) || seed != std::floor(seed) || seed > 9.007e15) t.fail("seed", "must be a whole number ≥ 0");
+  r.rate_hz = recipe_number(t, "rate_hz", true);
+  const double seed = recipe_number(t, "seed", false);
+  if (seed != std::floor(seed) || seed > 9.007e15) t.fail("seed", "must be a whole number ≥ 0");
   r.seed = static_cast<unsigned long long>(seed);
   r.noise_sd = t.numbers("noise_sd").value_or(std::vector<double>{});
   for (double s : r.noise_sd)
     if (!(s >= 0)) t.fail("noise_sd", "must be ≥ 0");
   if (!r.noise_sd.empty() && r.noise_sd.size() != id.channels.size())
     t.fail("noise_sd", "needs one value per channel (" + std::to_string(id.channels.size()) + ")");
-  r.frequency_hz = positive(t, "frequency_hz", r.frequency_hz);
-  r.amplitude_m = positive(t, "amplitude_m", r.amplitude_m);
-  r.second_harmonic = t.number("second_harmonic").value_or(r.second_harmonic);
-  r.pitch_amplitude_rad = t.number("pitch_amplitude_rad").value_or(r.pitch_amplitude_rad);
-  r.ramp_s = positive(t, "ramp_s", r.ramp_s);
-  r.duration_s = positive(t, "duration_s", r.duration_s);
-  r.base_noise_m = t.number("base_noise_m").value_or(r.base_noise_m);
-  if (!(r.base_noise_m >= 0)) t.fail("base_noise_m", "must be ≥ 0");
+  r.duration_s = recipe_number(t, "duration_s", true);
+  if (id.objective != identify::ObjectiveKind::kMarkerDistance) {  // the base-motion shake
+    r.frequency_hz = recipe_number(t, "frequency_hz", true);
+    r.amplitude_m = recipe_number(t, "amplitude_m", true);
+    r.second_harmonic = recipe_real(t, "second_harmonic");
+    r.second_harmonic_phase_rad = recipe_real(t, "second_harmonic_phase_rad");
+    r.y_amplitude_ratio = recipe_real(t, "y_amplitude_ratio");
+    r.pitch_amplitude_rad = recipe_real(t, "pitch_amplitude_rad");
+    r.pitch_phase_rad = recipe_real(t, "pitch_phase_rad");
+    r.ramp_s = recipe_number(t, "ramp_s", true);
+    r.base_noise_m = recipe_number(t, "base_noise_m", false);
+  } else {
+    r.marker_noise_m = recipe_number(t, "marker_noise_m", false);
+  }
   r.load_time_s = t.numbers("load_time_s").value_or(std::vector<double>{});
   for (auto [key, list] : {std::pair{"load_force_x_N", &r.load_force_x_N}, std::pair{"load_force_y_N", &r.load_force_y_N},
                            std::pair{"load_torque_z_Nm", &r.load_torque_z_Nm}}) {
@@ -258,8 +282,6 @@ void read_synthetic(TomlTable& t, Identification& id) {
     if (list->empty()) list->assign(r.load_time_s.size(), 0.0);
     if (list->size() != r.load_time_s.size()) t.fail(key, "needs one value per load_time_s entry");
   }
-  r.marker_noise_m = t.number("marker_noise_m").value_or(r.marker_noise_m);
-  if (!(r.marker_noise_m >= 0)) t.fail("marker_noise_m", "must be ≥ 0");
   t.string("note");
   t.reject_unknown_keys();
 }

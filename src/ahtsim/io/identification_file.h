@@ -29,7 +29,7 @@
 //   name = "stiffness"  lower = 0.5  upper = 20.0  starts = [2.0, 4.0, 6.0]   # sd = … for sweeps
 //   [fit]  max_iterations = 100  central_differences = false  relative_step = 1e-3  threads = 0
 //   [sensitivity]  kind = "standard_score"  steps = [-2, -1, 0, 1, 2]  parameters = ["stiffness"]
-//   [synthetic]  truth = { stiffness = 3.81, damping = 0.073 }  rate_hz = 250  seed = 1  ...
+//   [synthetic]  truth = { stiffness = 3.81, damping = 0.073 }  rate_hz = 250  seed = 1  ...   # every number required (docs/identification.md)
 //
 // Checked here: the structure, types, unknown keys (typos), lower < upper, every start within
 // its bounds, a consistent number of starts, a positive window, positive σ. Checked when the

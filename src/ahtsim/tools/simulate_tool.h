@@ -34,7 +34,9 @@ struct SimulateSettings {
   bool still_base = false;                ///< hold the base at rest (no shake): free motion under gravity
   std::string head_body;                  ///< overrides the model's head body (outputs)
   std::string base_body;                  ///< .osim models: the prescribed body (default ground)
-  double base_cutoff_hz = 10.0;           ///< smoothing-spline cutoff for base_csv / base_motion
+  /// Smoothing-spline cutoff for base_csv / base_motion: `simulate --base-cutoff`, whose
+  /// documented default this is ([assumption], cli/simulate_command.cpp, README).
+  double base_cutoff_hz = 10.0;
   std::vector<std::pair<std::string, double>> sets;  ///< --set name=value, in order
   std::optional<double> duration_s;       ///< default 5 s
   double output_step_s = 1e-3;

@@ -62,9 +62,9 @@ TimeSeries synthetic_base_pose(const SyntheticRecipe& r) {
     const double ramp = t < r.ramp_s ? 0.5 * (1 - std::cos(kPi * t / r.ramp_s)) : 1.0;
     const double w = 2 * kPi * r.frequency_hz;
     s.time_s.push_back(t);
-    s.columns[0].values.push_back(r.amplitude_m * ramp * (std::sin(w * t) + r.second_harmonic * std::sin(2 * w * t + 0.7)) + nx[i]);
-    s.columns[1].values.push_back(0.1 * r.amplitude_m * ramp * std::sin(2 * w * t) + ny[i]);
-    s.columns[2].values.push_back(r.pitch_amplitude_rad * ramp * std::sin(w * t + 0.4));
+    s.columns[0].values.push_back(r.amplitude_m * ramp * (std::sin(w * t) + r.second_harmonic * std::sin(2 * w * t + r.second_harmonic_phase_rad)) + nx[i]);
+    s.columns[1].values.push_back(r.y_amplitude_ratio * r.amplitude_m * ramp * std::sin(2 * w * t) + ny[i]);
+    s.columns[2].values.push_back(r.pitch_amplitude_rad * ramp * std::sin(w * t + r.pitch_phase_rad));
   }
   return s;
 }

@@ -3,12 +3,12 @@
 // says so in its header. From an identification file's [synthetic] recipe:
 //  1. a recorded-like planar base (torso) pose, sampled at rate_hz for duration_s:
 //       r(t) = ½ (1 − cos(π t / ramp_s)) for t < ramp_s, else 1 (a smooth onset)
-//       x(t) = A r(t) [sin(2π f t) + h₂ sin(4π f t + 0.7)],  y(t) = 0.1 A r(t) sin(4π f t),
-//       pitch(t) = P r(t) sin(2π f t + 0.4),
+//       x(t) = A r(t) [sin(2π f t) + h₂ sin(4π f t + φ₂)],  y(t) = ρ A r(t) sin(4π f t),
+//       pitch(t) = P r(t) sin(2π f t + φ_P)  (every symbol a recipe field, identify/identification.h),
 //     plus independent Gaussian noise of base_noise_m on x and y (marker noise);
 //  2. the model (with the recipe's truth values) simulated under the spline of that pose,
 //     exactly as the identification will drive it, each channel sampled at rate_hz and
-//     Gaussian noise of noise_sd (default: the channel's σ, e.g. the stationary sensor
+//     Gaussian noise of noise_sd (when not given: the channel's σ, e.g. the stationary sensor
 //     noise of SPEC §9) added.
 // Noise: Box–Muller from the study layer's reproducible uniforms (study/sampling.h), stream
 // = channel index (base: 1000 + coordinate), so a seed gives the same numbers on every platform.
