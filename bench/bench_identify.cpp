@@ -39,7 +39,7 @@ const ahtsim::identify::SimulationObjective& phantom_objective() {
 
 void PhantomFit(benchmark::State& state) {
   const auto& o = phantom_objective();
-  ahtsim::identify::FitSettings s = o.identification().fit;
+  ahtsim::identify::FitOptions s = o.identification().fit;
   s.threads = static_cast<int>(state.range(0));
   long simulations = 0, iterations = 0;
   double slowest_start_s = 0;

@@ -36,8 +36,8 @@ void run_shake(benchmark::State& state, const char* engine_name, bool linear, bo
   state.counters["steps"] = static_cast<double>(r.stats.steps_taken);
   state.counters["realizations"] = static_cast<double>(r.stats.realizations);  // every f / Simbody realization
   state.counters["jacobians"] = static_cast<double>(r.stats.jacobian_evaluations);
-  state.counters["peak_omega"] = r.peaks.angular_velocity_rad_per_s;
-  state.counters["peak_alpha"] = r.peaks.angular_acceleration_rad_per_s2;
+  for (const PeakId id : {PeakId::kAngularVelocity, PeakId::kAngularAcceleration})
+    state.counters[peak_quantity(id).name] = r.peaks[id].value;
 }
 
 void BM_SimbodyArcShake(benchmark::State& s) { run_shake(s, "simbody", false, true); }

@@ -39,7 +39,7 @@ TEST_F(Cli, SimulateWritesSummaryWithStableKeys) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(out_dir() + "/summary.json");
   const auto j = nlohmann::json::parse(in);
-  for (const char* key : {"peak_angular_velocity", "peak_angular_acceleration", "max_contact_force", "accuracy", "steps"})
+  for (const char* key : {"peak_angular_velocity_rad_per_s", "peak_angular_acceleration_rad_per_s2", "max_contact_force_N", "accuracy", "steps"})
     EXPECT_TRUE(j.at(key).is_number()) << key;
   EXPECT_TRUE(j.at("ahtsim_version").is_string());
   EXPECT_EQ(j.at("accuracy").get<double>(), 1e-6);
@@ -117,5 +117,5 @@ TEST_F(Cli, SimulateFromMeasuredBasePoseCsv) {
   const auto j = nlohmann::json::parse(in);
   EXPECT_NE(j.at("base_motion").get<std::string>().find("spline"), std::string::npos);
   // The sway (30 mm at 2 Hz, 10° pitch) moves the head: peaks well above rest.
-  EXPECT_GT(j.at("peak_angular_velocity").get<double>(), 1.0);
+  EXPECT_GT(j.at("peak_angular_velocity_rad_per_s").get<double>(), 1.0);
 }

@@ -48,7 +48,7 @@ TEST_F(OsimCli, ExportedInfantSimulatesFromItsOsimFile) {
   const auto j = nlohmann::json::parse(in);
   EXPECT_EQ(j["status"], "ok");
   EXPECT_EQ(j["model"]["name"], "infant-4.5mo");
-  EXPECT_GT(j["peak_angular_velocity"].get<double>(), 0.0);
+  EXPECT_GT(j["peak_angular_velocity_rad_per_s"].get<double>(), 0.0);
 }
 
 TEST_F(OsimCli, SimulateImported3dModelFallsBackToSimbodyAndRecordsTheOsimText) {

@@ -10,7 +10,7 @@ namespace ahtsim::tools {
 namespace {
 
 SimulateRun shake(ShakeKind kind, double accuracy) {
-  SimulateSettings s;
+  SimulateOptions s;
   s.shake = kind;
   s.solver.accuracy = accuracy;
   s.output_step_s = 0.01;  // peaks are taken at every integrator step, not on the grid
@@ -21,19 +21,19 @@ SimulateRun shake(ShakeKind kind, double accuracy) {
 
 void expect_converged(ShakeKind kind) {
   const Peaks a = shake(kind, 1e-6).result.peaks, b = shake(kind, 1e-7).result.peaks;
-  EXPECT_NEAR(a.angular_velocity_rad_per_s, b.angular_velocity_rad_per_s, 0.01 * b.angular_velocity_rad_per_s);
-  EXPECT_NEAR(a.angular_acceleration_rad_per_s2, b.angular_acceleration_rad_per_s2, 0.01 * b.angular_acceleration_rad_per_s2);
-  EXPECT_NEAR(a.contact_force_N, b.contact_force_N, 0.01 * b.contact_force_N);
+  EXPECT_NEAR(a[PeakId::kAngularVelocity].value, b[PeakId::kAngularVelocity].value, 0.01 * b[PeakId::kAngularVelocity].value);
+  EXPECT_NEAR(a[PeakId::kAngularAcceleration].value, b[PeakId::kAngularAcceleration].value, 0.01 * b[PeakId::kAngularAcceleration].value);
+  EXPECT_NEAR(a[PeakId::kContactForce].value, b[PeakId::kContactForce].value, 0.01 * b[PeakId::kContactForce].value);
   // The peaks are real shakes, not a head at rest.
-  EXPECT_GT(b.angular_velocity_rad_per_s, 10.0);
-  EXPECT_GT(b.angular_acceleration_rad_per_s2, 1000.0);
+  EXPECT_GT(b[PeakId::kAngularVelocity].value, 10.0);
+  EXPECT_GT(b[PeakId::kAngularAcceleration].value, 1000.0);
 }
 
 TEST(Convergence, ArcShakePeaksStableUnderTenfoldTighterAccuracy) { expect_converged(ShakeKind::kArc); }
 TEST(Convergence, LinearShakePeaksStableUnderTenfoldTighterAccuracy) { expect_converged(ShakeKind::kLinear); }
 
 TEST(Settling, HeadRestsOnTheChestNearMinus54Degrees) {
-  SimulateSettings s;
+  SimulateOptions s;
   s.duration_s = 0.01;
   s.output_step_s = 0.01;
   const SimulateRun run = run_simulate(s);

@@ -52,16 +52,16 @@ TEST(GeneralJoint, SixCoordinatesPlaceTheChildAsTranslationThenXyzRotation) {
 }
 
 TEST(Integrators, CpodesAndRungeKuttaMersonAgreeOnTheArcShake) {
-  tools::SimulateSettings s;
+  tools::SimulateOptions s;
   s.duration_s = 1.0;  // contains the first chest impact and extension swing (peaks at 0.69 s, 0.81 s)
   s.output_step_s = 0.01;
   s.solver.accuracy = 1e-6;
   const Peaks a = tools::run_simulate(s).result.peaks;
   s.solver.integrator = IntegratorKind::kRungeKuttaMerson;
   const Peaks b = tools::run_simulate(s).result.peaks;
-  EXPECT_NEAR(a.angular_velocity_rad_per_s, b.angular_velocity_rad_per_s, 0.005 * b.angular_velocity_rad_per_s);
-  EXPECT_NEAR(a.angular_acceleration_rad_per_s2, b.angular_acceleration_rad_per_s2, 0.005 * b.angular_acceleration_rad_per_s2);
-  EXPECT_NEAR(a.contact_force_N, b.contact_force_N, 0.005 * b.contact_force_N);
+  EXPECT_NEAR(a[PeakId::kAngularVelocity].value, b[PeakId::kAngularVelocity].value, 0.005 * b[PeakId::kAngularVelocity].value);
+  EXPECT_NEAR(a[PeakId::kAngularAcceleration].value, b[PeakId::kAngularAcceleration].value, 0.005 * b[PeakId::kAngularAcceleration].value);
+  EXPECT_NEAR(a[PeakId::kContactForce].value, b[PeakId::kContactForce].value, 0.005 * b[PeakId::kContactForce].value);
 }
 
 }  // namespace

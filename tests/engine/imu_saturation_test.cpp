@@ -19,7 +19,7 @@ const TimeSeries::Column& column(const TimeSeries& s, const std::string& name) {
 }
 
 SimulateRun shake(const std::string& engine, double range_mps2) {
-  SimulateSettings s;
+  SimulateOptions s;
   s.engine = engine;
   s.duration_s = 0.6;
   s.output_step_s = 0.002;

@@ -45,7 +45,7 @@ TEST(LoadOnBase, AtRestItIsTheWeightAboveTheTorsoOnBothEngines) {
 }
 
 TEST(LoadOnBase, EnginesAgreeDuringTheArcShake) {
-  tools::SimulateSettings s;
+  tools::SimulateOptions s;
   s.duration_s = 1.0;
   s.engine = "chain";
   const RunResult a = tools::run_simulate(s).result;
@@ -66,7 +66,7 @@ TEST(LoadOnBase, NeckLoadKineticsAtRestEqualStaticTorquesOfTheSameWeight) {
   const Model model = io::load_model("infant-4.5mo");
   const shaker::ShakerArm arm = io::load_shaker("adult-male-50th");
   shaker::ShakeSinusoids still{2.0, {0, 0, 0}, 0.0};
-  tools::SimulateSettings s;
+  tools::SimulateOptions s;
   s.duration_s = 0.5;
   s.amplitudes_rad = still.amplitude_rad;
   s.kinetics_with_neck_load = true;

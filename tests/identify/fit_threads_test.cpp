@@ -146,7 +146,7 @@ void expect_identical(const FitResult& a, const FitResult& b) {
 }
 
 TEST(FitThreads, SameResultOnOneAndThreeThreadsAndNeverMoreThanAskedFor) {
-  FitSettings s;
+  FitOptions s;
   s.central_differences = true;
   s.relative_step = 1e-5;
   const std::vector<std::vector<double>> starts = {{0.2, 2.5, 0.0}, {1.5, 3.5, 0.5}, {1.0, 2.0, -0.3}, {0.5, 3.2, 0.1}};
@@ -227,7 +227,7 @@ duration_s = 1.3
   const Identification id = io::read_identification_file(file);
   write_synthetic_data(id);
   const SimulationObjective o = prepare_objective(id);
-  FitSettings s = id.fit;
+  FitOptions s = id.fit;
   std::vector<FitResult> results;
   for (int threads : {1, 3}) {
     s.threads = threads;

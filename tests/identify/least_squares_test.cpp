@@ -97,7 +97,7 @@ TEST(LeastSquares, RecoversFromEveryStartWithinBounds) {
   std::vector<double> y;
   truth.evaluate({0.7, 3.0}, y);  // y = model at the truth (residuals of zero data)
   const DampedSine f(y);
-  FitSettings s;
+  FitOptions s;
   s.threads = 2;
   s.function_tolerance = 1e-14;  // exact data: no simulation noise to stop above
   s.parameter_tolerance = 1e-12;
@@ -115,7 +115,7 @@ TEST(LeastSquares, RecoversFromEveryStartWithinBounds) {
 }
 
 TEST(LeastSquares, IdentifiabilityFlagsAProductOfTwoParameters) {
-  FitSettings s;
+  FitOptions s;
   s.threads = 2;
   const Product product;
   const FitResult r = fit_least_squares(product, {{1.0, 1.0}, {4.0, 3.0}}, {0.1, 0.1}, {10.0, 10.0}, s);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -160,6 +161,33 @@ TEST(Thresholds, ClassifyRejectsFailedPeaks) {
   EXPECT_THROW(classify(std::numeric_limits<double>::quiet_NaN(), 10, t), Error);
   EXPECT_THROW(classify(10, std::numeric_limits<double>::infinity(), t), Error);
   EXPECT_THROW(classify(-1, 10, t), Error);
+}
+
+// count_classifications counts what classify decides, per trial: four 4.5-month points
+// placed by hand against Table C.1 (concussion α 4508, ω 47.2; SDH α 15777, ω 57.6).
+TEST(Thresholds, CountsOfASampleAreThoseOfTheRule) {
+  const InjuryThresholds t = scale_thresholds(*brain_mass_for_age("4.5mo"));
+  //                                  arc shake  concussion  both regions  ω alone   α alone
+  const std::vector<double> alpha = {6000,      5000,       20000,        1000,     20000};
+  const std::vector<double> omega = {42,        50,         60,           60,       42};
+  const ClassificationCounts n = count_classifications(alpha, omega, t);
+  EXPECT_EQ(n.trials, 5);
+  EXPECT_EQ(n.concussion_region, 2);      // 5000/50 and 20000/60
+  EXPECT_EQ(n.sdh_region, 1);             // 20000/60 only
+  EXPECT_EQ(n.alpha_over_concussion, 4);  // all but 1000
+  EXPECT_EQ(n.omega_over_concussion, 3);  // 50, 60, 60
+  EXPECT_EQ(n.alpha_over_sdh, 2);         // the two 20000
+  EXPECT_EQ(n.omega_over_sdh, 2);         // the two 60
+  EXPECT_THROW(count_classifications({1, 2}, {1}, t), Error);
+  EXPECT_THROW(count_classifications({}, {}, t), Error);
+  EXPECT_THROW(count_classifications({1, std::numeric_limits<double>::quiet_NaN()}, {1, 2}, t), Error);
+}
+
+TEST(Thresholds, RegionRuleSaysBothPeaks) {
+  const std::string rule = region_rule();
+  EXPECT_NE(rule.find("both"), std::string::npos) << rule;
+  EXPECT_NE(rule.find("alpha"), std::string::npos) << rule;
+  EXPECT_NE(rule.find("omega"), std::string::npos) << rule;
 }
 
 TEST(Thresholds, CaveatStatesSpecSentence) {

@@ -100,10 +100,10 @@ Peaks infant_peaks(const Model& m, const std::string& engine) {
 }
 
 void expect_same_peaks(const Peaks& a, const Peaks& b, const char* what) {
-  EXPECT_NEAR(b.angular_velocity_rad_per_s, a.angular_velocity_rad_per_s, 1e-3 * a.angular_velocity_rad_per_s) << what;
-  EXPECT_NEAR(b.angular_acceleration_rad_per_s2, a.angular_acceleration_rad_per_s2, 1e-3 * a.angular_acceleration_rad_per_s2)
+  EXPECT_NEAR(b[PeakId::kAngularVelocity].value, a[PeakId::kAngularVelocity].value, 1e-3 * a[PeakId::kAngularVelocity].value) << what;
+  EXPECT_NEAR(b[PeakId::kAngularAcceleration].value, a[PeakId::kAngularAcceleration].value, 1e-3 * a[PeakId::kAngularAcceleration].value)
       << what;
-  EXPECT_NEAR(b.linear_acceleration_mps2, a.linear_acceleration_mps2, 1e-3 * a.linear_acceleration_mps2) << what;
+  EXPECT_NEAR(b[PeakId::kLinearAcceleration].value, a[PeakId::kLinearAcceleration].value, 1e-3 * a[PeakId::kLinearAcceleration].value) << what;
 }
 
 // A still fall (the torso held still, the head falling from neutral onto the chest, no
@@ -146,14 +146,14 @@ TEST(OsimRoundTrip, ReferenceInfantThroughOpenSimSimulatesToTheSamePeaks) {
   const Peaks reference = infant_peaks(original, "simbody");
   const Peaks via_law = infant_peaks(recognised, "simbody");
   const Peaks via_expression = infant_peaks(expression, "simbody");
-  EXPECT_GT(reference.angular_velocity_rad_per_s, 10.0);  // a real shake with impacts
+  EXPECT_GT(reference[PeakId::kAngularVelocity].value, 10.0);  // a real shake with impacts
   expect_same_peaks(reference, via_law, "recognised law");
   expect_same_peaks(reference, via_expression, "muparser expression");
   auto line = [&](const char* what, const Peaks& p) {
     std::printf("  %-28s |w| %.7g rad/s (%+.2e)  |alpha| %.7g rad/s^2 (%+.2e)  |a| %.7g m/s^2 (%+.2e)\n", what,
-                p.angular_velocity_rad_per_s, p.angular_velocity_rad_per_s / reference.angular_velocity_rad_per_s - 1,
-                p.angular_acceleration_rad_per_s2, p.angular_acceleration_rad_per_s2 / reference.angular_acceleration_rad_per_s2 - 1,
-                p.linear_acceleration_mps2, p.linear_acceleration_mps2 / reference.linear_acceleration_mps2 - 1);
+                p[PeakId::kAngularVelocity].value, p[PeakId::kAngularVelocity].value / reference[PeakId::kAngularVelocity].value - 1,
+                p[PeakId::kAngularAcceleration].value, p[PeakId::kAngularAcceleration].value / reference[PeakId::kAngularAcceleration].value - 1,
+                p[PeakId::kLinearAcceleration].value, p[PeakId::kLinearAcceleration].value / reference[PeakId::kLinearAcceleration].value - 1);
   };
   std::printf("infant-4.5mo, arc shake, 2 s settle + 1.5 s, Simbody, accuracy 1e-7 (relative difference):\n");
   line("TOML model", reference);

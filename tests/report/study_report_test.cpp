@@ -62,7 +62,9 @@ TEST(StudyReport, SaysItsCaveatFirstAndRendersInHeadlessChromiumWithEveryChartDr
   const std::string dom = testing::render_dom(page, dir / "profile");
   EXPECT_NE(dom.find(kCaveatBox), std::string::npos) << "the rendered page lost its caveat: " << dom.substr(0, 1500);
   const std::string expected = testing::dom_attribute(dom, "data-charts-expected");
-  EXPECT_EQ(expected, "scatter,cdf_alpha,cdf_omega,sensitivity,split,conv_alpha,conv_omega") << dom.substr(0, 500);
+  std::string cdfs, convergence;
+  for (const PeakQuantity& q : peak_quantities()) cdfs += std::string(",cdf_") + q.name, convergence += std::string(",conv_") + q.name;
+  EXPECT_EQ(expected, "scatter" + cdfs + ",sensitivity,split" + convergence) << dom.substr(0, 500);
   EXPECT_EQ(testing::dom_attribute(dom, "data-charts-drawn"), expected) << "chart errors: " << testing::dom_attribute(dom, "data-chart-error");
 }
 

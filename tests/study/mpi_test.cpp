@@ -46,8 +46,9 @@ TEST(StudyMpi, TrialCodecIsLossless) {
   t.status = TrialStatus::kSolverFailed;
   t.reason = "CVODE failed at t = 1.25 s: CV_CONV_FAILURE";
   t.inputs = {2.0, -0.0, std::nextafter(1.0, 2.0), 1e-300};
-  t.peak_angular_acceleration_rad_per_s2 = 12345.678901234567;
-  t.peak_angular_velocity_rad_per_s = 42.0;
+  t.peaks[PeakId::kAngularAcceleration] = {12345.678901234567, 1.25};
+  t.peaks[PeakId::kAngularVelocity].value = 42.0;
+  t.peaks[PeakId::kContactForce].time_s = std::nan("");  // a time an older store did not keep
   t.steps = 123456;
   t.peak_positive_torque_Nm = {1, 2, 3};
   t.peak_negative_torque_Nm = {4, 5, 6};

@@ -176,36 +176,6 @@ TEST(StatisticsProportion, RejectsBadArguments) {
   EXPECT_THROW(wilson_interval(5, 0), Error);
 }
 
-TEST(StatisticsProportion, ExceedanceCountsStrictlyGreater) {
-  const std::vector<double> v{1, 2, 3, 4, 5};
-  Proportion p = exceedance(v, 3.0);
-  EXPECT_EQ(p.successes, 2);  // 4 and 5; the 3 does not exceed 3
-  EXPECT_EQ(p.trials, 5);
-  EXPECT_DOUBLE_EQ(p.estimate, 0.4);
-  const Proportion cp = clopper_pearson_interval(2, 5);
-  EXPECT_EQ(p.lower, cp.lower);
-  EXPECT_EQ(p.upper, cp.upper);
-  EXPECT_EQ(exceedance(v, 5.0).successes, 0);
-  EXPECT_EQ(exceedance(v, 0.0).successes, 5);
-  EXPECT_THROW(exceedance({}, 1.0), Error);
-  EXPECT_THROW(exceedance({1.0, NAN}, 1.0), Error);
-  EXPECT_THROW(exceedance(v, NAN), Error);
-}
-
-TEST(StatisticsProportion, RegionFractionNeedsBothAbove) {
-  // SPEC §7: inside a region only when α AND ω exceed the pair of thresholds.
-  const std::vector<double> alpha{1, 5, 5, 1, 5}, omega{1, 1, 5, 5, 2};
-  const Proportion p = region_fraction(alpha, omega, 2.0, 2.0);
-  EXPECT_EQ(p.successes, 1);  // only trial 2; trial 4 has ω = 2, not > 2
-  EXPECT_EQ(p.trials, 5);
-  EXPECT_DOUBLE_EQ(p.estimate, 0.2);
-  EXPECT_EQ(p.upper, clopper_pearson_interval(1, 5).upper);
-  EXPECT_THROW(region_fraction({1, 2}, {1}, 0, 0), Error);
-  EXPECT_THROW(region_fraction({}, {}, 0, 0), Error);
-  EXPECT_THROW(region_fraction({1, NAN}, {1, 2}, 0, 0), Error);
-  EXPECT_THROW(region_fraction({1, 2}, {1, 2}, 0, NAN), Error);
-}
-
 // ---------------------------------------------------------------------------------------
 // Sensitivity factors
 

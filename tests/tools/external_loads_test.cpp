@@ -161,7 +161,7 @@ TEST(IdExternalLoads, ForceAtAPointAndTorqueOnTheDistalLinkGiveTheClosedFormTorq
   write_series(d, "loads/grf.mot", sampled_loads(500));
   d.write("loads/loads.xml", loads_xml(kTwoForces, "grf.mot"));
   d.write("setup.xml", setup_xml("loads/loads.xml", 0.1, 0.9));
-  tools::IdToolSettings st;
+  tools::IdToolOptions st;
   st.setup = d.file("setup.xml");
   const tools::IdToolRun run = tools::run_id_tool(st);
   ASSERT_TRUE(run.problem.external_loads);
@@ -225,7 +225,7 @@ TEST(IdExternalLoads, LoadsCancellingGravityGiveZeroStaticTorques) {
                                     external_force("lift2", "rod2", "ground", "ground", "up2_", "at2_", ""),
                                 "lift.mot"));
   d.write("setup.xml", setup_xml("lift.xml", 0, 1));
-  tools::IdToolSettings st;
+  tools::IdToolOptions st;
   st.setup = d.file("setup.xml");
   st.cutoff_hz = 6.0;  // OpenSim's usual filter: a constant stays constant
   const tools::IdToolRun run = tools::run_id_tool(st);
@@ -252,7 +252,7 @@ TEST(IdExternalLoads, BadLoadsFilesAreClearErrorsAndWriteNothing) {
   auto error_for = [&](const std::string& loads) {
     d.write("bad.xml", loads);
     d.write("setup.xml", setup_xml("bad.xml", 0.1, 0.9));
-    tools::IdToolSettings st;
+    tools::IdToolOptions st;
     st.setup = d.file("setup.xml");
     std::string message = "(no error)";
     try {

@@ -59,9 +59,9 @@ std::string error(const std::string& from, const std::string& to) {
 TEST(ImuAnalysisSetup, ReadsEveryFieldWithPathsRelativeToTheFile) {
   const ImuAnalysisSetup s = parse_imu_analysis_setup(kSetup, "/data/setups/shake.toml");
   EXPECT_EQ(s.name, "shake");
-  EXPECT_EQ(s.settings.recording, "/data/rec/shake.csv");
+  EXPECT_EQ(s.options.recording, "/data/rec/shake.csv");
   EXPECT_EQ(s.output_folder, std::optional<std::string>("/data/setups/out/shake"));
-  const auto& m = s.settings.mapping;
+  const auto& m = s.options.mapping;
   EXPECT_EQ(m.time_column, "t");
   EXPECT_EQ(m.time_unit, "ms");
   ASSERT_EQ(m.columns.size(), 2u);
@@ -72,7 +72,7 @@ TEST(ImuAnalysisSetup, ReadsEveryFieldWithPathsRelativeToTheFile) {
   EXPECT_TRUE(m.columns[1].negate);
   EXPECT_EQ(m.window_start_s, std::optional<double>(1.5));
   EXPECT_EQ(m.window_end_s, std::optional<double>(9.0));
-  const auto& o = s.settings.options;
+  const auto& o = s.options.analysis;
   EXPECT_EQ(o.resample_hz, std::optional<double>(100.0));
   EXPECT_EQ(o.band_low_hz, 1.0);
   EXPECT_EQ(o.band_high_hz, 4.0);
@@ -81,8 +81,8 @@ TEST(ImuAnalysisSetup, ReadsEveryFieldWithPathsRelativeToTheFile) {
   EXPECT_EQ(o.contact.min_height, 150.0);
   EXPECT_EQ(o.contact.min_prominence, 40.0);
   EXPECT_EQ(o.contact.min_separation_s, 0.2);
-  EXPECT_TRUE(s.settings.json_path.empty());
-  ImuAnalyzeSettings w = s.settings;
+  EXPECT_TRUE(s.options.json_path.empty());
+  ImuAnalysisToolOptions w = s.options;
   write_into_folder(w, *s.output_folder);
   EXPECT_EQ(w.json_path, "/data/setups/out/shake/imu-analysis.json");
   EXPECT_EQ(w.html_path, "/data/setups/out/shake/imu-analysis.html");

@@ -23,7 +23,7 @@ TimeSeries sagittal_imu(const TimeSeries& run) {
 
 TEST(ImuAnalysisOfASimulatedShake, FundamentalIsTheShakingFrequencyAndSaturationCaps) {
   for (double f : {1.42, 2.08}) {
-    SimulateSettings s;
+    SimulateOptions s;
     s.model = "lamb1";
     s.frequency_hz = f;
     s.amplitudes_rad = {{0.1309, 0.1963, 0.1091}};  // half the reference arc shake's
@@ -31,7 +31,7 @@ TEST(ImuAnalysisOfASimulatedShake, FundamentalIsTheShakingFrequencyAndSaturation
     s.output_step_s = 0.004;  // 250 Hz, the thesis's IMU rate
     const SimulateRun run = run_simulate(s);
     ASSERT_TRUE(run.result.ok) << run.result.failure;
-    const ImuAnalysis a = analyze_imu(sagittal_imu(run.result.series), {}, "lamb1 shake");
+    const ImuAnalysis a = run_imu_analysis(sagittal_imu(run.result.series), {}, "lamb1 shake");
     EXPECT_EQ(a.reference_channel, "head_imu_gyro_z");
     // 8 s at 250 Hz: 0.125 Hz bins; the refined peak is within a tenth of a bin.
     EXPECT_NEAR(a.fundamental.frequency_hz, f, 0.0125) << f;

@@ -109,7 +109,7 @@ TEST(ImuAnalysis, FundamentalAndContactPeaksOfASyntheticShake) {
     s.columns[1].values.push_back(9.81 + 20 * std::cos(2 * w * ti));
     s.columns[2].values.push_back(10 * std::sin(w * ti + 1));
   }
-  const ImuAnalysis a = analyze_imu(s, {}, "synthetic");
+  const ImuAnalysis a = run_imu_analysis(s, {}, "synthetic");
   EXPECT_EQ(a.reference_channel, "wy");
   EXPECT_NEAR(a.fundamental.frequency_hz, 1.8, 1e-6);
   EXPECT_NEAR(a.channels[2].amplitude_at_f0, 10, 1e-9);
@@ -137,14 +137,14 @@ TEST(ImuAnalysis, BadInputsAreErrors) {
   TimeSeries s;
   s.time_s = grid(100, 0.3);
   s.columns = {{"temp", "degC", std::vector<double>(s.rows(), 1.0)}};
-  EXPECT_NE(ahtsim_test::error_of([&] { analyze_imu(s, {}, "rec.csv"); }).find("column 'temp'"), std::string::npos);
+  EXPECT_NE(ahtsim_test::error_of([&] { run_imu_analysis(s, {}, "rec.csv"); }).find("column 'temp'"), std::string::npos);
   s.columns = {{"wy", "rad/s", {}}};
   for (double ti : s.time_s) s.columns[0].values.push_back(std::sin(2 * kPi * 2 * ti));
-  const std::string short_record = ahtsim_test::error_of([&] { analyze_imu(s, {}, "rec.csv"); });
+  const std::string short_record = ahtsim_test::error_of([&] { run_imu_analysis(s, {}, "rec.csv"); });
   EXPECT_NE(short_record.find("no"), std::string::npos) << short_record;
   ImuAnalysisOptions o;
   o.reference_channel = "gyro_q";
   s.time_s = grid(100, 3);
   s.columns[0].values.assign(s.rows(), 0.0);
-  EXPECT_NE(ahtsim_test::error_of([&] { analyze_imu(s, o, "rec.csv"); }).find("'gyro_q'"), std::string::npos);
+  EXPECT_NE(ahtsim_test::error_of([&] { run_imu_analysis(s, o, "rec.csv"); }).find("'gyro_q'"), std::string::npos);
 }

@@ -13,7 +13,7 @@ namespace ahtsim::cli {
 namespace {
 
 struct IdOptions {
-  tools::IdToolSettings settings;
+  tools::IdToolOptions settings;
   std::string coordinates, out, report;
   double cutoff = 0;
 };

@@ -12,7 +12,7 @@ namespace ahtsim::cli {
 namespace {
 
 struct IkOptions {
-  tools::IkToolSettings settings;
+  tools::IkToolOptions settings;
   std::string out, report;
 };
 

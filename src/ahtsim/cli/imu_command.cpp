@@ -12,9 +12,9 @@
 namespace ahtsim::cli {
 namespace {
 
-// Every option is kept apart from the settings so that, beside a setup file, only the
+// Every option is kept apart from the tool options so that, beside a setup file, only the
 // options actually given override it.
-struct ImuAnalyzeOptions {
+struct ImuCommandOptions {
   std::string file;  ///< a CSV recording, or a setup file (.toml)
   std::vector<std::string> columns;
   std::string imu;
@@ -30,13 +30,13 @@ struct ImuAnalyzeOptions {
 
 bool is_setup_file(const std::string& path) { return std::filesystem::path(path).extension() == ".toml"; }
 
-// The settings: the setup file's (its output folder, or ahtsim-out/imu/<stem>), or the
+// The options: the setup file's (its output folder, or ahtsim-out/imu/<stem>), or the
 // defaults for a bare recording; then every option given on the command line.
-tools::ImuAnalyzeSettings settings_of(const ImuAnalyzeOptions& o, const CLI::App& c) {
-  tools::ImuAnalyzeSettings s;
+tools::ImuAnalysisToolOptions options_of(const ImuCommandOptions& o, const CLI::App& c) {
+  tools::ImuAnalysisToolOptions s;
   if (is_setup_file(o.file)) {
     const tools::ImuAnalysisSetup setup = tools::read_imu_analysis_setup(o.file);
-    s = setup.settings;
+    s = setup.options;
     tools::write_into_folder(s, setup.output_folder.value_or("ahtsim-out/imu/" + std::filesystem::path(o.file).stem().string()));
   } else {
     s.recording = o.file;
@@ -50,27 +50,27 @@ tools::ImuAnalyzeSettings settings_of(const ImuAnalyzeOptions& o, const CLI::App
   if (c.count("--time-unit")) s.mapping.time_unit = o.time_unit;
   if (c.count("--from")) s.mapping.window_start_s = o.from_s;
   if (c.count("--to")) s.mapping.window_end_s = o.to_s;
-  if (c.count("--resample")) s.options.resample_hz = o.resample_hz;
+  if (c.count("--resample")) s.analysis.resample_hz = o.resample_hz;
   if (!o.band.empty()) {
     if (o.band.size() != 2) throw Error("--band: expected LOW,HIGH (Hz)");
-    s.options.band_low_hz = o.band[0];
-    s.options.band_high_hz = o.band[1];
+    s.analysis.band_low_hz = o.band[0];
+    s.analysis.band_high_hz = o.band[1];
   }
-  if (c.count("--reference")) s.options.reference_channel = o.reference;
-  if (c.count("--window")) s.options.window = o.window == "hann" ? SpectralWindow::kHann : SpectralWindow::kRectangular;
-  if (c.count("--contact-height")) s.options.contact.min_height = o.contact.min_height;
-  if (c.count("--contact-prominence")) s.options.contact.min_prominence = o.contact.min_prominence;
-  if (c.count("--contact-separation")) s.options.contact.min_separation_s = o.contact.min_separation_s;
+  if (c.count("--reference")) s.analysis.reference_channel = o.reference;
+  if (c.count("--window")) s.analysis.window = o.window == "hann" ? SpectralWindow::kHann : SpectralWindow::kRectangular;
+  if (c.count("--contact-height")) s.analysis.contact.min_height = o.contact.min_height;
+  if (c.count("--contact-prominence")) s.analysis.contact.min_prominence = o.contact.min_prominence;
+  if (c.count("--contact-separation")) s.analysis.contact.min_separation_s = o.contact.min_separation_s;
   if (c.count("--out")) tools::write_into_folder(s, o.out);
   if (c.count("--json")) s.json_path = o.json;
   if (c.count("--html")) s.html_path = o.html;
   return s;
 }
 
-void run(const ImuAnalyzeOptions& o, const CLI::App& c) {
-  const tools::ImuAnalyzeSettings s = settings_of(o, c);
+void run(const ImuCommandOptions& o, const CLI::App& c) {
+  const tools::ImuAnalysisToolOptions s = options_of(o, c);
   std::cerr << "analysing " << s.recording << " ...\n";
-  const tools::ImuAnalyzeRun r = tools::run_imu_analyze(s);
+  const tools::ImuAnalysisToolRun r = tools::run_imu_analysis_tool(s);
   std::cout << tools::format_imu_analysis_text(r.analysis);
   for (const auto& f : r.written) std::cout << "wrote " << f << "\n";
 }
@@ -80,7 +80,7 @@ void run(const ImuAnalyzeOptions& o, const CLI::App& c) {
 void add_imu_command(CLI::App& app) {
   CLI::App* imu = app.add_subcommand("imu", "IMU recordings: analysis of shaking measurements");
   imu->require_subcommand(1);
-  auto o = std::make_shared<ImuAnalyzeOptions>();
+  auto o = std::make_shared<ImuCommandOptions>();
   CLI::App* c = imu->add_subcommand(
       "analyze", "Amplitude spectra, fundamental frequency, per-cycle maxima/minima and contact peaks of |a|");
   c->footer(

@@ -15,12 +15,11 @@ void print_run_summary(std::ostream& out, const tools::SimulateRun& run) {
   out << fmt::format("engine: {}\n", run.engine_note);
   out << fmt::format("base motion: {}\n", r.base_motion);
   out << fmt::format("settled head angle (relative to torso, t = 0): {:.2f} deg\n", r.settled_head_angle_rad * 180 / M_PI);
-  out << fmt::format("  peak |omega| head    {:10.2f} rad/s    at t = {:.4f} s\n", r.peaks.angular_velocity_rad_per_s, r.peaks.angular_velocity_time_s);
-  out << fmt::format("  peak |alpha| head    {:10.1f} rad/s^2  at t = {:.4f} s\n", r.peaks.angular_acceleration_rad_per_s2, r.peaks.angular_acceleration_time_s);
-  out << "      at peak |omega|: " << tools::describe(tools::explain_peak(run.model, r.peaks.at_angular_velocity)) << "\n";
-  out << "      at peak |alpha|: " << tools::describe(tools::explain_peak(run.model, r.peaks.at_angular_acceleration)) << "\n";
-  out << fmt::format("  peak |a| head COM    {:10.1f} m/s^2    at t = {:.4f} s\n", r.peaks.linear_acceleration_mps2, r.peaks.linear_acceleration_time_s);
-  out << fmt::format("  max contact force    {:10.2f} N        at t = {:.4f} s\n", r.peaks.contact_force_N, r.peaks.contact_force_time_s);
+  for (const PeakQuantity& q : peak_quantities()) {
+    const PeakRecord& p = r.peaks[q.id];
+    out << fmt::format("  {:<20} {:10.{}f} {:<8} at t = {:.4f} s\n", q.text_label, p.value, q.decimals, q.unit, p.time_s);
+    if (q.explained) out << "      at the peak: " << tools::describe(tools::explain_peak(run.model, p.at)) << "\n";
+  }
   for (const auto& pr : run.model.pairs) {
     int n = 0;
     double peak = 0;

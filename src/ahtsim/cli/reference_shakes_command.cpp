@@ -15,7 +15,7 @@ namespace ahtsim::cli {
 namespace {
 
 struct ReferenceOptions {
-  tools::SimulateSettings settings;
+  tools::SimulateOptions settings;
   std::string out = "ahtsim-out/reference-shakes";
 };
 
@@ -31,7 +31,7 @@ constexpr Published kThesisFig65[] = {{"arc", tools::ShakeKind::kArc, 42.0, 6000
 void run(const ReferenceOptions& o) {
   std::vector<tools::SimulateRun> runs;
   for (const auto& pub : kThesisFig65) {
-    tools::SimulateSettings s = o.settings;
+    tools::SimulateOptions s = o.settings;
     s.shake = pub.kind;
     std::cerr << fmt::format("simulating {} {} shake ...\n", s.model, pub.shake);
     runs.push_back(tools::run_simulate(s));
@@ -46,9 +46,9 @@ void run(const ReferenceOptions& o) {
   for (size_t i = 0; i < runs.size(); ++i) {
     const RunResult& r = runs[i].result;
     std::cout << fmt::format("  {:<7} {:>12.2f} {:>10.0f} {:>14.0f} {:>10.0f} {:>12.2f} {:>10}\n", kThesisFig65[i].shake,
-                             r.peaks.angular_velocity_rad_per_s, kThesisFig65[i].omega_rad_per_s,
-                             r.peaks.angular_acceleration_rad_per_s2, kThesisFig65[i].alpha_rad_per_s2,
-                             r.peaks.contact_force_N, r.stats.steps_taken);
+                             r.peaks[PeakId::kAngularVelocity].value, kThesisFig65[i].omega_rad_per_s,
+                             r.peaks[PeakId::kAngularAcceleration].value, kThesisFig65[i].alpha_rad_per_s2,
+                             r.peaks[PeakId::kContactForce].value, r.stats.steps_taken);
   }
   std::cout << "Model geometry is partly assumed (SPEC §11.1), so agreement is expected in magnitude and trend.\n";
   std::cout << "Outputs: " << o.out << "/{arc,linear}/{timeseries.csv,timeseries.sto,summary.json}\n";

@@ -12,8 +12,8 @@
 namespace ahtsim::cli {
 namespace {
 
-struct SimulateOptions {
-  tools::SimulateSettings settings;
+struct SimulateCommandOptions {
+  tools::SimulateOptions settings;
   std::string shake = "arc";
   std::string integrator = "cpodes";
   std::string amplitudes;
@@ -54,7 +54,7 @@ std::array<double, 3> parse_amplitudes(const std::string& text) {
   return a;
 }
 
-void run(SimulateOptions& o) {
+void run(SimulateCommandOptions& o) {
   o.settings.shake = o.shake == "linear" ? tools::ShakeKind::kLinear : tools::ShakeKind::kArc;
   o.settings.solver.integrator = o.integrator == "rkm" ? IntegratorKind::kRungeKuttaMerson : IntegratorKind::kCpodes;
   if (!o.amplitudes.empty()) o.settings.amplitudes_rad = parse_amplitudes(o.amplitudes);
@@ -74,7 +74,7 @@ void run(SimulateOptions& o) {
 }  // namespace
 
 void add_simulate_command(CLI::App& app) {
-  auto o = std::make_shared<SimulateOptions>();
+  auto o = std::make_shared<SimulateCommandOptions>();
   CLI::App* c = app.add_subcommand("simulate", "Simulate one shake (or a measured base motion) and write its outputs");
   c->footer(
       "Examples:\n"

@@ -22,7 +22,6 @@ struct ThresholdsOptions {
 };
 
 constexpr const char* kSource = "Duhaime et al. (1987), scaled by brain mass and G'_i/G'_a (thesis Appendix C, SPEC §7)";
-constexpr const char* kRegionRule = "a trial is inside a region only when both its peak alpha and its peak omega exceed that region's thresholds";
 
 // One column of the output: an age (or a user-given brain mass) and its thresholds.
 struct Column {
@@ -87,7 +86,7 @@ nlohmann::json to_json(const std::vector<Column>& cols, const injury::ThresholdR
   nlohmann::json j;
   j["caveat"] = injury::threshold_caveat();
   j["source"] = kSource;
-  j["region_rule"] = kRegionRule;
+  j["region_rule"] = injury::region_rule();
   j["reference"] = {{"brain_mass_kg", r.reference_brain_mass_kg},
                     {"shear_modulus_ratio", r.shear_modulus_ratio},
                     {"concussion", {{"alpha_rad_per_s2", r.concussion_alpha_rad_per_s2}, {"omega_rad_per_s", r.concussion_omega_rad_per_s}}},
@@ -114,7 +113,7 @@ void run(const ThresholdsOptions& o, bool mass_given) {
     return;
   }
   if (cols.size() == 1) print_single(cols.front()); else print_table(cols, ref);
-  std::cout << "Region rule: " << kRegionRule << ".\n";
+  std::cout << "Region rule: " << injury::region_rule() << ".\n";
   std::cout << "Caveat: " << injury::threshold_caveat() << "\n";
 }
 

@@ -6,8 +6,6 @@
 
 namespace ahtsim {
 namespace {
-double norm(const std::array<double, 3>& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
-
 void add(TimeSeries& s, const std::string& name, const std::string& unit) {
   s.columns.push_back({name, unit, {}});
 }
@@ -81,20 +79,23 @@ void Recorder::observe(const Observation& o, bool on_grid) {
     }
   }
   if (!in_window(o.time_s)) return;
-  auto peak = [&](double v, double& best, double& when) {
-    if (v > best) best = v, when = o.time_s;
-  };
-  auto context = [&](PeakContext& c) {
-    c.head_angle_rel_torso_rad = o.head_angle_rel_torso_rad;
-    c.coordinates = o.coordinates;  // reuses capacity after the first peak
-    c.contact_forces_N = o.contact_forces_N;
-  };
-  if (norm(o.head_angular_velocity) > peaks_.angular_velocity_rad_per_s) context(peaks_.at_angular_velocity);
-  if (norm(o.head_angular_acceleration) > peaks_.angular_acceleration_rad_per_s2) context(peaks_.at_angular_acceleration);
-  peak(norm(o.head_angular_velocity), peaks_.angular_velocity_rad_per_s, peaks_.angular_velocity_time_s);
-  peak(norm(o.head_angular_acceleration), peaks_.angular_acceleration_rad_per_s2, peaks_.angular_acceleration_time_s);
-  peak(norm(o.head_linear_acceleration), peaks_.linear_acceleration_mps2, peaks_.linear_acceleration_time_s);
-  for (double f : o.contact_forces_N) peak(f, peaks_.contact_force_N, peaks_.contact_force_time_s);
+  for (const PeakQuantity& q : peak_quantities()) {
+    const double v = q.observe(o);
+    PeakRecord& p = peaks_[q.id];
+    if (!(v > p.value)) continue;
+    p.value = v, p.time_s = o.time_s;
+    if (q.explained) {
+      p.at.head_angle_rel_torso_rad = o.head_angle_rel_torso_rad;
+      p.at.coordinates = o.coordinates;  // reuses capacity after the first peak
+      p.at.contact_forces_N = o.contact_forces_N;
+    }
+  }
+}
+
+bool Recorder::could_set_peak(const Observation& estimate, double fraction) const {
+  for (const PeakQuantity& q : peak_quantities())
+    if (q.needs == PeakNeeds::kHeadAccelerations && q.observe(estimate) >= fraction * peaks_[q.id].value) return true;
+  return false;
 }
 
 bool Recorder::in_window(double t) const {

@@ -49,6 +49,10 @@ class Recorder {
   /// analysis window): what an engine needs to decide that an instant cannot set a peak.
   const Peaks& peaks() const { return peaks_; }
   bool in_window(double t) const;
+  /// Whether an instant whose head accelerations are about `estimate`'s could set (or come
+  /// within `fraction` of) the peak of a quantity that needs them (PeakNeeds); only the
+  /// head's accelerations of `estimate` are read by those quantities.
+  bool could_set_peak(const Observation& estimate, double fraction) const;
 
  private:
   const Model& model_;

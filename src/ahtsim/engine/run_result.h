@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "ahtsim/engine/outputs.h"
 #include "ahtsim/numerics/time_series.h"
 
 namespace ahtsim {
@@ -16,20 +17,16 @@ struct PeakContext {
   std::vector<double> contact_forces_N;  ///< per pair
 };
 
-/// Peaks over the analysis window (SPEC §6): magnitudes of the head's angular velocity,
-/// angular acceleration (both in ground) and COM linear acceleration.
-struct Peaks {
-  double angular_velocity_rad_per_s = 0.0;
-  double angular_velocity_time_s = 0.0;
-  double angular_acceleration_rad_per_s2 = 0.0;
-  double angular_acceleration_time_s = 0.0;
-  double linear_acceleration_mps2 = 0.0;
-  double linear_acceleration_time_s = 0.0;
-  double contact_force_N = 0.0;  ///< largest normal force of any pair
-  double contact_force_time_s = 0.0;
-  PeakContext at_angular_velocity;      ///< at the peak |ω|
-  PeakContext at_angular_acceleration;  ///< at the peak |α|
+/// One peak over the analysis window: its value (unit of its quantity, engine/outputs.h),
+/// when it occurred and, for an explained quantity, the model's state at that instant.
+struct PeakRecord {
+  double value = 0.0;
+  double time_s = 0.0;
+  PeakContext at;  ///< filled when the quantity is `explained`
 };
+
+/// The peaks of a run (SPEC §6), one per row of peak_quantities().
+using Peaks = PerPeak<PeakRecord>;
 
 /// One interval during which a contact pair carried force.
 struct ContactEvent {

@@ -75,7 +75,7 @@ class ProgressCallback final : public ceres::IterationCallback {
 };
 
 StartResult fit_one(const ResidualFunction& f, const std::vector<double>& start, const std::vector<double>& lower,
-                    const std::vector<double>& upper, const FitSettings& s, ThreadBudget& budget, int index,
+                    const std::vector<double>& upper, const FitOptions& s, ThreadBudget& budget, int index,
                     const FitProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   StartResult out;
@@ -122,7 +122,7 @@ StartResult fit_one(const ResidualFunction& f, const std::vector<double>& start,
 
 FitResult fit_least_squares(const ResidualFunction& f, const std::vector<std::vector<double>>& starts,
                             const std::vector<double>& lower, const std::vector<double>& upper,
-                            const FitSettings& settings, const FitProgress& progress) {
+                            const FitOptions& settings, const FitProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   FitResult out;
   out.threads = resolve_threads(settings.threads);

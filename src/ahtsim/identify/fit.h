@@ -56,6 +56,6 @@ using FitProgress = std::function<void(int, int, double)>;
 /// ahtsim::Error when no start could be evaluated.
 FitResult fit_least_squares(const ResidualFunction& f, const std::vector<std::vector<double>>& starts,
                             const std::vector<double>& lower, const std::vector<double>& upper,
-                            const FitSettings& settings, const FitProgress& progress = nullptr);
+                            const FitOptions& settings, const FitProgress& progress = nullptr);
 
 }  // namespace ahtsim::identify

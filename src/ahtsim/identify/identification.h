@@ -77,8 +77,8 @@ struct FreeParameter {
   std::optional<double> sd;    ///< σ for standard-score sweeps (default: the model parameter's sd)
 };
 
-/// Settings of the least-squares solver and its finite-difference Jacobian.
-struct FitSettings {
+/// Options of the least-squares solver and its finite-difference Jacobian.
+struct FitOptions {
   int max_iterations = 100;
   double function_tolerance = 1e-6;    ///< Ceres: |ΔF| / F below this stops (above the simulation's noise in F)
   double parameter_tolerance = 1e-6;   ///< Ceres: |Δθ| / (|θ| + tol) below this stops
@@ -90,7 +90,7 @@ struct FitSettings {
 
 /// One-at-a-time sweeps (SPEC §9).
 enum class SweepKind { kStandardScore, kPercent };
-struct SensitivitySettings {
+struct SensitivityOptions {
   SweepKind kind = SweepKind::kStandardScore;
   std::vector<double> steps = {-2, -1, 0, 1, 2};  ///< standard scores z, or percent changes
   std::vector<std::string> parameters;           ///< default: the free parameters
@@ -150,8 +150,8 @@ struct Identification {
   std::optional<double> shake_frequency_hz;  ///< Eq. 5.2's period; default: from the base motion
   QuasiStaticInputs quasi_static;            ///< Eq. 4.8 only
   std::vector<FreeParameter> parameters;
-  FitSettings fit;
-  SensitivitySettings sensitivity;
+  FitOptions fit;
+  SensitivityOptions sensitivity;
   SyntheticRecipe synthetic;
 
   int starts() const;  ///< number of starts (the longest `starts` list)

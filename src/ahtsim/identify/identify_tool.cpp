@@ -56,7 +56,7 @@ std::vector<ParameterSpread> spread_over_starts(const FitResult& fit) {
   return out;
 }
 
-IdentificationResult identify_with(const SimulationObjective& o, const FitSettings& settings, const FitProgress& progress) {
+IdentificationResult identify_with(const SimulationObjective& o, const FitOptions& settings, const FitProgress& progress) {
   const Identification& id = o.identification();
   std::vector<std::vector<double>> starts;
   for (int s = 0; s < id.starts(); ++s) starts.push_back(id.start(s));
@@ -99,7 +99,7 @@ IdentificationResult identify_with(const SimulationObjective& o, const FitSettin
 
 IdentificationResult run_identification(const Identification& id, const FitProgress& progress, int threads_override) {
   const SimulationObjective o = prepare_objective(id);
-  FitSettings s = id.fit;
+  FitOptions s = id.fit;
   if (threads_override > 0) s.threads = threads_override;
   return identify_with(o, s, progress);
 }

@@ -15,7 +15,7 @@ IdentificationResult run_identification(const Identification& id, const FitProgr
                                         int threads_override = 0);
 
 /// The same from a prepared objective (tests and benchmarks reuse one).
-IdentificationResult identify_with(const SimulationObjective& objective, const FitSettings& settings,
+IdentificationResult identify_with(const SimulationObjective& objective, const FitOptions& settings,
                                    const FitProgress& progress = nullptr);
 
 /// A start reached the optimum when its F is within this fraction of the best start's F

@@ -53,6 +53,28 @@ Classification classify(double peak_alpha, double peak_omega, const InjuryThresh
   return c;
 }
 
+const char* region_rule() {
+  return "a trial is inside a region only when both its peak |alpha| and its peak |omega| are above that region's "
+         "thresholds (SPEC §7); P(alpha > threshold) and P(omega > threshold) count each peak alone";
+}
+
+ClassificationCounts count_classifications(const std::vector<double>& peak_alpha, const std::vector<double>& peak_omega,
+                                           const InjuryThresholds& t) {
+  if (peak_alpha.size() != peak_omega.size())
+    throw Error(fmt::format("count_classifications: {} alpha peaks but {} omega peaks: one of each per trial",
+                            peak_alpha.size(), peak_omega.size()));
+  if (peak_alpha.empty()) throw Error("count_classifications: empty sample");
+  ClassificationCounts n;
+  n.trials = static_cast<long>(peak_alpha.size());
+  for (size_t i = 0; i < peak_alpha.size(); ++i) {
+    const Classification c = classify(peak_alpha[i], peak_omega[i], t);
+    n.concussion_region += c.concussion_region, n.sdh_region += c.sdh_region;
+    n.alpha_over_concussion += c.alpha_over_concussion, n.omega_over_concussion += c.omega_over_concussion;
+    n.alpha_over_sdh += c.alpha_over_sdh, n.omega_over_sdh += c.omega_over_sdh;
+  }
+  return n;
+}
+
 const char* threshold_caveat() {
   return "Thresholds are scaled primate whiplash data, not definitive injury metrics "
          "(Duhaime et al. 1987 car-accident whiplash thresholds, scaled to infant brain mass and shear modulus).";

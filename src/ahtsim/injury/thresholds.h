@@ -8,7 +8,7 @@
 //     ω_M = ω_r · (G'_i/G'_a) · (M_r / M)^(1/3)      peak angular velocity (rad/s)
 // A trial lies inside a region only when BOTH its peak α and its peak ω exceed that region's
 // pair (SPEC §7: newborn trials reached α ≈ 35000 rad/s² without entering the SDH region
-// because ω stayed low). The thresholds are scaled primate whiplash data: every output that
+// because ω stayed low); classify() below is that rule, and the only copy of it. The thresholds are scaled primate whiplash data: every output that
 // shows them must carry threshold_caveat().
 #include <optional>
 #include <string>
@@ -56,8 +56,10 @@ InjuryThresholds scale_thresholds(double brain_mass_kg, const ThresholdReference
 /// Brain mass (kg) of a reference age ("newborn", "4.5mo", "12mo"); nullopt for any other.
 std::optional<double> brain_mass_for_age(const std::string& age, const ThresholdReference& reference = {});
 
-/// Where one trial's peaks lie. A region needs both peaks strictly above its thresholds; the
-/// four marginal flags (what the thesis's CDFs count) are each one comparison.
+/// The region rule (SPEC §7), the one place it is decided: a trial lies inside a region
+/// only when its peak |α| AND its peak |ω| are both strictly above that region's pair of
+/// thresholds; the four marginal flags (what the thesis's CDFs count, P(α > α_thr) and
+/// P(ω > ω_thr)) are each one strict comparison.
 struct Classification {
   bool concussion_region, sdh_region;
   bool alpha_over_concussion, omega_over_concussion, alpha_over_sdh, omega_over_sdh;
@@ -66,7 +68,24 @@ struct Classification {
 /// Classify a trial by its peak angular acceleration (rad/s²) and peak angular velocity
 /// (rad/s) magnitudes. Throws ahtsim::Error if a peak is negative or not finite (a failed
 /// run must not pass as harmless).
-Classification classify(double peak_alpha_rad_per_s2, double peak_omega_rad_per_s, const InjuryThresholds& thresholds);
+Classification classify(double peak_angular_acceleration_rad_per_s2, double peak_angular_velocity_rad_per_s,
+                        const InjuryThresholds& thresholds);
+
+/// The region rule of classify() in words, for every output that shows regions (the
+/// thresholds command, the study summary and the report).
+const char* region_rule();
+
+/// How many trials of a sample fall in each class of classify(): peak_alpha[i] and
+/// peak_omega[i] belong to trial i. Throws ahtsim::Error if the sizes differ or the sample
+/// is empty, and as classify() for a bad peak.
+struct ClassificationCounts {
+  long trials = 0;
+  long concussion_region = 0, sdh_region = 0;
+  long alpha_over_concussion = 0, omega_over_concussion = 0, alpha_over_sdh = 0, omega_over_sdh = 0;
+};
+ClassificationCounts count_classifications(const std::vector<double>& peak_angular_acceleration_rad_per_s2,
+                                           const std::vector<double>& peak_angular_velocity_rad_per_s,
+                                           const InjuryThresholds& thresholds);
 
 /// The caveat every output that shows thresholds must carry (SPEC §7, thesis Appendix C).
 const char* threshold_caveat();

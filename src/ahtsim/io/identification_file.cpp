@@ -205,7 +205,7 @@ identify::FreeParameter read_parameter(TomlTable& t) {
 }
 
 void read_fit(TomlTable& t, Identification& id) {
-  identify::FitSettings& f = id.fit;
+  identify::FitOptions& f = id.fit;
   f.max_iterations = static_cast<int>(positive(t, "max_iterations", f.max_iterations));
   f.function_tolerance = positive(t, "function_tolerance", f.function_tolerance);
   f.parameter_tolerance = positive(t, "parameter_tolerance", f.parameter_tolerance);
@@ -219,7 +219,7 @@ void read_fit(TomlTable& t, Identification& id) {
 }
 
 void read_sensitivity(TomlTable& t, Identification& id) {
-  identify::SensitivitySettings& s = id.sensitivity;
+  identify::SensitivityOptions& s = id.sensitivity;
   const std::string kind = t.string("kind").value_or("standard_score");
   if (kind == "standard_score") s.kind = identify::SweepKind::kStandardScore;
   else if (kind == "percent") s.kind = identify::SweepKind::kPercent, s.steps = {-20, -10, 0, 10, 20};

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "ahtsim/report/chart_json.h"
 #include "ahtsim/report/html_page.h"
+#include "ahtsim/study/runner.h"
 
 namespace ahtsim::report {
 namespace {
@@ -29,6 +31,15 @@ json ecdf_points(const study::Ecdf& e) {
   return pts;
 }
 
+// A unit as the report prints it (Unicode superscripts).
+std::string unit_label(const PeakQuantity& q) {
+  std::string u = q.unit;
+  const auto at = u.find("^2");
+  if (at != std::string::npos) u.replace(at, 2, "²");
+  return u;
+}
+std::string axis_label(const PeakQuantity& q) { return std::string(q.label) + " (" + unit_label(q) + ")"; }
+
 json vertical(double x, double y0 = 0, double y1 = 1) { return json::array({xy(x, y0), xy(x, y1)}); }
 
 std::string pct(const study::Proportion& p) {
@@ -45,17 +56,20 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
   page.heading("Headline");
   std::vector<std::vector<std::string>> rows;
   auto block_rows = [&](const std::string& name, const StudySummary::Block& b) {
-    rows.push_back({name, std::to_string(b.trials), pct(b.alpha_over_sdh), pct(b.omega_over_sdh), pct(b.in_concussion_region),
-                    pct(b.in_sdh_region), fmt::format("{:.1f}", b.omega.sorted.back()), fmt::format("{:.0f}", b.alpha.sorted.back())});
+    std::vector<std::string> row = {name, std::to_string(b.trials), pct(b.alpha_over_sdh), pct(b.omega_over_sdh),
+                                    pct(b.in_concussion_region), pct(b.in_sdh_region)};
+    for (const PeakQuantity& q : peak_quantities()) row.push_back(fmt::format("{:.{}f}", b.ecdf[q.id].sorted.back(), q.decimals));
+    rows.push_back(row);
   };
   block_rows("every ok trial", s.all);
   if (s.within_strength) block_rows(fmt::format("within strength ×{}", s.strength_factor), *s.within_strength);
-  page.table({"trials", "N", "P(α > SDH)", "P(ω > SDH)", "in concussion region", "in SDH region", "max ω (rad/s)", "max α (rad/s²)"}, rows);
+  std::vector<std::string> header = {"trials", "N", "P(α > SDH)", "P(ω > SDH)", "in concussion region", "in SDH region"};
+  for (const PeakQuantity& q : peak_quantities()) header.push_back(fmt::format("highest {} ({})", q.label, unit_label(q)));
+  page.table(header, rows);
   page.paragraph(fmt::format("Thresholds for brain mass {} kg ({}): concussion α {:.0f} rad/s², ω {:.1f} rad/s; SDH α {:.0f} rad/s², "
-                             "ω {:.1f} rad/s (SPEC §7, thesis Table C.1). A trial is inside a region only when both peaks exceed "
-                             "that region's thresholds. Intervals are 95 % Clopper–Pearson.",
+                             "ω {:.1f} rad/s (SPEC §7, thesis Table C.1). Region rule: {}. Intervals are 95 % Clopper–Pearson.",
                              th.brain_mass_kg, escape_html(s.age), th.concussion_alpha_rad_per_s2, th.concussion_omega_rad_per_s,
-                             th.sdh_alpha_rad_per_s2, th.sdh_omega_rad_per_s));
+                             th.sdh_alpha_rad_per_s2, th.sdh_omega_rad_per_s, escape_html(injury::region_rule())));
   page.paragraph(fmt::format("Trials: {} stored of {}; {} ok, {} invalid samples, {} solver failures{}.", s.trials_stored,
                              s.trials_planned, s.ok, s.invalid_sample, s.solver_failed,
                              s.kinetic_filter ? fmt::format("; the kinetic filter excluded {} trials as beyond the shaker's strength "
@@ -67,7 +81,8 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
   double omega_max = 0, alpha_max = 0;
   for (const auto& t : trials)
     if (t.status == study::TrialStatus::kOk)
-      omega_max = std::max(omega_max, t.peak_angular_velocity_rad_per_s), alpha_max = std::max(alpha_max, t.peak_angular_acceleration_rad_per_s2);
+      omega_max = std::max(omega_max, t.peaks[PeakId::kAngularVelocity].value),
+      alpha_max = std::max(alpha_max, t.peaks[PeakId::kAngularAcceleration].value);
   omega_max = std::max(omega_max, th.sdh_omega_rad_per_s) * 1.05;
   alpha_max = std::max(alpha_max, th.sdh_alpha_rad_per_s2) * 1.05;
 
@@ -75,7 +90,8 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
   json in = json::array(), out = json::array();
   for (const auto& t : trials) {
     if (t.status != study::TrialStatus::kOk) continue;
-    (s.kinetic_filter && !t.within_strength ? out : in).push_back(xy(t.peak_angular_velocity_rad_per_s, t.peak_angular_acceleration_rad_per_s2));
+    (s.kinetic_filter && !t.within_strength ? out : in)
+        .push_back(xy(t.peaks[PeakId::kAngularVelocity].value, t.peaks[PeakId::kAngularAcceleration].value));
   }
   json scatter = json::array({scatter_dataset(s.kinetic_filter ? "within the shaker's strength" : "trials", "rgba(31,119,180,0.6)", in)});
   if (s.kinetic_filter) scatter.push_back(scatter_dataset("beyond the shaker's strength (excluded)", "rgba(150,150,150,0.35)", out));
@@ -83,31 +99,38 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
   scatter.push_back(line_dataset("SDH region", "#d62728", region(th.sdh_omega_rad_per_s, th.sdh_alpha_rad_per_s2, omega_max, alpha_max)));
   page.heading("Peak head kinematics");
   page.chart({"scatter", "Peak angular acceleration against peak angular velocity", "(thesis Figs 6.7, 6.9, 6.14): each point a trial; the regions lie above and right of the corners.",
-              chart_config("scatter", scatter, axes("peak |ω| (rad/s)", "peak |α| (rad/s²)"))});
+              chart_config("scatter", scatter, axes(axis_label(peak_quantity(PeakId::kAngularVelocity)),
+                                                    axis_label(peak_quantity(PeakId::kAngularAcceleration))))});
 
-  // 2–3. CDFs with threshold lines.
-  auto cdf_chart = [&](const std::string& id, const std::string& what, const std::string& unit, auto ecdf_of, double conc, double sdh) {
-    json ds = json::array({line_dataset("every ok trial", "#1f77b4", ecdf_points(ecdf_of(s.all)), false, true)});
-    if (s.within_strength) ds.push_back(line_dataset("within the shaker's strength", "#2ca02c", ecdf_points(ecdf_of(*s.within_strength)), false, true));
-    ds.push_back(line_dataset("concussion threshold", "#e69500", vertical(conc), true));
-    ds.push_back(line_dataset("SDH threshold", "#d62728", vertical(sdh), true));
-    page.chart({id, "Cumulative distribution of peak " + what, "(thesis Figs 6.8, 6.10) with the scaled thresholds.",
-                chart_config("scatter", ds, axes("peak " + what + " (" + unit + ")", "probability"))});
-  };
-  cdf_chart("cdf_alpha", "|α|", "rad/s²", [](const StudySummary::Block& b) -> const study::Ecdf& { return b.alpha; },
-            th.concussion_alpha_rad_per_s2, th.sdh_alpha_rad_per_s2);
-  cdf_chart("cdf_omega", "|ω|", "rad/s", [](const StudySummary::Block& b) -> const study::Ecdf& { return b.omega; },
-            th.concussion_omega_rad_per_s, th.sdh_omega_rad_per_s);
+  // 2. CDFs of every peak quantity, with the scaled thresholds where it has them.
+  for (const PeakQuantity& q : peak_quantities()) {
+    json ds = json::array({line_dataset("every ok trial", "#1f77b4", ecdf_points(s.all.ecdf[q.id]), false, true)});
+    if (s.within_strength) ds.push_back(line_dataset("within the shaker's strength", "#2ca02c", ecdf_points(s.within_strength->ecdf[q.id]), false, true));
+    const auto thr = study::injury_thresholds_of(q.id, th);
+    if (thr) {
+      ds.push_back(line_dataset("concussion threshold", "#e69500", vertical(thr->first), true));
+      ds.push_back(line_dataset("SDH threshold", "#d62728", vertical(thr->second), true));
+    }
+    page.chart({std::string("cdf_") + q.name, "Cumulative distribution of " + std::string(q.label),
+                thr ? "(thesis Figs 6.8, 6.10) with the scaled thresholds." : "(every ok trial, and those within the shaker's strength).",
+                chart_config("scatter", ds, axes(axis_label(q), "probability"))});
+  }
 
   // 4. Sensitivity factors.
   const bool use_filtered = s.within_strength && s.within_strength->sensitivity.size() > 0;
   const StudySummary::Block& main = use_filtered ? *s.within_strength : s.all;
   if (main.sensitivity.size() > 0) {
-    json labels = json::array(), a = json::array(), w = json::array();
-    for (size_t i = 0; i < s.inputs.size(); ++i) labels.push_back(s.inputs[i]), a.push_back(main.sensitivity(i, 0)), w.push_back(main.sensitivity(i, 1));
+    json labels = json::array(), datasets = json::array();
+    for (const auto& name : s.inputs) labels.push_back(name);
+    const char* colours[] = {"#ff7f0e", "#1f77b4", "#2ca02c", "#9467bd", "#8c564b", "#e377c2"};
+    for (const PeakQuantity& q : peak_quantities()) {
+      const size_t k = static_cast<size_t>(q.id);
+      json values = json::array();
+      for (size_t i = 0; i < s.inputs.size(); ++i) values.push_back(main.sensitivity(i, k));
+      datasets.push_back({{"label", q.label}, {"data", values}, {"backgroundColor", colours[k % std::size(colours)]}});
+    }
     json cfg = {{"type", "bar"},
-                {"data", {{"labels", labels}, {"datasets", json::array({{{"label", "peak |α|"}, {"data", a}, {"backgroundColor", "#1f77b4"}},
-                                                                        {{"label", "peak |ω|"}, {"data", w}, {"backgroundColor", "#ff7f0e"}}})}}},
+                {"data", {{"labels", labels}, {"datasets", datasets}}},
                 {"options", {{"indexAxis", "y"}, {"responsive", true}, {"maintainAspectRatio", false},
                              {"scales", {{"x", {{"min", 0}, {"max", 1}, {"title", {{"display", true}, {"text", "|Pearson ρ|"}}}}},
                                          {"y", {{"ticks", {{"autoSkip", false}}}}}}}}}};
@@ -131,7 +154,7 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
     json lo = json::array(), mid = json::array(), hi = json::array();
     for (const auto& t : trials) {
       if (t.status != study::TrialStatus::kOk || (s.kinetic_filter && !t.within_strength)) continue;
-      const json p = xy(t.inputs[fi], t.peak_angular_acceleration_rad_per_s2);
+      const json p = xy(t.inputs[fi], t.peaks[PeakId::kAngularAcceleration].value);
       if (ks.empty()) mid.push_back(p);
       else {
         const double k = t.inputs[k_it - s.inputs.begin()];
@@ -144,7 +167,7 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
                                         scatter_dataset(fmt::format("K_cont > {:.1f} MPa", k2 / 1e6), "#d62728", hi)});
     ds.push_back(line_dataset("SDH α threshold", "#d62728", json::array({xy(0, th.sdh_alpha_rad_per_s2), xy(8, th.sdh_alpha_rad_per_s2)}), true));
     page.chart({"split", "Peak |α| by shaking frequency and contact stiffness", "(thesis Fig 6.12): contact stiffness in terciles.",
-                chart_config("scatter", ds, axes("shaking frequency (Hz)", "peak |α| (rad/s²)"))});
+                chart_config("scatter", ds, axes("shaking frequency (Hz)", axis_label(peak_quantity(PeakId::kAngularAcceleration))))});
   }
 
   // 6. Convergence traces.
@@ -158,21 +181,24 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
       for (size_t i = 0; i < c.n.size(); ++i) pts.push_back(xy(static_cast<double>(c.n[i]), c.levels[i][k]));
       ds.push_back(line_dataset(names[k], colours[k], pts));
     }
-    page.chart({id, "Convergence of the CDF of peak " + what,
+    page.chart({id, "Convergence of the CDF of " + what,
                 fmt::format("(thesis Fig D.1): probability at the followed levels against the number of trials; thesis criterion "
                             "(change < 0.002 between N and N − 500) {}.",
                             c.converged ? "met" : "not met"),
                 chart_config("scatter", ds, axes("trials", "probability at the level"))});
   };
-  trace_chart("conv_alpha", "|α|", main.alpha_convergence);
-  trace_chart("conv_omega", "|ω|", main.omega_convergence);
+  for (const PeakQuantity& q : peak_quantities()) trace_chart(std::string("conv_") + q.name, q.label, main.convergence[q.id]);
   page.paragraph("The thesis's criterion alone is weak evidence: for 3000 independent trials the change between 2500 and 3000 "
                  "trials has a sampling spread of 0.0025–0.004, larger than its 0.002 tolerance; the confidence intervals above "
                  "carry the real uncertainty.");
-  if (s.extremes_checked > 0)
+  if (s.extremes_checked > 0) {
+    std::string changes;
+    for (const PeakId id : study::kExtremeMetrics)
+      changes += fmt::format("{}{} by at most {:.3f} %", changes.empty() ? "" : " and ", peak_quantity(id).label,
+                             100 * s.extremes_max_change[id]);
     page.paragraph(fmt::format("Solver convergence of the extremes: {} of the most extreme trials re-simulated at a tenfold tighter "
-                               "accuracy changed peak α by at most {:.3f} % and peak ω by at most {:.3f} %.",
-                               s.extremes_checked, 100 * s.extremes_max_change_alpha, 100 * s.extremes_max_change_omega));
+                               "accuracy changed {}.", s.extremes_checked, changes));
+  }
 
   page.heading("Provenance");
   page.table({"item", "value"}, {{"ahtsim version", s.version}, {"engine", s.engine_note}, {"accuracy", s.accuracy}, {"seed", s.seed},

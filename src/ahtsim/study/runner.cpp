@@ -21,13 +21,11 @@ std::vector<std::pair<long, std::string>> extreme_trials(const std::vector<Trial
     if (t.status == TrialStatus::kOk) ok.push_back(&t);
   const size_t n = std::min(ok.size(), std::max<size_t>(static_cast<size_t>(min), static_cast<size_t>(std::ceil(fraction * ok.size()))));
   std::vector<std::pair<long, std::string>> out;
-  auto top = [&](auto key, const char* metric) {
+  for (const PeakId id : kExtremeMetrics) {
     std::vector<const TrialResult*> v = ok;
-    std::stable_sort(v.begin(), v.end(), [&](const TrialResult* a, const TrialResult* b) { return key(*a) > key(*b); });
-    for (size_t i = 0; i < n; ++i) out.emplace_back(v[i]->index, metric);
-  };
-  top([](const TrialResult& t) { return t.peak_angular_acceleration_rad_per_s2; }, "alpha");
-  top([](const TrialResult& t) { return t.peak_angular_velocity_rad_per_s; }, "omega");
+    std::stable_sort(v.begin(), v.end(), [&](const TrialResult* a, const TrialResult* b) { return a->peaks[id].value > b->peaks[id].value; });
+    for (size_t i = 0; i < n; ++i) out.emplace_back(v[i]->index, peak_quantity(id).name);
+  }
   return out;
 }
 
@@ -81,7 +79,7 @@ long check_extremes(const PreparedStudy& study, Store& store, int threads) {
   // Results arrive in any order; a trial may be extreme by both metrics.
   for (const auto& r : results)
     for (size_t i = 0; i < indices.size(); ++i)
-      if (indices[i] == r.index) store.put_extreme(r.index, metrics[i], tight.accuracy, r.peak_angular_acceleration_rad_per_s2, r.peak_angular_velocity_rad_per_s);
+      if (indices[i] == r.index) store.put_extreme(r.index, metrics[i], tight.accuracy, r.peaks);
   return static_cast<long>(extremes.size());
 }
 

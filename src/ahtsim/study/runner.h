@@ -3,6 +3,7 @@
 // stopped: trials already in the store are skipped, each finished trial is committed at
 // once, and a failed trial is stored with its reason. Afterwards the most extreme trials
 // are re-simulated at tenfold tighter accuracy (issue 4: solver convergence of the extremes).
+#include <array>
 #include <functional>
 #include <set>
 #include <vector>
@@ -46,8 +47,11 @@ std::vector<long> remaining_trials(const PreparedStudy& study, const std::set<lo
 /// (needs every trial stored); returns how many extremes there are.
 long check_extremes(const PreparedStudy& study, Store& store, int threads);
 
-/// The trials to re-check: the top `fraction` (at least `min`) by peak α and by peak ω of
-/// the ok trials, as (trial, metric) pairs.
+/// The peaks by which trials count as extreme (SPEC §8's study outputs): peak |α| and |ω|.
+inline constexpr std::array<PeakId, 2> kExtremeMetrics = {PeakId::kAngularAcceleration, PeakId::kAngularVelocity};
+
+/// The trials to re-check: the top `fraction` (at least `min`) by each of kExtremeMetrics of
+/// the ok trials, as (trial, metric) pairs, metric the quantity's name.
 std::vector<std::pair<long, std::string>> extreme_trials(const std::vector<TrialResult>& trials, double fraction, int min);
 
 }  // namespace ahtsim::study

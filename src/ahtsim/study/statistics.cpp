@@ -117,29 +117,6 @@ Proportion wilson_interval(long successes, long trials, double confidence) {
   return r;
 }
 
-Proportion exceedance(const std::vector<double>& values, double threshold, double confidence) {
-  if (values.empty()) throw Error("exceedance: empty sample");
-  if (std::isnan(threshold)) throw Error("exceedance: threshold is NaN");
-  check_no_nan("exceedance", values);
-  const long count = static_cast<long>(std::count_if(values.begin(), values.end(), [&](double v) { return v > threshold; }));
-  return clopper_pearson_interval(count, static_cast<long>(values.size()), confidence);
-}
-
-Proportion region_fraction(const std::vector<double>& alpha, const std::vector<double>& omega,
-                           double alpha_threshold, double omega_threshold, double confidence) {
-  if (alpha.size() != omega.size())
-    throw Error(fmt::format("region_fraction: {} alpha values but {} omega values: one of each per trial",
-                            alpha.size(), omega.size()));
-  if (alpha.empty()) throw Error("region_fraction: empty sample");
-  if (std::isnan(alpha_threshold) || std::isnan(omega_threshold)) throw Error("region_fraction: threshold is NaN");
-  check_no_nan("region_fraction (alpha)", alpha);
-  check_no_nan("region_fraction (omega)", omega);
-  long count = 0;
-  for (std::size_t i = 0; i < alpha.size(); ++i)
-    if (alpha[i] > alpha_threshold && omega[i] > omega_threshold) ++count;
-  return clopper_pearson_interval(count, static_cast<long>(alpha.size()), confidence);
-}
-
 Eigen::MatrixXd correlation_matrix(const Eigen::MatrixXd& inputs, const Eigen::MatrixXd& outputs) {
   if (inputs.rows() != outputs.rows())
     throw Error(fmt::format("correlation_matrix: {} input rows but {} output rows: one row per trial",

@@ -74,17 +74,6 @@ Proportion clopper_pearson_interval(long successes, long trials, double confiden
 /// Wilson score interval, same checks as clopper_pearson_interval.
 Proportion wilson_interval(long successes, long trials, double confidence = 0.95);
 
-/// P(value > threshold) over the sample (strictly greater), with the Clopper–Pearson
-/// interval. Throws ahtsim::Error on an empty sample, a NaN value or a NaN threshold.
-Proportion exceedance(const std::vector<double>& values, double threshold, double confidence = 0.95);
-
-/// Fraction of trials inside an injury region (SPEC §7): α > alpha_threshold AND
-/// ω > omega_threshold, with the Clopper–Pearson interval. alpha[i] and omega[i] belong
-/// to the same trial; throws ahtsim::Error if the sizes differ, on an empty sample or NaN.
-Proportion region_fraction(const std::vector<double>& alpha, const std::vector<double>& omega,
-                           double alpha_threshold, double omega_threshold,
-                           double confidence = 0.95);
-
 /// Signed Pearson correlations: element (j, k) is ρ between inputs column j and outputs
 /// column k (result is inputs.cols() × outputs.cols()); 0 where either column is
 /// constant. Rows are trials. Throws ahtsim::Error if the row counts differ, there are

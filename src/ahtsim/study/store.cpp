@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -37,6 +38,8 @@ class Statement {
     throw Error(path_ + ": SQLite: " + sqlite3_errmsg(db_));
   }
   double real(int c) const { return sqlite3_column_double(s_, c); }
+  /// NaN for an empty (NULL) cell: a value the store's layout did not keep.
+  double real_or_nan(int c) const { return sqlite3_column_type(s_, c) == SQLITE_NULL ? std::nan("") : real(c); }
   long integer(int c) const { return static_cast<long>(sqlite3_column_int64(s_, c)); }
   std::string text(int c) const {
     const unsigned char* t = sqlite3_column_text(s_, c);
@@ -58,22 +61,52 @@ class Statement {
   std::string path_;
 };
 
-constexpr const char* kSchema = R"sql(
+// Store layouts: "ahtsim-store/1" named the peaks peak_alpha, peak_omega, … and did not
+// keep the times of the linear-acceleration and contact-force peaks; "ahtsim-store/2"
+// names every output column as docs/vocabulary.md does (engine/outputs.h for the peaks).
+constexpr const char* kFormat = "ahtsim-store/2";
+constexpr const char* kFormatLayout1 = "ahtsim-store/1";
+
+std::string torque_column(const char* sign, const char* joint) {
+  return fmt::format("peak_{}_torque_{}_Nm", sign, joint);
+}
+
+// The trials table's columns after trial, status and reason, in TrialResult order.
+std::vector<std::string> output_columns() {
+  std::vector<std::string> c;
+  for (const PeakQuantity& q : peak_quantities()) c.push_back(q.name), c.push_back(q.time_name);
+  c.push_back("steps");
+  for (const char* j : kShakerJoints) c.push_back(torque_column("positive", j)), c.push_back(torque_column("negative", j));
+  c.push_back("within_strength");
+  return c;
+}
+
+std::string joined(const std::vector<std::string>& names, const std::string& suffix = "") {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n + suffix;
+  return out;
+}
+
+std::string schema() {
+  std::string peaks;
+  for (const PeakQuantity& q : peak_quantities()) peaks += fmt::format(", {} REAL", q.name);
+  std::string trial_columns;
+  for (const auto& c : output_columns())
+    trial_columns += ", " + c + (c == "steps" || c == "within_strength" ? " INTEGER" : " REAL");
+  return R"sql(
 CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS variables(position INTEGER PRIMARY KEY, name TEXT NOT NULL, distribution TEXT NOT NULL,
   mean REAL, sd REAL, lower REAL, upper REAL);
-CREATE TABLE IF NOT EXISTS trials(trial INTEGER PRIMARY KEY, status TEXT NOT NULL, reason TEXT NOT NULL,
-  peak_alpha REAL, peak_omega REAL, peak_alpha_time REAL, peak_omega_time REAL, peak_linear_acceleration REAL,
-  max_contact_force REAL, steps INTEGER,
-  torque_shoulder_pos REAL, torque_shoulder_neg REAL, torque_elbow_pos REAL, torque_elbow_neg REAL,
-  torque_wrist_pos REAL, torque_wrist_neg REAL, within_strength INTEGER);
+CREATE TABLE IF NOT EXISTS trials(trial INTEGER PRIMARY KEY, status TEXT NOT NULL, reason TEXT NOT NULL)sql" +
+         trial_columns + R"sql();
 CREATE TABLE IF NOT EXISTS trial_inputs(trial INTEGER NOT NULL, position INTEGER NOT NULL, value REAL NOT NULL,
   PRIMARY KEY(trial, position)) WITHOUT ROWID;
-CREATE TABLE IF NOT EXISTS extremes(trial INTEGER NOT NULL, metric TEXT NOT NULL, accuracy REAL NOT NULL,
-  peak_alpha REAL, peak_omega REAL, PRIMARY KEY(trial, metric, accuracy)) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS extremes(trial INTEGER NOT NULL, metric TEXT NOT NULL, accuracy REAL NOT NULL)sql" +
+         peaks + R"sql(, PRIMARY KEY(trial, metric, accuracy)) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS runs(run INTEGER PRIMARY KEY, finished TEXT, wall_s REAL, threads INTEGER, ranks INTEGER,
   trials_run INTEGER);
 )sql";
+}
 
 sqlite3* open_db(const std::string& path, int flags, double busy_timeout_s) {
   sqlite3* db = nullptr;
@@ -133,6 +166,106 @@ void release_claim(const std::string& store_path, int fd) {
   ::close(fd);
 }
 
+void exec_on(sqlite3* db, const std::string& path, const std::string& sql) {
+  char* err = nullptr;
+  if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+    const std::string why = err ? err : "?";
+    sqlite3_free(err);
+    throw Error(path + ": SQLite: " + why);
+  }
+}
+
+std::set<std::string> table_columns(sqlite3* db, const std::string& path, const std::string& table) {
+  std::set<std::string> out;
+  Statement q(db, "SELECT name FROM pragma_table_info('" + table + "')", path);
+  while (q.step()) out.insert(q.text(0));
+  return out;
+}
+
+// Layout 1's names of the columns layout 2 renamed, per table.
+struct Rename {
+  const char* table;
+  const char* old_name;
+  std::string new_name;
+};
+std::vector<Rename> layout1_renames() {
+  const PeakQuantity &w = peak_quantity(PeakId::kAngularVelocity), &a = peak_quantity(PeakId::kAngularAcceleration);
+  std::vector<Rename> r = {
+      {"trials", "peak_alpha", a.name},
+      {"trials", "peak_omega", w.name},
+      {"trials", "peak_alpha_time", a.time_name},
+      {"trials", "peak_omega_time", w.time_name},
+      {"trials", "peak_linear_acceleration", peak_quantity(PeakId::kLinearAcceleration).name},
+      {"trials", "max_contact_force", peak_quantity(PeakId::kContactForce).name},
+      {"extremes", "peak_alpha", a.name},
+      {"extremes", "peak_omega", w.name},
+  };
+  static const char* const kOldTorques[3][2] = {{"torque_shoulder_pos", "torque_shoulder_neg"},
+                                                {"torque_elbow_pos", "torque_elbow_neg"},
+                                                {"torque_wrist_pos", "torque_wrist_neg"}};
+  for (size_t j = 0; j < kShakerJoints.size(); ++j) {
+    r.push_back({"trials", kOldTorques[j][0], torque_column("positive", kShakerJoints[j])});
+    r.push_back({"trials", kOldTorques[j][1], torque_column("negative", kShakerJoints[j])});
+  }
+  return r;
+}
+
+// The statements that bring an existing store to kFormat (none when it is there already or
+// the file is new). Renamed columns keep their values; a peak's time or an extreme's value
+// that the older layout did not keep is added empty (NULL: read back as not recorded). A
+// trial output that the store lacks cannot be made up: the store is refused, saying how to
+// re-run.
+std::vector<std::string> upgrade_statements(sqlite3* db, const std::string& path) {
+  std::vector<std::string> sql;
+  if (table_columns(db, path, "meta").empty()) return sql;  // a new file
+  std::string format;
+  {
+    Statement q(db, "SELECT value FROM meta WHERE key = 'format'", path);
+    if (q.step()) format = q.text(0);
+  }
+  if (format != kFormat && format != kFormatLayout1)
+    throw Error(path + ": not an ahtsim study store (format '" + format + "', expected '" + kFormat + "')");
+  std::map<std::string, std::set<std::string>> columns = {{"trials", table_columns(db, path, "trials")},
+                                                          {"extremes", table_columns(db, path, "extremes")}};
+  if (format == kFormatLayout1) {
+    for (const Rename& r : layout1_renames()) {
+      auto& c = columns[r.table];
+      if (!c.count(r.old_name)) continue;
+      sql.push_back(fmt::format("ALTER TABLE {} RENAME COLUMN {} TO {}", r.table, r.old_name, r.new_name));
+      c.erase(r.old_name), c.insert(r.new_name);
+    }
+    sql.push_back(fmt::format("UPDATE extremes SET metric = '{}' WHERE metric = 'alpha'", peak_quantity(PeakId::kAngularAcceleration).name));
+    sql.push_back(fmt::format("UPDATE extremes SET metric = '{}' WHERE metric = 'omega'", peak_quantity(PeakId::kAngularVelocity).name));
+    sql.push_back(fmt::format("UPDATE meta SET value = '{}' WHERE key = 'format'", kFormat));
+  }
+  std::set<std::string> times;
+  for (const PeakQuantity& q : peak_quantities()) times.insert(q.time_name);
+  for (const auto& c : output_columns()) {
+    if (columns["trials"].count(c)) continue;
+    if (!times.count(c))
+      throw Error(path + ": this study store has no column '" + c + "' (it was made by an older ahtsim, before that output " +
+                  "was recorded); re-run the study into a new store: ahtsim study run STUDY.toml --store NEW.sqlite " +
+                  "(or delete this store and run again)");
+    sql.push_back("ALTER TABLE trials ADD COLUMN " + c + " REAL");
+  }
+  for (const PeakQuantity& q : peak_quantities())
+    if (!columns["extremes"].count(q.name)) sql.push_back(std::string("ALTER TABLE extremes ADD COLUMN ") + q.name + " REAL");
+  return sql;
+}
+
+// Runs upgrade_statements in one transaction: all of them or none.
+void upgrade(sqlite3* db, const std::string& path, const std::vector<std::string>& sql) {
+  if (sql.empty()) return;
+  exec_on(db, path, "BEGIN IMMEDIATE");
+  try {
+    for (const auto& s : sql) exec_on(db, path, s);
+    exec_on(db, path, "COMMIT");
+  } catch (...) {
+    sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
 }  // namespace
 
 void Store::exec(const std::string& sql) const {
@@ -167,12 +300,8 @@ Store::Store(const std::string& path, const PreparedStudy& p, const std::string&
 void Store::open_claimed(const PreparedStudy& p, const std::string& model_text) {
   db_ = open_db(path_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, busy_timeout_s_);
   exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
-  // One write transaction for the schema, the comparison and the provenance: a process
-  // holding the write lock longer than the busy timeout is reported here, before any trial.
-  exec("BEGIN IMMEDIATE");
-  exec(kSchema);
   const std::vector<std::pair<std::string, std::string>> meta = {
-      {"format", "ahtsim-store/1"},
+      {"format", kFormat},
       {"study_name", p.study.name},
       {"study_file", p.study.text},
       {"study_origin", p.study.origin},
@@ -190,15 +319,27 @@ void Store::open_claimed(const PreparedStudy& p, const std::string& model_text) 
       {"strength_factor", fmt::format("{}", p.study.kinetic_filter.strength_factor)},
       {"duration_s", fmt::format("{}", p.study.duration_s)},
   };
-  // A store belongs to one study: compare what is there before writing anything.
-  for (const auto& [key, value] : meta) {
-    if (key == "study_origin") continue;  // the same study may be run from another folder
-    Statement q(db_, "SELECT value FROM meta WHERE key = ?", path_);
-    q.bind(1, key);
-    if (q.step() && q.text(0) != value)
-      throw Error(path_ + ": this store was made by a different " + key +
-                  " (delete it or choose another --store to run this study)");
-  }
+  // A store belongs to one study: compare what is there before writing anything (an older
+  // layout's format differs until it is upgraded).
+  auto check_same_study = [&](bool format_too) {
+    for (const auto& [key, value] : meta) {
+      if (key == "study_origin") continue;  // the same study may be run from another folder
+      if (key == "format" && !format_too) continue;
+      Statement q(db_, "SELECT value FROM meta WHERE key = ?", path_);
+      q.bind(1, key);
+      if (q.step() && q.text(0) != value)
+        throw Error(path_ + ": this store was made by a different " + key +
+                    " (delete it or choose another --store to run this study)");
+    }
+  };
+  // An older layout is upgraded first, in its own transaction (see upgrade_statements).
+  const std::vector<std::string> upgrade_sql = upgrade_statements(db_, path_);
+  if (!upgrade_sql.empty()) check_same_study(false), upgrade(db_, path_, upgrade_sql);
+  // One write transaction for the schema, the comparison and the provenance: a process
+  // holding the write lock longer than the busy timeout is reported here, before any trial.
+  exec("BEGIN IMMEDIATE");
+  exec(schema());
+  check_same_study(true);
   for (const auto& [key, value] : meta) {
     Statement ins(db_, "INSERT OR IGNORE INTO meta(key, value) VALUES(?, ?)", path_);
     ins.bind(1, key).bind(2, value).step();
@@ -213,8 +354,27 @@ void Store::open_claimed(const PreparedStudy& p, const std::string& model_text) 
 }
 
 Store Store::open_read_only(const std::string& path) {
+  bool older_layout = false;
+  {
+    Store probe(path, open_db(path, SQLITE_OPEN_READONLY, kDefaultBusyTimeout_s));
+    if (table_columns(probe.db_, path, "meta").empty()) throw Error(path + ": not an ahtsim study store");
+    older_layout = !upgrade_statements(probe.db_, path).empty();
+  }
+  if (older_layout) {
+    // Upgraded once, in place, then read as any store.
+    sqlite3* rw = open_db(path, SQLITE_OPEN_READWRITE, kDefaultBusyTimeout_s);
+    try {
+      upgrade(rw, path, upgrade_statements(rw, path));
+    } catch (const Error& e) {
+      sqlite3_close(rw);
+      throw Error(std::string(e.what()) + " — " + path + " was made by an older ahtsim and must be upgraded once, in place " +
+                  "(which needs write access): copy it somewhere writable and read the copy, or re-run the study " +
+                  "(ahtsim study run STUDY.toml --store NEW.sqlite)");
+    }
+    sqlite3_close(rw);
+  }
   Store s(path, open_db(path, SQLITE_OPEN_READONLY, kDefaultBusyTimeout_s));
-  if (s.meta("format") != "ahtsim-store/1") throw Error(path + ": not an ahtsim study store");
+  if (s.meta("format") != kFormat) throw Error(path + ": not an ahtsim study store");
   return s;
 }
 
@@ -237,15 +397,18 @@ std::set<long> Store::finished_trials() const {
 }
 
 void Store::put(const TrialResult& t) {
+  const std::vector<std::string> columns = output_columns();
+  std::string marks = "?, ?, ?";
+  for (size_t i = 0; i < columns.size(); ++i) marks += ", ?";
   exec("BEGIN IMMEDIATE");
   try {
-    Statement ins(db_, "INSERT INTO trials VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)", path_);
-    ins.bind(1, t.index).bind(2, to_string(t.status)).bind(3, t.reason);
-    ins.bind(4, t.peak_angular_acceleration_rad_per_s2).bind(5, t.peak_angular_velocity_rad_per_s);
-    ins.bind(6, t.peak_angular_acceleration_time_s).bind(7, t.peak_angular_velocity_time_s);
-    ins.bind(8, t.peak_linear_acceleration_mps2).bind(9, t.max_contact_force_N).bind(10, t.steps);
-    for (int j = 0; j < 3; ++j) ins.bind(11 + 2 * j, t.peak_positive_torque_Nm[j]).bind(12 + 2 * j, t.peak_negative_torque_Nm[j]);
-    ins.bind(17, static_cast<long>(t.within_strength ? 1 : 0));
+    Statement ins(db_, "INSERT INTO trials(trial, status, reason, " + joined(columns) + ") VALUES(" + marks + ")", path_);
+    int c = 1;
+    ins.bind(c++, t.index).bind(c++, to_string(t.status)).bind(c++, t.reason);
+    for (const PeakValue& p : t.peaks) ins.bind(c++, p.value).bind(c++, p.time_s);
+    ins.bind(c++, t.steps);
+    for (size_t j = 0; j < kShakerJoints.size(); ++j) ins.bind(c++, t.peak_positive_torque_Nm[j]).bind(c++, t.peak_negative_torque_Nm[j]);
+    ins.bind(c++, static_cast<long>(t.within_strength ? 1 : 0));
     ins.step();
     for (size_t i = 0; i < t.inputs.size(); ++i) {
       Statement in(db_, "INSERT INTO trial_inputs VALUES(?, ?, ?)", path_);
@@ -258,9 +421,16 @@ void Store::put(const TrialResult& t) {
   }
 }
 
-void Store::put_extreme(long trial, const std::string& metric, double accuracy, double a, double w) {
-  Statement ins(db_, "INSERT OR REPLACE INTO extremes VALUES(?, ?, ?, ?, ?)", path_);
-  ins.bind(1, trial).bind(2, metric).bind(3, accuracy).bind(4, a).bind(5, w).step();
+void Store::put_extreme(long trial, const std::string& metric, double accuracy, const PerPeak<PeakValue>& peaks) {
+  std::vector<std::string> names;
+  for (const PeakQuantity& q : peak_quantities()) names.push_back(q.name);
+  std::string marks = "?, ?, ?";
+  for (size_t i = 0; i < names.size(); ++i) marks += ", ?";
+  Statement ins(db_, "INSERT OR REPLACE INTO extremes(trial, metric, accuracy, " + joined(names) + ") VALUES(" + marks + ")", path_);
+  int c = 1;
+  ins.bind(c++, trial).bind(c++, metric).bind(c++, accuracy);
+  for (const PeakValue& p : peaks) ins.bind(c++, p.value);
+  ins.step();
 }
 
 void Store::record_run(double wall_s, int threads, int ranks, long trials_run) {
@@ -283,22 +453,18 @@ std::vector<std::string> Store::variable_names() const {
 
 std::vector<TrialResult> Store::trials() const {
   std::vector<TrialResult> out;
-  Statement q(db_, "SELECT * FROM trials ORDER BY trial", path_);
+  Statement q(db_, "SELECT trial, status, reason, " + joined(output_columns()) + " FROM trials ORDER BY trial", path_);
   while (q.step()) {
     TrialResult t;
     t.index = q.integer(0);
     const std::string st = q.text(1);
     t.status = st == "ok" ? TrialStatus::kOk : st == "invalid_sample" ? TrialStatus::kInvalidSample : TrialStatus::kSolverFailed;
     t.reason = q.text(2);
-    t.peak_angular_acceleration_rad_per_s2 = q.real(3);
-    t.peak_angular_velocity_rad_per_s = q.real(4);
-    t.peak_angular_acceleration_time_s = q.real(5);
-    t.peak_angular_velocity_time_s = q.real(6);
-    t.peak_linear_acceleration_mps2 = q.real(7);
-    t.max_contact_force_N = q.real(8);
-    t.steps = q.integer(9);
-    for (int j = 0; j < 3; ++j) t.peak_positive_torque_Nm[j] = q.real(10 + 2 * j), t.peak_negative_torque_Nm[j] = q.real(11 + 2 * j);
-    t.within_strength = q.integer(16) != 0;
+    int c = 3;
+    for (PeakValue& p : t.peaks) p.value = q.real_or_nan(c++), p.time_s = q.real_or_nan(c++);
+    t.steps = q.integer(c++);
+    for (size_t j = 0; j < kShakerJoints.size(); ++j) t.peak_positive_torque_Nm[j] = q.real(c++), t.peak_negative_torque_Nm[j] = q.real(c++);
+    t.within_strength = q.integer(c++) != 0;
     out.push_back(std::move(t));
   }
   Statement in(db_, "SELECT trial, position, value FROM trial_inputs ORDER BY trial, position", path_);
@@ -311,10 +477,19 @@ std::vector<TrialResult> Store::trials() const {
   return out;
 }
 
+std::vector<std::string> Store::trial_output_columns() { return output_columns(); }
+
 std::vector<Store::Extreme> Store::extremes() const {
+  std::vector<std::string> names;
+  for (const PeakQuantity& q : peak_quantities()) names.push_back(q.name);
   std::vector<Extreme> out;
-  Statement q(db_, "SELECT trial, metric, accuracy, peak_alpha, peak_omega FROM extremes ORDER BY metric, trial, accuracy", path_);
-  while (q.step()) out.push_back({q.integer(0), q.text(1), q.real(2), q.real(3), q.real(4)});
+  Statement q(db_, "SELECT trial, metric, accuracy, " + joined(names) + " FROM extremes ORDER BY metric, trial, accuracy", path_);
+  while (q.step()) {
+    Extreme e{q.integer(0), q.text(1), q.real(2), {}};
+    int c = 3;
+    for (double& v : e.peaks) v = q.real_or_nan(c++);
+    out.push_back(std::move(e));
+  }
   return out;
 }
 

@@ -6,9 +6,14 @@
 //
 // Tables: meta(key, value) — study text and fingerprint, model file, version, seed, engine,
 // accuracy; variables(position, name, distribution, mean, sd, lower, upper);
-// trials(trial PRIMARY KEY, status, reason, outputs...); trial_inputs(trial, position,
-// value); extremes(trial, metric, accuracy, peak_alpha, peak_omega) — re-simulations at
-// tighter accuracy; runs(...) — wall times, threads, ranks (bookkeeping, not results).
+// trials(trial PRIMARY KEY, status, reason, outputs...) — every peak quantity of
+// engine/outputs.h and its time, steps, the shaker's peak torques, within_strength, named
+// as docs/vocabulary.md says; trial_inputs(trial, position, value); extremes(trial, metric,
+// accuracy, peaks...) — re-simulations at tighter accuracy, metric the name of the peak
+// that made the trial extreme; runs(...) — wall times, threads, ranks (bookkeeping, not
+// results). A store of an older layout is upgraded in place, in one transaction, when it
+// is opened (renamed columns, times it did not keep left empty), or refused with how to
+// re-run when it lacks an output.
 // Two stores of the same study hold identical meta, variables, trials, trial_inputs and
 // extremes tables whatever the thread or rank count (results_digest()).
 //
@@ -42,7 +47,8 @@ class Store {
   /// longer than `busy_timeout_s`, is an ahtsim::Error saying it is in use.
   Store(const std::string& path, const PreparedStudy& study, const std::string& model_text,
         double busy_timeout_s = kDefaultBusyTimeout_s);
-  /// Opens an existing store read-only (summary, export, report).
+  /// Opens an existing store read-only (summary, export, report); an older layout is
+  /// upgraded in place first (which needs write access, else ahtsim::Error says what to do).
   static Store open_read_only(const std::string& path);
   ~Store();
   Store(Store&&) noexcept;
@@ -54,16 +60,20 @@ class Store {
   std::set<long> finished_trials() const;
   /// Writes one trial in its own transaction (a trial already stored is an error).
   void put(const TrialResult& trial);
-  void put_extreme(long trial, const std::string& metric, double accuracy, double peak_alpha, double peak_omega);
+  /// A re-simulation of `trial` at `accuracy`, made because of peak `metric` (a quantity's name).
+  void put_extreme(long trial, const std::string& metric, double accuracy, const PerPeak<PeakValue>& peaks);
   void record_run(double wall_s, int threads, int ranks, long trials_run);
 
   std::string meta(const std::string& key) const;
   std::vector<std::string> variable_names() const;
   std::vector<TrialResult> trials() const;  ///< in index order
+  /// The trials table's output columns (after trial, status, reason), in TrialResult order.
+  static std::vector<std::string> trial_output_columns();
   struct Extreme {
     long trial;
     std::string metric;
-    double accuracy, peak_alpha, peak_omega;
+    double accuracy;
+    PerPeak<double> peaks;  ///< NaN where the store's layout did not keep one
   };
   std::vector<Extreme> extremes() const;
   /// A text digest of every results table, in key order (for identity checks).

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "ahtsim/error.h"
+#include "ahtsim/study/runner.h"
 
 namespace ahtsim::study {
 namespace {
@@ -16,30 +17,30 @@ StudySummary::Block summarise_block(const std::vector<const TrialResult*>& trial
   StudySummary::Block b;
   b.trials = static_cast<long>(trials.size());
   for (const TrialResult* t : trials) {
-    b.alpha_values.push_back(t->peak_angular_acceleration_rad_per_s2);
-    b.omega_values.push_back(t->peak_angular_velocity_rad_per_s);
+    for (const PeakQuantity& q : peak_quantities()) b.values[q.id].push_back(t->peaks[q.id].value);
     b.trial_indices.push_back(t->index);
   }
-  const auto& alpha = b.alpha_values;
-  const auto& omega = b.omega_values;
-  b.alpha = make_ecdf(alpha);
-  b.omega = make_ecdf(omega);
-  b.alpha_over_concussion = exceedance(alpha, th.concussion_alpha_rad_per_s2);
-  b.omega_over_concussion = exceedance(omega, th.concussion_omega_rad_per_s);
-  b.alpha_over_sdh = exceedance(alpha, th.sdh_alpha_rad_per_s2);
-  b.omega_over_sdh = exceedance(omega, th.sdh_omega_rad_per_s);
-  b.in_concussion_region = region_fraction(alpha, omega, th.concussion_alpha_rad_per_s2, th.concussion_omega_rad_per_s);
-  b.in_sdh_region = region_fraction(alpha, omega, th.sdh_alpha_rad_per_s2, th.sdh_omega_rad_per_s);
+  for (const PeakQuantity& q : peak_quantities()) {
+    b.ecdf[q.id] = make_ecdf(b.values[q.id]);
+    b.convergence[q.id] = convergence_trace(b.values[q.id]);
+  }
+  // The region rule lives in injury::classify (SPEC §7); here it is only counted.
+  const injury::ClassificationCounts n =
+      injury::count_classifications(b.values[PeakId::kAngularAcceleration], b.values[PeakId::kAngularVelocity], th);
+  b.alpha_over_concussion = clopper_pearson_interval(n.alpha_over_concussion, n.trials);
+  b.omega_over_concussion = clopper_pearson_interval(n.omega_over_concussion, n.trials);
+  b.alpha_over_sdh = clopper_pearson_interval(n.alpha_over_sdh, n.trials);
+  b.omega_over_sdh = clopper_pearson_interval(n.omega_over_sdh, n.trials);
+  b.in_concussion_region = clopper_pearson_interval(n.concussion_region, n.trials);
+  b.in_sdh_region = clopper_pearson_interval(n.sdh_region, n.trials);
   if (trials.size() >= 2 && inputs > 0) {
-    Eigen::MatrixXd X(trials.size(), inputs), Y(trials.size(), 2);
+    Eigen::MatrixXd X(trials.size(), inputs), Y(trials.size(), kPeakCount);
     for (size_t i = 0; i < trials.size(); ++i) {
       for (size_t j = 0; j < inputs; ++j) X(i, j) = trials[i]->inputs.at(j);
-      Y(i, 0) = alpha[i], Y(i, 1) = omega[i];
+      for (size_t k = 0; k < kPeakCount; ++k) Y(i, k) = b.values.values[k][i];
     }
     b.sensitivity = sensitivity_factors(X, Y);
   }
-  b.alpha_convergence = convergence_trace(alpha);
-  b.omega_convergence = convergence_trace(omega);
   return b;
 }
 
@@ -93,10 +94,16 @@ StudySummary summarise_store(const Store& store) {
     const TrialResult* t = by_index.count(e.trial) ? by_index[e.trial] : nullptr;
     if (!t) continue;
     ++s.extremes_checked;
-    s.extremes_max_change_alpha = std::max(s.extremes_max_change_alpha, std::abs(e.peak_alpha / t->peak_angular_acceleration_rad_per_s2 - 1));
-    s.extremes_max_change_omega = std::max(s.extremes_max_change_omega, std::abs(e.peak_omega / t->peak_angular_velocity_rad_per_s - 1));
+    for (const PeakId id : kExtremeMetrics)
+      s.extremes_max_change[id] = std::max(s.extremes_max_change[id], std::abs(e.peaks[id] / t->peaks[id].value - 1));
   }
   return s;
+}
+
+std::optional<std::pair<double, double>> injury_thresholds_of(PeakId id, const injury::InjuryThresholds& th) {
+  if (id == PeakId::kAngularAcceleration) return std::make_pair(th.concussion_alpha_rad_per_s2, th.sdh_alpha_rad_per_s2);
+  if (id == PeakId::kAngularVelocity) return std::make_pair(th.concussion_omega_rad_per_s, th.sdh_omega_rad_per_s);
+  return std::nullopt;
 }
 
 namespace {
@@ -105,10 +112,11 @@ void print_block(std::ostream& out, const StudySummary& s, const StudySummary::B
   auto pct = [](const Proportion& p) {
     return fmt::format("{:7.4f}  [{:.4f}, {:.4f}]  ({} of {})", p.estimate, p.lower, p.upper, p.successes, p.trials);
   };
-  out << fmt::format("  peak |alpha| (rad/s^2): median {:.0f}, 95th {:.0f}, max {:.0f}\n", b.alpha.quantile(0.5),
-                     b.alpha.quantile(0.95), b.alpha.sorted.back());
-  out << fmt::format("  peak |omega| (rad/s):   median {:.1f}, 95th {:.1f}, max {:.1f}\n", b.omega.quantile(0.5),
-                     b.omega.quantile(0.95), b.omega.sorted.back());
+  for (const PeakQuantity& q : peak_quantities()) {
+    const Ecdf& e = b.ecdf[q.id];
+    out << fmt::format("  {} ({}): median {:.{}f}, 95th {:.{}f}, max {:.{}f}\n", q.text_label, q.unit, e.quantile(0.5), q.decimals,
+                       e.quantile(0.95), q.decimals, e.sorted.back(), q.decimals);
+  }
   out << "  probabilities (estimate, 95 % Clopper–Pearson interval):\n";
   out << "    P(alpha > concussion)    " << pct(b.alpha_over_concussion) << "\n";
   out << "    P(omega > concussion)    " << pct(b.omega_over_concussion) << "\n";
@@ -117,14 +125,17 @@ void print_block(std::ostream& out, const StudySummary& s, const StudySummary::B
   out << "    inside concussion region " << pct(b.in_concussion_region) << "\n";
   out << "    inside SDH region        " << pct(b.in_sdh_region) << "\n";
   if (b.sensitivity.size() > 0) {
-    out << "  sensitivity factors |rho| (alpha, omega), strongest five:\n";
+    std::string columns;
+    for (const PeakQuantity& q : peak_quantities()) columns += (columns.empty() ? "" : ", ") + std::string(q.name);
+    out << "  sensitivity factors |rho| (" << columns << "), strongest five:\n";
     std::vector<size_t> order(s.inputs.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](size_t x, size_t y) {
-      return std::max(b.sensitivity(x, 0), b.sensitivity(x, 1)) > std::max(b.sensitivity(y, 0), b.sensitivity(y, 1));
-    });
-    for (size_t k = 0; k < order.size() && k < 5; ++k)
-      out << fmt::format("    {:<30} {:.3f}  {:.3f}\n", s.inputs[order[k]], b.sensitivity(order[k], 0), b.sensitivity(order[k], 1));
+    std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return b.sensitivity.row(x).maxCoeff() > b.sensitivity.row(y).maxCoeff(); });
+    for (size_t k = 0; k < order.size() && k < 5; ++k) {
+      out << fmt::format("    {:<30}", s.inputs[order[k]]);
+      for (Eigen::Index c = 0; c < b.sensitivity.cols(); ++c) out << fmt::format(" {:.3f}", b.sensitivity(order[k], c));
+      out << "\n";
+    }
   }
   auto conv = [](const ConvergenceTrace& c) {
     return c.converged ? fmt::format("met (largest change {:.4f} < 0.002)", c.last_change)
@@ -132,7 +143,7 @@ void print_block(std::ostream& out, const StudySummary& s, const StudySummary::B
                                                       : std::string("not checked (needs more than 500 trials)");
   };
   out << "  thesis convergence criterion (Appendix D: CDF levels 3, 10, 18 of 20, N vs N − 500):\n";
-  out << "    alpha: " << conv(b.alpha_convergence) << "; omega: " << conv(b.omega_convergence) << "\n";
+  for (const PeakQuantity& q : peak_quantities()) out << "    " << q.name << ": " << conv(b.convergence[q.id]) << "\n";
 }
 
 }  // namespace
@@ -146,6 +157,7 @@ void print_study_summary(std::ostream& out, const StudySummary& s) {
   out << fmt::format("thresholds for brain mass {} kg ({}): concussion alpha {:.0f}, omega {:.1f}; SDH alpha {:.0f}, omega {:.1f}\n",
                      th.brain_mass_kg, s.age.empty() ? "given" : s.age, th.concussion_alpha_rad_per_s2,
                      th.concussion_omega_rad_per_s, th.sdh_alpha_rad_per_s2, th.sdh_omega_rad_per_s);
+  out << "  region rule: " << injury::region_rule() << "\n";
   out << "  " << injury::threshold_caveat() << "\n";
   out << fmt::format("every ok trial ({}):\n", s.all.trials);
   print_block(out, s, s.all);
@@ -154,30 +166,35 @@ void print_study_summary(std::ostream& out, const StudySummary& s) {
                        s.strength_factor, s.ok - s.excluded_by_filter, s.excluded_by_filter);
     if (s.within_strength) print_block(out, s, *s.within_strength);
   }
-  if (s.extremes_checked > 0)
-    out << fmt::format("extremes re-simulated at accuracy / 10: {} trials; largest change alpha {:.3f} %, omega {:.3f} %{}\n",
-                       s.extremes_checked, 100 * s.extremes_max_change_alpha, 100 * s.extremes_max_change_omega,
-                       std::max(s.extremes_max_change_alpha, s.extremes_max_change_omega) > 0.01
-                           ? "  — ABOVE 1 %: tighten the study's accuracy" : "");
+  if (s.extremes_checked > 0) {
+    out << fmt::format("extremes re-simulated at accuracy / 10: {} trials; largest change", s.extremes_checked);
+    double worst = 0;
+    for (const PeakId id : kExtremeMetrics) {
+      out << fmt::format("{} {} {:.3f} %", id == kExtremeMetrics.front() ? "" : ",", peak_quantity(id).name,
+                         100 * s.extremes_max_change[id]);
+      worst = std::max(worst, s.extremes_max_change[id]);
+    }
+    out << (worst > 0.01 ? "  — ABOVE 1 %: tighten the study's accuracy\n" : "\n");
+  }
 }
 
 std::string format_trials_csv(const Store& store) {
+  auto cell = [](double v) { return std::isnan(v) ? std::string() : fmt::format("{}", v); };
   std::ostringstream out;
   out << "trial,status,reason";
   for (const auto& n : store.variable_names()) out << "," << n;
-  out << ",peak_alpha [rad/s^2],peak_omega [rad/s],peak_alpha_time [s],peak_omega_time [s],peak_linear_acceleration [m/s^2],"
-         "max_contact_force [N],steps,torque_shoulder_pos [N*m],torque_shoulder_neg [N*m],torque_elbow_pos [N*m],"
-         "torque_elbow_neg [N*m],torque_wrist_pos [N*m],torque_wrist_neg [N*m],within_strength\n";
+  for (const auto& c : store.trial_output_columns()) out << "," << c;
+  out << "\n";
   for (const auto& t : store.trials()) {
     std::string reason = t.reason;
     std::replace(reason.begin(), reason.end(), ',', ';');
     std::replace(reason.begin(), reason.end(), '\n', ' ');
     out << t.index << "," << to_string(t.status) << "," << reason;
     for (double x : t.inputs) out << "," << fmt::format("{}", x);
-    out << fmt::format(",{},{},{},{},{},{},{}", t.peak_angular_acceleration_rad_per_s2, t.peak_angular_velocity_rad_per_s,
-                       t.peak_angular_acceleration_time_s, t.peak_angular_velocity_time_s, t.peak_linear_acceleration_mps2,
-                       t.max_contact_force_N, t.steps);
-    for (int j = 0; j < 3; ++j) out << fmt::format(",{},{}", t.peak_positive_torque_Nm[j], t.peak_negative_torque_Nm[j]);
+    for (const PeakValue& p : t.peaks) out << "," << cell(p.value) << "," << cell(p.time_s);
+    out << "," << t.steps;
+    for (size_t j = 0; j < kShakerJoints.size(); ++j)
+      out << fmt::format(",{},{}", t.peak_positive_torque_Nm[j], t.peak_negative_torque_Nm[j]);
     out << "," << (t.within_strength ? 1 : 0) << "\n";
   }
   return out.str();

@@ -1,11 +1,13 @@
 #pragma once
-// What a study store says (SPEC §7, §8; issue 4 item 5): trial counts by status, the
-// kinetic filter's exclusions, empirical CDFs of peak |α| and |ω|, exceedance probabilities
-// of the age-scaled thresholds with 95 % intervals, the fractions inside the injury regions,
-// sensitivity factors, the Appendix D convergence check and the re-checked extremes.
-#include <ostream>
+// What a study store says (SPEC §7, §8): trial counts by status, the kinetic filter's
+// exclusions, empirical CDFs, sensitivity factors and the Appendix D convergence check of
+// every peak quantity (engine/outputs.h), the probabilities of exceeding the age-scaled
+// thresholds and of lying inside the injury regions (injury::classify) with 95 % intervals,
+// and the re-checked extremes.
 #include <optional>
+#include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -27,26 +29,33 @@ struct StudySummary {
   /// Statistics of one set of trials: every ok trial, or those within the shaker's strength.
   struct Block {
     long trials = 0;
-    Ecdf alpha, omega;
+    PerPeak<std::vector<double>> values;  ///< per peak quantity (engine/outputs.h), in trial order
+    PerPeak<Ecdf> ecdf;
+    PerPeak<ConvergenceTrace> convergence;
+    /// injury::classify() of every trial against the thresholds, as proportions.
     Proportion alpha_over_concussion, omega_over_concussion, alpha_over_sdh, omega_over_sdh;
     Proportion in_concussion_region, in_sdh_region;
-    Eigen::MatrixXd sensitivity;  ///< |ρ|, inputs × {α, ω}
-    ConvergenceTrace alpha_convergence, omega_convergence;
-    std::vector<double> alpha_values, omega_values;  ///< in trial order
+    Eigen::MatrixXd sensitivity;  ///< |ρ|, inputs × peak quantities (table order)
     std::vector<long> trial_indices;
   };
   Block all;                    ///< every ok trial (without the filter: design d)
   std::optional<Block> within_strength;  ///< with the kinetic filter (design e), when on and any trial passes
   long extremes_checked = 0;
-  double extremes_max_change_alpha = 0.0;  ///< relative, |tight − nominal| / nominal
-  double extremes_max_change_omega = 0.0;
+  /// Per peak quantity of kExtremeMetrics (study/runner.h): the largest relative change
+  /// |tight − nominal| / nominal over the re-simulated extremes.
+  PerPeak<double> extremes_max_change;
   std::vector<std::string> failure_examples;  ///< a few reasons, for the user
 };
+
+/// The concussion and SDH thresholds of a peak quantity (SPEC §7: peak |α| and |ω| have
+/// them), or nullopt.
+std::optional<std::pair<double, double>> injury_thresholds_of(PeakId id, const injury::InjuryThresholds& thresholds);
 
 /// Throws ahtsim::Error when the store has no ok trial to summarise.
 StudySummary summarise_store(const Store& store);
 void print_study_summary(std::ostream& out, const StudySummary& summary);
-/// Every trial as CSV: trial, status, reason, one column per input, then the outputs.
+/// Every trial as CSV: trial, status, reason, one column per input, then the outputs under
+/// the store's column names (empty where the store's layout did not keep a value).
 std::string format_trials_csv(const Store& store);
 
 }  // namespace ahtsim::study

@@ -116,12 +116,7 @@ TrialResult run_trial(const PreparedStudy& p, long index, const SolverOptions& s
     r.reason = run.failure;
     return r;
   }
-  r.peak_angular_acceleration_rad_per_s2 = run.peaks.angular_acceleration_rad_per_s2;
-  r.peak_angular_velocity_rad_per_s = run.peaks.angular_velocity_rad_per_s;
-  r.peak_angular_acceleration_time_s = run.peaks.angular_acceleration_time_s;
-  r.peak_angular_velocity_time_s = run.peaks.angular_velocity_time_s;
-  r.peak_linear_acceleration_mps2 = run.peaks.linear_acceleration_mps2;
-  r.max_contact_force_N = run.peaks.contact_force_N;
+  for (const PeakQuantity& q : peak_quantities()) r.peaks[q.id] = {run.peaks[q.id].value, run.peaks[q.id].time_s};
   r.steps = run.stats.steps_taken;
   // Shaker kinetics (SPEC §5.3): the infant as one rigid load, half on each arm, impacts
   // excluded (the thesis's method), sampled at 1 kHz over the shake.

@@ -35,6 +35,9 @@ struct PreparedStudy {
 /// bad distribution.
 PreparedStudy prepare_study(const Study& study);
 
+/// The shaker's joints in the order of TrialResult's torques (names of store columns).
+inline constexpr std::array<const char*, 3> kShakerJoints = {"shoulder", "elbow", "wrist"};
+
 enum class TrialStatus { kOk, kInvalidSample, kSolverFailed };
 std::string to_string(TrialStatus status);
 
@@ -43,14 +46,10 @@ struct TrialResult {
   TrialStatus status = TrialStatus::kOk;
   std::string reason;              ///< why the trial is not ok
   std::vector<double> inputs;      ///< sampled value per random variable
-  double peak_angular_acceleration_rad_per_s2 = 0.0;
-  double peak_angular_velocity_rad_per_s = 0.0;
-  double peak_angular_acceleration_time_s = 0.0;
-  double peak_angular_velocity_time_s = 0.0;
-  double peak_linear_acceleration_mps2 = 0.0;
-  double max_contact_force_N = 0.0;
+  PerPeak<PeakValue> peaks;        ///< every peak quantity of the run (engine/outputs.h)
   long steps = 0;
-  /// Shaker kinetics (SPEC §5.3): peak torque magnitudes per direction (shoulder, elbow, wrist).
+  /// Shaker kinetics (SPEC §5.3): peak torque magnitudes per direction, per joint of
+  /// kShakerJoints.
   std::array<double, 3> peak_positive_torque_Nm{};
   std::array<double, 3> peak_negative_torque_Nm{};
   bool within_strength = true;  ///< every peak within the limits × strength factor

@@ -50,9 +50,7 @@ std::string encode_trial(const TrialResult& t) {
   w.put_string(t.reason);
   w.put<uint64_t>(t.inputs.size());
   for (double x : t.inputs) w.put(x);
-  for (double x : {t.peak_angular_acceleration_rad_per_s2, t.peak_angular_velocity_rad_per_s, t.peak_angular_acceleration_time_s,
-                   t.peak_angular_velocity_time_s, t.peak_linear_acceleration_mps2, t.max_contact_force_N})
-    w.put(x);
+  for (const PeakValue& p : t.peaks) w.put(p.value), w.put(p.time_s);
   w.put<int64_t>(t.steps);
   for (int j = 0; j < 3; ++j) w.put(t.peak_positive_torque_Nm[j]), w.put(t.peak_negative_torque_Nm[j]);
   w.put<uint8_t>(t.within_strength ? 1 : 0);
@@ -70,12 +68,7 @@ TrialResult decode_trial(const std::string& bytes) {
   const uint64_t n = r.get<uint64_t>();
   if (n > 100000) throw Error("trial message: bad input count");
   for (uint64_t i = 0; i < n; ++i) t.inputs.push_back(r.get<double>());
-  t.peak_angular_acceleration_rad_per_s2 = r.get<double>();
-  t.peak_angular_velocity_rad_per_s = r.get<double>();
-  t.peak_angular_acceleration_time_s = r.get<double>();
-  t.peak_angular_velocity_time_s = r.get<double>();
-  t.peak_linear_acceleration_mps2 = r.get<double>();
-  t.max_contact_force_N = r.get<double>();
+  for (PeakValue& p : t.peaks) p.value = r.get<double>(), p.time_s = r.get<double>();
   t.steps = static_cast<long>(r.get<int64_t>());
   for (int j = 0; j < 3; ++j) t.peak_positive_torque_Nm[j] = r.get<double>(), t.peak_negative_torque_Nm[j] = r.get<double>();
   t.within_strength = r.get<uint8_t>() != 0;

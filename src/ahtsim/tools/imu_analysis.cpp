@@ -130,7 +130,7 @@ CycleExtrema cycle_extrema(const std::vector<double>& time_s, const std::vector<
   return out;
 }
 
-ImuAnalysis analyze_imu(const TimeSeries& recording, const ImuAnalysisOptions& o, const std::string& origin) {
+ImuAnalysis run_imu_analysis(const TimeSeries& recording, const ImuAnalysisOptions& o, const std::string& origin) {
   check_options(o, origin);
   check_channels(recording, origin);
   ImuAnalysis a;

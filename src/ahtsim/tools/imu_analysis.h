@@ -106,7 +106,7 @@ struct ImuAnalysis {
 /// Analyses a uniformly sampled recording (io/imu_csv.h) whose columns are accelerations
 /// (m/s^2) and/or angular velocities (rad/s). Throws ahtsim::Error naming `origin` for
 /// unusable data (non-uniform sampling, too short for one cycle, unknown reference channel).
-ImuAnalysis analyze_imu(const TimeSeries& recording, const ImuAnalysisOptions& options, const std::string& origin);
+ImuAnalysis run_imu_analysis(const TimeSeries& recording, const ImuAnalysisOptions& options, const std::string& origin);
 
 /// The analysis as JSON (no per-sample data except the spectra up to band_high_hz × 4 and
 /// the contact peaks), for `ahtsim imu analyze --json`.

@@ -61,13 +61,13 @@ ImuAnalysisSetup parse_imu_analysis_setup(const std::string& text, const std::st
   if (!data) root.fail("data", "is required: the recording ([data] file and [[data.channels]])");
   const io::ImuDataSection d = io::read_imu_data_section(*data, origin);
   data->reject_unknown_keys();
-  ImuAnalyzeSettings& s = setup.settings;
+  ImuAnalysisToolOptions& s = setup.options;
   s.recording = d.file;
   s.mapping = d.mapping;
-  s.options.resample_hz = d.resample_hz;
+  s.analysis.resample_hz = d.resample_hz;
   if (auto t = root.table("window")) read_window(*t, s.mapping);
-  if (auto t = root.table("spectrum")) read_spectrum(*t, s.options);
-  if (auto t = root.table("contact")) read_contact(*t, s.options.contact);
+  if (auto t = root.table("spectrum")) read_spectrum(*t, s.analysis);
+  if (auto t = root.table("contact")) read_contact(*t, s.analysis.contact);
   if (auto t = root.table("output")) {
     setup.output_folder = io::resolve_against_file(t->required_string("folder"), origin);
     t->reject_unknown_keys();
@@ -80,7 +80,7 @@ ImuAnalysisSetup read_imu_analysis_setup(const std::string& path) {
   return parse_imu_analysis_setup(io::read_text_file(path), path);
 }
 
-void write_into_folder(ImuAnalyzeSettings& s, const std::string& folder) {
+void write_into_folder(ImuAnalysisToolOptions& s, const std::string& folder) {
   s.json_path = (std::filesystem::path(folder) / "imu-analysis.json").string();
   s.html_path = (std::filesystem::path(folder) / "imu-analysis.html").string();
 }

@@ -31,14 +31,14 @@ namespace ahtsim::tools {
 
 struct ImuAnalysisSetup {
   std::string name;
-  ImuAnalyzeSettings settings;                ///< json_path / html_path left empty
+  ImuAnalysisToolOptions options;  ///< json_path / html_path left empty
   std::optional<std::string> output_folder;   ///< [output] folder, resolved against the file
 };
 
 ImuAnalysisSetup parse_imu_analysis_setup(const std::string& toml_text, const std::string& origin);
 ImuAnalysisSetup read_imu_analysis_setup(const std::string& path);
 
-/// Points the settings' JSON and page at FOLDER/imu-analysis.json and FOLDER/imu-analysis.html.
-void write_into_folder(ImuAnalyzeSettings& settings, const std::string& folder);
+/// Points the options' JSON and page at FOLDER/imu-analysis.json and FOLDER/imu-analysis.html.
+void write_into_folder(ImuAnalysisToolOptions& options, const std::string& folder);
 
 }  // namespace ahtsim::tools

@@ -126,10 +126,10 @@ std::string format_imu_analysis_html(const ImuAnalysis& a) {
   return report::format_imu_report(r);
 }
 
-ImuAnalyzeRun run_imu_analyze(const ImuAnalyzeSettings& s) {
+ImuAnalysisToolRun run_imu_analysis_tool(const ImuAnalysisToolOptions& s) {
   const TimeSeries recording = io::read_imu_csv(s.recording, s.mapping);
-  ImuAnalyzeRun run;
-  run.analysis = analyze_imu(recording, s.options, s.recording);
+  ImuAnalysisToolRun run;
+  run.analysis = run_imu_analysis(recording, s.analysis, s.recording);
   const std::string json = format_imu_analysis_json(run.analysis);
   const std::string html = s.html_path.empty() ? "" : format_imu_analysis_html(run.analysis);
   if (!s.json_path.empty()) {

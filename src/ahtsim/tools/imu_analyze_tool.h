@@ -10,20 +10,20 @@
 
 namespace ahtsim::tools {
 
-struct ImuAnalyzeSettings {
+struct ImuAnalysisToolOptions {
   std::string recording;  ///< CSV file
   io::ImuCsvMapping mapping;
-  ImuAnalysisOptions options;
+  ImuAnalysisOptions analysis;
   std::string json_path;  ///< empty: no JSON file
   std::string html_path;  ///< empty: no page
 };
 
-struct ImuAnalyzeRun {
+struct ImuAnalysisToolRun {
   ImuAnalysis analysis;
   std::vector<std::string> written;
 };
 
-ImuAnalyzeRun run_imu_analyze(const ImuAnalyzeSettings& settings);
+ImuAnalysisToolRun run_imu_analysis_tool(const ImuAnalysisToolOptions& options);
 
 /// The summary table (one row per channel, then the acceleration magnitude), shared by the
 /// text output and the page.

@@ -17,7 +17,7 @@
 
 namespace ahtsim::tools {
 
-IdToolRun run_id_tool(const IdToolSettings& st, const std::function<void(size_t, size_t)>& progress) {
+IdToolRun run_id_tool(const IdToolOptions& st, const std::function<void(size_t, size_t)>& progress) {
   IdToolRun run;
   run.setup = io::osim::read_id_setup(st.setup);
   run.model = io::load_model(run.setup.model_file);

@@ -18,7 +18,7 @@
 
 namespace ahtsim::tools {
 
-struct IdToolSettings {
+struct IdToolOptions {
   std::string setup;
   std::optional<std::string> coordinates;  ///< overrides coordinates_file
   std::optional<std::string> out;          ///< overrides output_gen_force_file
@@ -37,7 +37,7 @@ struct IdToolRun {
   std::string report_path;
 };
 
-IdToolRun run_id_tool(const IdToolSettings& settings, const std::function<void(size_t, size_t)>& progress = {});
+IdToolRun run_id_tool(const IdToolOptions& settings, const std::function<void(size_t, size_t)>& progress = {});
 std::string format_id_report_json(const IdToolRun& run);
 /// One line per external force: its name, body, columns and frames (for the CLI's table).
 std::vector<std::string> describe_external_loads(const IdToolRun& run);

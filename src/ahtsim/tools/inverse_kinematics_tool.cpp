@@ -63,7 +63,7 @@ std::string with_extension(const std::string& path, const char* ext) {
 
 }  // namespace
 
-IkToolRun run_ik_tool(const IkToolSettings& st, const std::function<void(size_t, size_t)>& progress) {
+IkToolRun run_ik_tool(const IkToolOptions& st, const std::function<void(size_t, size_t)>& progress) {
   IkToolRun run;
   run.setup = io::osim::read_ik_setup(st.setup);
   run.model = io::load_model(run.setup.model_file);

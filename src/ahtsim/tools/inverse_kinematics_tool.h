@@ -19,7 +19,7 @@
 
 namespace ahtsim::tools {
 
-struct IkToolSettings {
+struct IkToolOptions {
   std::string setup;
   std::optional<std::string> out;     ///< overrides the setup's output_motion_file
   std::optional<std::string> report;  ///< JSON report; default: the .mot with .json
@@ -35,7 +35,7 @@ struct IkToolRun {
   std::string report_path;
 };
 
-IkToolRun run_ik_tool(const IkToolSettings& settings,
+IkToolRun run_ik_tool(const IkToolOptions& settings,
                       const std::function<void(size_t, size_t)>& progress = {});
 
 /// Summary over the trial: mean and largest frame RMS, the largest single marker error.

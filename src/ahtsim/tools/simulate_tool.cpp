@@ -34,7 +34,7 @@ std::string fingerprint(const std::string& text) {
 
 }  // namespace
 
-SimulateRun run_simulate(const SimulateSettings& st) {
+SimulateRun run_simulate(const SimulateOptions& st) {
   SimulateRun run;
   io::ModelLoadOptions load;
   load.base_body = st.base_body;
@@ -99,13 +99,6 @@ std::string format_summary_json(const SimulateRun& run) {
   if (!r.ok) j["failure"] = r.failure;
   j["engine"] = r.engine;
   j["engine_note"] = run.engine_note;
-  j["peak_angular_velocity"] = r.peaks.angular_velocity_rad_per_s;
-  j["peak_angular_velocity_time"] = r.peaks.angular_velocity_time_s;
-  j["peak_angular_acceleration"] = r.peaks.angular_acceleration_rad_per_s2;
-  j["peak_angular_acceleration_time"] = r.peaks.angular_acceleration_time_s;
-  j["peak_linear_acceleration"] = r.peaks.linear_acceleration_mps2;
-  j["max_contact_force"] = r.peaks.contact_force_N;
-  j["max_contact_force_time"] = r.peaks.contact_force_time_s;
   auto context = [&](const PeakContext& c) {
     const PeakExplanation e = explain_peak(run.model, c);
     json forces = json::object(), angles = json::object();
@@ -118,10 +111,14 @@ std::string format_summary_json(const SimulateRun& run) {
                 {"contact_forces_N", forces}, {"joint_angles_deg", angles},
                 {"limiting_joint", e.limiting_joint}, {"explanation", describe(e)}};
   };
-  j["at_peak_angular_velocity"] = context(r.peaks.at_angular_velocity);
-  j["at_peak_angular_acceleration"] = context(r.peaks.at_angular_acceleration);
-  j["units"] = {{"peak_angular_velocity", "rad/s"}, {"peak_angular_acceleration", "rad/s^2"},
-                {"peak_linear_acceleration", "m/s^2"}, {"max_contact_force", "N"}, {"times", "s"}};
+  // One key per peak quantity (engine/outputs.h), its time, and for an explained one the
+  // state at the peak: "at_" + its name.
+  for (const PeakQuantity& q : peak_quantities()) {
+    const PeakRecord& p = r.peaks[q.id];
+    j[q.name] = p.value;
+    j[q.time_name] = p.time_s;
+    if (q.explained) j[std::string("at_") + q.name] = context(p.at);
+  }
   j["accuracy"] = r.stats.accuracy;
   j["steps"] = r.stats.steps_taken;
   j["solver"] = {{"integrator", r.stats.integrator}, {"accuracy", r.stats.accuracy},
@@ -132,8 +129,8 @@ std::string format_summary_json(const SimulateRun& run) {
                  {"note", "counts include the settling phase"}};
   json events = json::array();
   for (const auto& e : r.contact_events)
-    events.push_back({{"pair", e.pair}, {"start", e.start_s}, {"end", e.end_s},
-                      {"peak_force", e.peak_force_N}, {"peak_time", e.peak_time_s}});
+    events.push_back({{"pair", e.pair}, {"start_s", e.start_s}, {"end_s", e.end_s},
+                      {"peak_force_N", e.peak_force_N}, {"peak_time_s", e.peak_time_s}});
   j["contact_events"] = events;
   j["settled_head_angle_deg"] = r.settled_head_angle_rad * 180.0 / M_PI;
   j["protocol"] = {{"settle_duration_s", run.protocol.settle_duration_s}, {"duration_s", run.protocol.duration_s},

@@ -20,7 +20,7 @@ namespace ahtsim::tools {
 
 enum class ShakeKind { kArc, kLinear };
 
-struct SimulateSettings {
+struct SimulateOptions {
   std::string model = "infant-4.5mo";     ///< reference model name or model file
   std::string shaker = "adult-male-50th"; ///< shipped shaker name or shaker file
   ShakeKind shake = ShakeKind::kArc;      ///< which of the shaker's reference shakes
@@ -64,7 +64,7 @@ struct SimulateRun {
 };
 
 /// Loads and checks every input, then runs. Throws ahtsim::Error on bad input.
-SimulateRun run_simulate(const SimulateSettings& settings);
+SimulateRun run_simulate(const SimulateOptions& settings);
 
 /// The JSON summary (summary.json) of a run.
 std::string format_summary_json(const SimulateRun& run);

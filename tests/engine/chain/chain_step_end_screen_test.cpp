@@ -25,16 +25,16 @@ void expect_identical_runs(const RunResult& a, const RunResult& b, const std::st
   ASSERT_TRUE(a.ok) << what << ": " << a.failure;
   ASSERT_TRUE(b.ok) << what << ": " << b.failure;
   EXPECT_EQ(a.stats.steps_taken, b.stats.steps_taken) << what;  // the integration itself is untouched
-  EXPECT_EQ(a.peaks.angular_velocity_rad_per_s, b.peaks.angular_velocity_rad_per_s) << what;
-  EXPECT_EQ(a.peaks.angular_velocity_time_s, b.peaks.angular_velocity_time_s) << what;
-  EXPECT_EQ(a.peaks.angular_acceleration_rad_per_s2, b.peaks.angular_acceleration_rad_per_s2) << what;
-  EXPECT_EQ(a.peaks.angular_acceleration_time_s, b.peaks.angular_acceleration_time_s) << what;
-  EXPECT_EQ(a.peaks.linear_acceleration_mps2, b.peaks.linear_acceleration_mps2) << what;
-  EXPECT_EQ(a.peaks.linear_acceleration_time_s, b.peaks.linear_acceleration_time_s) << what;
-  EXPECT_EQ(a.peaks.contact_force_N, b.peaks.contact_force_N) << what;
-  EXPECT_EQ(a.peaks.contact_force_time_s, b.peaks.contact_force_time_s) << what;
-  expect_same_context(a.peaks.at_angular_velocity, b.peaks.at_angular_velocity, what + " at peak omega");
-  expect_same_context(a.peaks.at_angular_acceleration, b.peaks.at_angular_acceleration, what + " at peak alpha");
+  EXPECT_EQ(a.peaks[PeakId::kAngularVelocity].value, b.peaks[PeakId::kAngularVelocity].value) << what;
+  EXPECT_EQ(a.peaks[PeakId::kAngularVelocity].time_s, b.peaks[PeakId::kAngularVelocity].time_s) << what;
+  EXPECT_EQ(a.peaks[PeakId::kAngularAcceleration].value, b.peaks[PeakId::kAngularAcceleration].value) << what;
+  EXPECT_EQ(a.peaks[PeakId::kAngularAcceleration].time_s, b.peaks[PeakId::kAngularAcceleration].time_s) << what;
+  EXPECT_EQ(a.peaks[PeakId::kLinearAcceleration].value, b.peaks[PeakId::kLinearAcceleration].value) << what;
+  EXPECT_EQ(a.peaks[PeakId::kLinearAcceleration].time_s, b.peaks[PeakId::kLinearAcceleration].time_s) << what;
+  EXPECT_EQ(a.peaks[PeakId::kContactForce].value, b.peaks[PeakId::kContactForce].value) << what;
+  EXPECT_EQ(a.peaks[PeakId::kContactForce].time_s, b.peaks[PeakId::kContactForce].time_s) << what;
+  expect_same_context(a.peaks[PeakId::kAngularVelocity].at, b.peaks[PeakId::kAngularVelocity].at, what + " at peak omega");
+  expect_same_context(a.peaks[PeakId::kAngularAcceleration].at, b.peaks[PeakId::kAngularAcceleration].at, what + " at peak alpha");
   ASSERT_EQ(a.contact_events.size(), b.contact_events.size()) << what;
   for (size_t i = 0; i < a.contact_events.size(); ++i) {
     const ContactEvent &x = a.contact_events[i], &y = b.contact_events[i];

@@ -72,15 +72,15 @@ RunComparison compare_runs(const Model& m, const RunResult& c, const RunResult& 
     r.max_omega_diff = std::max(r.max_omega_diff, std::abs(wa[i] - wb[i]));
     r.peak_omega = std::max(r.peak_omega, std::abs(wb[i]));
   }
-  r.omega_peak_rel = rel(c.peaks.angular_velocity_rad_per_s, s.peaks.angular_velocity_rad_per_s);
+  r.omega_peak_rel = rel(c.peaks[PeakId::kAngularVelocity].value, s.peaks[PeakId::kAngularVelocity].value);
   r.alpha_peak_rel =
-      rel(c.peaks.angular_acceleration_rad_per_s2, s.peaks.angular_acceleration_rad_per_s2);
-  r.force_peak_N = s.peaks.contact_force_N;
-  r.linear_peak_rel = rel(c.peaks.linear_acceleration_mps2, s.peaks.linear_acceleration_mps2);
+      rel(c.peaks[PeakId::kAngularAcceleration].value, s.peaks[PeakId::kAngularAcceleration].value);
+  r.force_peak_N = s.peaks[PeakId::kContactForce].value;
+  r.linear_peak_rel = rel(c.peaks[PeakId::kLinearAcceleration].value, s.peaks[PeakId::kLinearAcceleration].value);
   r.events_chain = static_cast<int>(c.contact_events.size());
   r.events_simbody = static_cast<int>(s.contact_events.size());
-  const auto ec = significant_events(c, s.peaks.contact_force_N),
-             es = significant_events(s, s.peaks.contact_force_N);
+  const auto ec = significant_events(c, s.peaks[PeakId::kContactForce].value),
+             es = significant_events(s, s.peaks[PeakId::kContactForce].value);
   r.significant_chain = static_cast<int>(ec.size());
   r.significant_simbody = static_cast<int>(es.size());
   for (size_t i = 0; i < std::min(ec.size(), es.size()); ++i) {
@@ -97,9 +97,9 @@ RunComparison compare_runs(const Model& m, const RunResult& c, const RunResult& 
     }
     r.imu_accel_diff_rel = d / peak;
   }
-  r.force_peak_rel = s.peaks.contact_force_N > 0
-                         ? rel(c.peaks.contact_force_N, s.peaks.contact_force_N)
-                         : std::abs(c.peaks.contact_force_N);
+  r.force_peak_rel = s.peaks[PeakId::kContactForce].value > 0
+                         ? rel(c.peaks[PeakId::kContactForce].value, s.peaks[PeakId::kContactForce].value)
+                         : std::abs(c.peaks[PeakId::kContactForce].value);
   return r;
 }
 
@@ -157,7 +157,7 @@ void expect_agree(const RunComparison& r, const std::string& what, bool contact)
 // ---- Reference models, reference shakes, through the simulate tool.
 
 /// The same simulate settings on the chain engine and on Simbody.
-std::pair<tools::SimulateRun, tools::SimulateRun> run_both_engines(tools::SimulateSettings st) {
+std::pair<tools::SimulateRun, tools::SimulateRun> run_both_engines(tools::SimulateOptions st) {
   st.engine = "chain";
   tools::SimulateRun c = tools::run_simulate(st);
   st.engine = "simbody";
@@ -168,7 +168,7 @@ std::pair<tools::SimulateRun, tools::SimulateRun> run_both_engines(tools::Simula
 }
 
 void expect_reference_shake_agrees(const std::string& model, tools::ShakeKind shake) {
-  tools::SimulateSettings st;
+  tools::SimulateOptions st;
   st.model = model;
   st.shake = shake;
   st.duration_s = 2.0;  // settling (2 s) + 2 s of shaking: several chest and back impacts
@@ -182,7 +182,7 @@ void expect_reference_shake_agrees(const std::string& model, tools::ShakeKind sh
             0.01 * kDeg);
   expect_agree(r, model, true);
   // A real shake with impacts (the comparison is not of a head at rest).
-  EXPECT_GT(s.result.peaks.angular_velocity_rad_per_s, 10.0);
+  EXPECT_GT(s.result.peaks[PeakId::kAngularVelocity].value, 10.0);
   EXPECT_GE(r.significant_simbody, 5);
 }
 
@@ -211,7 +211,7 @@ TEST(ChainVsSimbody, Infant12MonthsLinearShake) {
 
 void expect_measured_base_agrees(const std::string& model, const std::string& base_csv, bool contact,
                                  double accuracy = 1e-6) {
-  tools::SimulateSettings st;
+  tools::SimulateOptions st;
   st.solver.accuracy = accuracy;
   st.model = model;
   st.base_csv = std::string(AHTSIM_SOURCE_DIR) + "/examples/identify/" + base_csv;
@@ -221,7 +221,7 @@ void expect_measured_base_agrees(const std::string& model, const std::string& ba
   const RunComparison r = compare_runs(c.model, c.result, s.result);
   print((model + " measured base").c_str(), r, c.result, s.result);
   expect_agree(r, model, contact);
-  EXPECT_GT(s.result.peaks.angular_velocity_rad_per_s, 1.0) << model << ": the head should move";
+  EXPECT_GT(s.result.peaks[PeakId::kAngularVelocity].value, 1.0) << model << ": the head should move";
   if (contact) EXPECT_GE(r.significant_simbody, 2) << model;
 }
 
@@ -278,8 +278,8 @@ TEST(ChainVsSimbody, RandomisedParameterSetsAndShakes) {
       print(what, r, c, s);
       expect_agree(r, what, !contact_off);
       if (contact_off) {
-        EXPECT_EQ(c.peaks.contact_force_N, 0.0) << what;
-        EXPECT_EQ(s.peaks.contact_force_N, 0.0) << what;
+        EXPECT_EQ(c.peaks[PeakId::kContactForce].value, 0.0) << what;
+        EXPECT_EQ(s.peaks[PeakId::kContactForce].value, 0.0) << what;
       }
     }
   }

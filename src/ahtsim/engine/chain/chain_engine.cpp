@@ -136,7 +136,8 @@ void observe(const ChainModel& c, ChainOde& ode, double t, const double* y, Obse
 // ω and the angles need neither. CVODE's last evaluation of f within the step is at the same
 // time t_n, at a Newton iterate y* (usually the predictor) within the corrector's tolerance
 // of y_n, and its results are still in the workspace. So:
-// - the exact forward dynamics is evaluated only when |α| or |a| at y* comes within
+// - the exact forward dynamics is evaluated only when a peak quantity that needs the head's
+//   accelerations (|α|, |a|; PeakNeeds in engine/outputs.h) at y* comes within
 //   kScreenMargin of its running peak (a miss would need y*'s estimate to be 25 % low,
 //   where CVODE's error and convergence tests bound y_n − y* by a few times the tolerance);
 // - the contact forces at y_n are known to be zero without evaluating them when every
@@ -153,11 +154,12 @@ void observe_step_end(const ChainModel& c, ChainOde& ode, const CvodeSolver& sol
   const double* y = solver.state();
   const ChainWorkspace& w = ode.workspace();
   if (!screen || !(ode.last_rhs_time() == t)) return observe(c, ode, t, y, o);
-  const Peaks& p = rec.peaks();
-  const double keep = 1.0 - kScreenMargin;
-  if (rec.in_window(t) && (std::abs(w.alpha[c.head]) >= keep * p.angular_acceleration_rad_per_s2 ||
-                           w.a_com[c.head].norm() >= keep * p.linear_acceleration_mps2))
-    return observe(c, ode, t, y, o);
+  if (rec.in_window(t)) {
+    // The head's accelerations at y* estimate those at y_n (see above).
+    o.head_angular_acceleration = {0.0, 0.0, w.alpha[c.head]};
+    o.head_linear_acceleration = {w.a_com[c.head].x(), w.a_com[c.head].y(), 0.0};
+    if (rec.could_set_peak(o, 1.0 - kScreenMargin)) return observe(c, ode, t, y, o);
+  }
   std::array<double, kMaxDof> dq;
   for (int k = 0; k < c.dof; ++k) dq[k] = y[k] - ode.last_rhs_q()[k];
   if (pairs_certainly_apart(c, w, dq.data())) ode.evaluate_apart(t, y);
