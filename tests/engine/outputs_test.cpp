@@ -32,7 +32,10 @@ TEST(PeakQuantities, TableIsInIdOrderWithUniqueNamesCarryingTheirUnit) {
     EXPECT_TRUE(ends_with(q.time_name, "_time_s")) << q.time_name;
     bool known = false;
     for (const auto& [unit, suffix] : suffix_of_unit)
-      if (q.unit == std::string(unit)) known = true, EXPECT_TRUE(ends_with(q.name, suffix)) << q.name << " in " << unit;
+      if (q.unit == std::string(unit)) {
+        known = true;
+        EXPECT_TRUE(ends_with(q.name, suffix)) << q.name << " in " << unit;
+      }
     EXPECT_TRUE(known) << q.name << ": unit " << q.unit << " has no suffix rule";
   }
 }

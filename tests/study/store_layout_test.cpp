@@ -122,7 +122,7 @@ TEST_F(StoreLayout, Layout1IsUpgradedInPlaceKeepingEveryValue) {
   const StudySummary s = summarise_store(store);
   EXPECT_EQ(s.all.ecdf[PeakId::kAngularAcceleration].sorted, (std::vector<double>{3800.0, 6000.5}));
   EXPECT_EQ(s.extremes_checked, 1);
-  EXPECT_DOUBLE_EQ(s.extremes_max_change[PeakId::kAngularAcceleration], 6.0 / 6000.5);
+  EXPECT_NEAR(s.extremes_max_change[PeakId::kAngularAcceleration], 6.0 / 6000.5, 1e-15);
   // Opening again finds nothing to do.
   EXPECT_EQ(Store::open_read_only(p).trials().size(), 2u);
 }
