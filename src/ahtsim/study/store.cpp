@@ -403,12 +403,20 @@ void Store::put(const TrialResult& t) {
   exec("BEGIN IMMEDIATE");
   try {
     Statement ins(db_, "INSERT INTO trials(trial, status, reason, " + joined(columns) + ") VALUES(" + marks + ")", path_);
-    int c = 1;
-    ins.bind(c++, t.index).bind(c++, to_string(t.status)).bind(c++, t.reason);
-    for (const PeakValue& p : t.peaks) ins.bind(c++, p.value).bind(c++, p.time_s);
-    ins.bind(c++, t.steps);
-    for (size_t j = 0; j < kShakerJoints.size(); ++j) ins.bind(c++, t.peak_positive_torque_Nm[j]).bind(c++, t.peak_negative_torque_Nm[j]);
-    ins.bind(c++, static_cast<long>(t.within_strength ? 1 : 0));
+    int c = 0;  // parameter index, one statement per bind
+    ins.bind(++c, t.index);
+    ins.bind(++c, to_string(t.status));
+    ins.bind(++c, t.reason);
+    for (const PeakValue& p : t.peaks) {
+      ins.bind(++c, p.value);
+      ins.bind(++c, p.time_s);
+    }
+    ins.bind(++c, t.steps);
+    for (size_t j = 0; j < kShakerJoints.size(); ++j) {
+      ins.bind(++c, t.peak_positive_torque_Nm[j]);
+      ins.bind(++c, t.peak_negative_torque_Nm[j]);
+    }
+    ins.bind(++c, static_cast<long>(t.within_strength ? 1 : 0));
     ins.step();
     for (size_t i = 0; i < t.inputs.size(); ++i) {
       Statement in(db_, "INSERT INTO trial_inputs VALUES(?, ?, ?)", path_);
@@ -427,9 +435,9 @@ void Store::put_extreme(long trial, const std::string& metric, double accuracy, 
   std::string marks = "?, ?, ?";
   for (size_t i = 0; i < names.size(); ++i) marks += ", ?";
   Statement ins(db_, "INSERT OR REPLACE INTO extremes(trial, metric, accuracy, " + joined(names) + ") VALUES(" + marks + ")", path_);
-  int c = 1;
-  ins.bind(c++, trial).bind(c++, metric).bind(c++, accuracy);
-  for (const PeakValue& p : peaks) ins.bind(c++, p.value);
+  ins.bind(1, trial).bind(2, metric).bind(3, accuracy);
+  int c = 3;
+  for (const PeakValue& p : peaks) ins.bind(++c, p.value);
   ins.step();
 }
 
