@@ -125,12 +125,12 @@ TEST(OsimRoundTrip, InfantsAndLambsFallStillToTheSamePeaksThroughOsim) {
       return r.peaks;
     };
     const Peaks a = still_fall(original), b = still_fall(back);
-    EXPECT_GT(a.angular_velocity_rad_per_s, 1.0) << name;  // the head does fall
-    EXPECT_NEAR(b.angular_velocity_rad_per_s, a.angular_velocity_rad_per_s, 1e-5 * a.angular_velocity_rad_per_s) << name;
-    EXPECT_NEAR(b.angular_acceleration_rad_per_s2, a.angular_acceleration_rad_per_s2,
-                1e-5 * a.angular_acceleration_rad_per_s2)
+    EXPECT_GT(a[PeakId::kAngularVelocity].value, 1.0) << name;  // the head does fall
+    EXPECT_NEAR(b[PeakId::kAngularVelocity].value, a[PeakId::kAngularVelocity].value, 1e-5 * a[PeakId::kAngularVelocity].value) << name;
+    EXPECT_NEAR(b[PeakId::kAngularAcceleration].value, a[PeakId::kAngularAcceleration].value,
+                1e-5 * a[PeakId::kAngularAcceleration].value)
         << name;
-    EXPECT_NEAR(b.linear_acceleration_mps2, a.linear_acceleration_mps2, 1e-5 * a.linear_acceleration_mps2) << name;
+    EXPECT_NEAR(b[PeakId::kLinearAcceleration].value, a[PeakId::kLinearAcceleration].value, 1e-5 * a[PeakId::kLinearAcceleration].value) << name;
   }
 }
 

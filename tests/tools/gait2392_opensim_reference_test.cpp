@@ -64,7 +64,7 @@ TimeSeries opensim_coordinates(const std::string& path, const Model& model) {
 
 TEST(Gait2392OpenSimReference, InverseKinematicsReproducesOpenSimWithinAQuarterDegree) {
   if (!std::filesystem::exists(kDir + "subject01_Setup_IK.xml")) GTEST_SKIP() << kDir << " is absent (shared data)";
-  tools::IkToolSettings settings;
+  tools::IkToolOptions settings;
   settings.setup = kDir + "subject01_Setup_IK.xml";
   settings.out = "unused.mot";  // nothing is written: write_ik_outputs is not called
   const tools::IkToolRun run = tools::run_ik_tool(settings);
