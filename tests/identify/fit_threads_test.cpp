@@ -164,7 +164,7 @@ TEST(FitThreads, SameResultOnOneAndThreeThreadsAndNeverMoreThanAskedFor) {
 }
 
 TEST(FitThreads, IdleThreadsAreLentToTheRunningStartsJacobians) {
-  FitSettings s;
+  FitOptions s;
   s.central_differences = true;  // 6 evaluations per Jacobian
   s.relative_step = 1e-5;
   const std::vector<double> lower = {0.0, 1.0, -1.0}, upper = {2.0, 5.0, 1.0};

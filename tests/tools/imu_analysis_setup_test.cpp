@@ -107,7 +107,7 @@ TEST(ImuAnalysisSetup, BadFieldsNameTheFileTheFieldAndTheValue) {
 
 TEST(ImuAnalysisSetup, ShippedLambShakeGivesTheReadmeFigure) {
   const std::string src = AHTSIM_SOURCE_DIR;
-  const ImuAnalysis a = run_imu_analyze(read_imu_analysis_setup(src + "/examples/imu/lamb1-shake.toml").settings).analysis;
+  const ImuAnalysis a = run_imu_analysis_tool(read_imu_analysis_setup(src + "/examples/imu/lamb1-shake.toml").options).analysis;
   // The recording was made at 1.8 Hz (examples/identify/lamb1.toml [synthetic]); the 3.3-s
   // window resolves 0.30 Hz, refined between bins. Thesis Table 5.1: 1.4–2.1 Hz.
   EXPECT_NEAR(a.fundamental.frequency_hz, 1.8, 0.05);  // measured 1.8175 Hz

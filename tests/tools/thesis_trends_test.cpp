@@ -30,7 +30,7 @@ constexpr double kConcussionAlpha = 4508, kConcussionOmega = 47.2, kSdhAlpha = 1
 
 Peaks shake(ShakeKind kind, double frequency_hz, std::optional<std::array<double, 3>> amplitudes = {},
             std::optional<double> phase_rad = {}) {
-  SimulateSettings s;
+  SimulateOptions s;
   s.model = "infant-4.5mo";
   s.engine = "chain";
   s.solver.accuracy = 1e-4;  // the studies' accuracy (examples/studies/*.toml)
@@ -46,24 +46,24 @@ Peaks shake(ShakeKind kind, double frequency_hz, std::optional<std::array<double
 }
 
 bool inside_concussion_region(const Peaks& p) {
-  return p.angular_acceleration_rad_per_s2 > kConcussionAlpha && p.angular_velocity_rad_per_s > kConcussionOmega;
+  return p[PeakId::kAngularAcceleration].value > kConcussionAlpha && p[PeakId::kAngularVelocity].value > kConcussionOmega;
 }
 bool inside_sdh_region(const Peaks& p) {
-  return p.angular_acceleration_rad_per_s2 > kSdhAlpha && p.angular_velocity_rad_per_s > kSdhOmega;
+  return p[PeakId::kAngularAcceleration].value > kSdhAlpha && p[PeakId::kAngularVelocity].value > kSdhOmega;
 }
 
 TEST(ThesisTrends, ArcShakeTurnsTheHeadFasterThanLinearAndNeitherReferenceShakeIsInARegion) {
   const Peaks arc = shake(ShakeKind::kArc, 2.0), linear = shake(ShakeKind::kLinear, 2.0);
-  EXPECT_GT(arc.angular_velocity_rad_per_s, linear.angular_velocity_rad_per_s);
-  EXPECT_GT(arc.angular_acceleration_rad_per_s2, linear.angular_acceleration_rad_per_s2);  // thesis: 6000 against 3800
-  EXPECT_NEAR(arc.angular_velocity_rad_per_s, 42.0, 0.25 * 42.0);     // thesis Fig. 6.5
-  EXPECT_NEAR(linear.angular_velocity_rad_per_s, 27.0, 0.25 * 27.0);
+  EXPECT_GT(arc[PeakId::kAngularVelocity].value, linear[PeakId::kAngularVelocity].value);
+  EXPECT_GT(arc[PeakId::kAngularAcceleration].value, linear[PeakId::kAngularAcceleration].value);  // thesis: 6000 against 3800
+  EXPECT_NEAR(arc[PeakId::kAngularVelocity].value, 42.0, 0.25 * 42.0);     // thesis Fig. 6.5
+  EXPECT_NEAR(linear[PeakId::kAngularVelocity].value, 27.0, 0.25 * 27.0);
   for (const Peaks* p : {&arc, &linear}) {
-    EXPECT_FALSE(inside_concussion_region(*p)) << p->angular_velocity_rad_per_s << " rad/s, " << p->angular_acceleration_rad_per_s2;
+    EXPECT_FALSE(inside_concussion_region(*p)) << (*p)[PeakId::kAngularVelocity].value << " rad/s, " << (*p)[PeakId::kAngularAcceleration].value;
     EXPECT_FALSE(inside_sdh_region(*p));
   }
   for (double f : {3.0, 4.5, 6.0})
-    EXPECT_GT(shake(ShakeKind::kArc, f).angular_velocity_rad_per_s, shake(ShakeKind::kLinear, f).angular_velocity_rad_per_s)
+    EXPECT_GT(shake(ShakeKind::kArc, f)[PeakId::kAngularVelocity].value, shake(ShakeKind::kLinear, f)[PeakId::kAngularVelocity].value)
         << f << " Hz";
 }
 
@@ -80,11 +80,11 @@ TEST(ThesisTrends, DesignAExceedsTheSdhAccelerationOnlyAboveAbout4_5Hz) {
   for (double f : {2.0, 3.0, 4.0})
     for (double phase : {-M_PI / 2, 0.0, M_PI / 4, M_PI / 2, M_PI}) {
       const Peaks p = shake(ShakeKind::kArc, f, largest, phase);
-      EXPECT_LT(p.angular_acceleration_rad_per_s2, kSdhAlpha) << f << " Hz, phase " << phase;
+      EXPECT_LT(p[PeakId::kAngularAcceleration].value, kSdhAlpha) << f << " Hz, phase " << phase;
     }
   const Peaks fast = shake(ShakeKind::kArc, 5.0, largest, 0.0);
-  EXPECT_GT(fast.angular_acceleration_rad_per_s2, kSdhAlpha);
-  EXPECT_TRUE(inside_sdh_region(fast)) << fast.angular_velocity_rad_per_s << " rad/s";
+  EXPECT_GT(fast[PeakId::kAngularAcceleration].value, kSdhAlpha);
+  EXPECT_TRUE(inside_sdh_region(fast)) << fast[PeakId::kAngularVelocity].value << " rad/s";
 }
 
 }  // namespace
