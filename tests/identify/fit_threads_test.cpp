@@ -147,7 +147,7 @@ void expect_identical(const FitResult& a, const FitResult& b) {
 }
 
 TEST(FitThreads, SameResultOnOneAndThreeThreadsAndNeverMoreThanAskedFor) {
-  FitSettings s;
+  FitOptions s;
   s.central_differences = true;
   s.relative_step = 1e-5;
   const std::vector<std::vector<double>> starts = {{0.2, 2.5, 0.0}, {1.5, 3.5, 0.5}, {1.0, 2.0, -0.3}, {0.5, 3.2, 0.1}};
@@ -165,7 +165,7 @@ TEST(FitThreads, SameResultOnOneAndThreeThreadsAndNeverMoreThanAskedFor) {
 }
 
 TEST(FitThreads, IdleThreadsAreLentToTheRunningStartsJacobians) {
-  FitSettings s;
+  FitOptions s;
   s.central_differences = true;  // 6 evaluations per Jacobian
   s.relative_step = 1e-5;
   const std::vector<double> lower = {0.0, 1.0, -1.0}, upper = {2.0, 5.0, 1.0};
@@ -229,7 +229,7 @@ seed = 1
   const Identification id = io::read_identification_file(file);
   tools::write_synthetic_data(id);
   const SimulationObjective o = tools::prepare_objective(id);
-  FitSettings s = id.fit;
+  FitOptions s = id.fit;
   std::vector<FitResult> results;
   for (int threads : {1, 3}) {
     s.threads = threads;

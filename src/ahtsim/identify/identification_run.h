@@ -12,7 +12,7 @@
 namespace ahtsim::identify {
 
 /// Fits `objective` from every start of its identification and assesses the optimum.
-IdentificationResult identify_with(const SimulationObjective& objective, const FitSettings& settings,
+IdentificationResult identify_with(const SimulationObjective& objective, const FitOptions& settings,
                                    const FitProgress& progress = nullptr);
 
 /// A start reached the optimum when its F is within this fraction of the best start's F

@@ -31,24 +31,24 @@
 namespace ahtsim::io {
 
 /// What one `ahtsim imu analyze` run reads, computes and writes (tools/imu_analyze_tool.h).
-struct ImuAnalyzeSettings {
+struct ImuAnalysisToolOptions {
   std::string recording;  ///< CSV file
   ImuCsvMapping mapping;
-  analysis::ImuAnalysisOptions options;
+  analysis::ImuAnalysisOptions analysis;
   std::string json_path;  ///< empty: no JSON file
   std::string html_path;  ///< empty: no page
 };
 
 struct ImuAnalysisSetup {
   std::string name;
-  ImuAnalyzeSettings settings;                ///< json_path / html_path left empty
+  ImuAnalysisToolOptions options;  ///< json_path / html_path left empty
   std::optional<std::string> output_folder;   ///< [output] folder, resolved against the file
 };
 
 ImuAnalysisSetup parse_imu_analysis_setup(const std::string& toml_text, const std::string& origin);
 ImuAnalysisSetup read_imu_analysis_setup(const std::string& path);
 
-/// Points the settings' JSON and page at FOLDER/imu-analysis.json and FOLDER/imu-analysis.html.
-void write_into_folder(ImuAnalyzeSettings& settings, const std::string& folder);
+/// Points the options' JSON and page at FOLDER/imu-analysis.json and FOLDER/imu-analysis.html.
+void write_into_folder(ImuAnalysisToolOptions& options, const std::string& folder);
 
 }  // namespace ahtsim::io

@@ -11,7 +11,7 @@ identify::SimulationObjective prepare_objective(const identify::Identification& 
 identify::IdentificationResult run_identification(const identify::Identification& id,
                                                   const identify::FitProgress& progress, int threads_override) {
   const identify::SimulationObjective o = prepare_objective(id);
-  identify::FitSettings s = id.fit;
+  identify::FitOptions s = id.fit;
   if (threads_override > 0) s.threads = threads_override;
   return identify::identify_with(o, s, progress);
 }

@@ -10,12 +10,12 @@
 
 namespace ahtsim::tools {
 
-struct ImuAnalyzeRun {
+struct ImuAnalysisToolRun {
   analysis::ImuAnalysis analysis;
   std::vector<std::string> written;
 };
 
-ImuAnalyzeRun run_imu_analyze(const io::ImuAnalyzeSettings& settings);
+ImuAnalysisToolRun run_imu_analysis_tool(const io::ImuAnalysisToolOptions& options);
 
 /// The summary table (one row per channel, then the acceleration magnitude), shared by the
 /// text output and the page.
