@@ -19,6 +19,7 @@ set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g" CACHE STRING "RelWithDebInfo flags, 
 
 option(AHTSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AHTSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(AHTSIM_BUILD_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; scripts/sanitize.sh)" OFF)
 
 find_package(Simbody REQUIRED CONFIG)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -143,4 +144,7 @@ if(AHTSIM_BUILD_TESTS)
 endif()
 if(AHTSIM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(AHTSIM_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -37,12 +37,12 @@ TimeSeries::Column parse_header_cell(std::string_view cell, const std::string& o
   const size_t open = cell.find('[');
   const std::string name(trim(cell.substr(0, open)));
   if (name.empty())
-    fail_at(origin, line, fmt::format("empty column name in header cell '{}'", cell));
+    fail_at(origin, line, fmt::format("empty column name in header cell '{}'", excerpt(cell)));
   if (open == std::string_view::npos) return {name, "", {}};
   const size_t close = cell.find(']', open);
   if (close == std::string_view::npos || close + 1 != cell.size())
     fail_at(origin, line,
-            fmt::format("column '{}': malformed unit '{}' (expected 'name [unit]')", name, cell));
+            fmt::format("column '{}': malformed unit '{}' (expected 'name [unit]')", excerpt(name), excerpt(cell)));
   return {name, std::string(trim(cell.substr(open + 1, close - open - 1))), {}};
 }
 
@@ -54,7 +54,7 @@ std::vector<TimeSeries::Column> parse_header(std::string_view line, const std::s
     TimeSeries::Column c = parse_header_cell(cell, origin, number);
     for (const auto& other : columns)
       if (other.name == c.name)
-        fail_at(origin, number, fmt::format("column '{}' appears twice in the header", c.name));
+        fail_at(origin, number, fmt::format("column '{}' appears twice in the header", excerpt(c.name)));
     columns.push_back(std::move(c));
   }
   return columns;
@@ -67,7 +67,7 @@ size_t find_time(const std::vector<TimeSeries::Column>& columns, const std::stri
     if (!columns[i].unit.empty() && columns[i].unit != time_unit)
       fail_at(origin, line,
               fmt::format("column '{}': time unit must be {}, not '{}'", time_column, time_unit,
-                          columns[i].unit));
+                          excerpt(columns[i].unit)));
     return i;
   }
   fail_at(origin, line, fmt::format("column '{}': no such column in the header", time_column));
@@ -79,19 +79,18 @@ void add_row(std::string_view line, size_t number, const std::vector<TimeSeries:
   if (cells.size() != header.size()) {
     const std::string which =
         cells.size() < header.size()
-            ? fmt::format("column '{}' has no value", header[cells.size()].name)
+            ? fmt::format("column '{}' has no value", excerpt(header[cells.size()].name))
             : fmt::format("cell {} is beyond the last column '{}'", header.size() + 1,
-                          header.back().name);
+                          excerpt(header.back().name));
     fail_at(table.origin, number,
-            fmt::format("{} cells for {} columns ({}): '{}'", cells.size(), header.size(), which,
-                        line));
+            fmt::format("{} cells for {} columns ({})", cells.size(), header.size(), which));
   }
   TimeSeries& ts = table.series;
   for (size_t i = 0, data = 0; i < cells.size(); ++i) {
     const auto value = parse_finite_number(cells[i]);
     if (!value)
       fail_at(table.origin, number,
-              fmt::format("column '{}': '{}' is not a finite number", header[i].name, cells[i]));
+              fmt::format("column '{}': '{}' is not a finite number", excerpt(header[i].name), excerpt(cells[i])));
     if (i != time_index) {
       ts.columns[data++].values.push_back(*value);
       continue;
@@ -99,7 +98,7 @@ void add_row(std::string_view line, size_t number, const std::vector<TimeSeries:
     if (!ts.time_s.empty() && !(*value > ts.time_s.back()))
       fail_at(table.origin, number,
               fmt::format("column '{}': time '{}' does not increase (previous row: {})",
-                          header[i].name, cells[i], ts.time_s.back()));
+                          excerpt(header[i].name), excerpt(cells[i]), ts.time_s.back()));
     ts.time_s.push_back(*value);
   }
 }

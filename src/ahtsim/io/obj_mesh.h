@@ -12,8 +12,17 @@
 // tinyobjloader's decimal parser is fast but not correctly rounded: a number may come back
 // a few units in the last place off the nearest double (≈1e-17 m for bone coordinates).
 //
-// Bad files (cannot open, no vertex, a face with fewer than 3 vertices or an index outside
-// the vertex list) throw ahtsim::Error naming the file and the face.
+// Every line is checked before tinyobjloader sees it, because tinyobjloader reads what it
+// cannot parse as 0 (a coordinate `nan`, `abc` or a missing one) and does not range-check
+// indices: a `v`, `vt` or `vn` line must hold only finite decimal numbers (v: x y z, with an
+// optional w or r g b [a]; vt: 1 to 3; vn: 3), an index of an `f`, `l` or `p` element must
+// be a whole number ≠ 0 naming an existing vertex (texture coordinate, normal): 1..count, or
+// negative, counted back from the last one defined before the line. Keywords other than
+// v vt vn f l p g o s usemtl mtllib (and `#` comments) are rejected, not skipped.
+//
+// Bad files (cannot open, a malformed line, no vertex, a face with fewer than 3 vertices or
+// an index outside the vertex list) throw ahtsim::Error naming the file, the line or face,
+// the field and (at most a short excerpt of) the offending value, never a whole line.
 //
 // Written: a comment with the mesh's source, `v` lines with 17 significant digits (reading
 // back gives the same doubles) and 1-based `f a b c` lines (read back to within the parser's last-place error).
@@ -24,6 +33,9 @@
 namespace ahtsim::io {
 
 anatomy::TriangleMesh read_obj_mesh(const std::string& path, double scale_to_m = 1.0);
+
+/// The same from the text of a file; `origin` names it in messages and in the mesh's source.
+anatomy::TriangleMesh parse_obj_mesh(const std::string& text, const std::string& origin, double scale_to_m = 1.0);
 
 /// Writes atomically (io/atomic_file); positions in metres as stored.
 void write_obj_mesh(const std::string& path, const anatomy::TriangleMesh& mesh);

@@ -39,7 +39,7 @@ Count parse_count(std::string_view text, std::string_view key, const std::string
   Count c{0, line};
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), c.value);
   if (ec != std::errc() || end != text.data() + text.size() || text.empty())
-    fail_at(origin, line, fmt::format("header {}: '{}' is not a count", key, text));
+    fail_at(origin, line, fmt::format("header {}: '{}' is not a count", excerpt(key), excerpt(text)));
   return c;
 }
 
@@ -50,7 +50,7 @@ void read_key_value(std::string_view line, size_t number, const std::string& ori
   if (key == "nColumns") h.columns = parse_count(value, key, origin, number);
   if (key != "inDegrees") return;
   if (value != "yes" && value != "no")
-    fail_at(origin, number, fmt::format("header inDegrees: '{}' is neither yes nor no", value));
+    fail_at(origin, number, fmt::format("header inDegrees: '{}' is neither yes nor no", excerpt(value)));
   h.in_degrees = value == "yes";
 }
 
@@ -95,14 +95,15 @@ std::vector<std::string> parse_labels(std::string_view line, size_t number,
   while (!cells.empty() && cells.back().empty()) cells.pop_back();  // trailing tabs
   std::vector<std::string> labels;
   for (std::string_view cell : cells) {
-    if (cell.empty()) fail_at(origin, number, fmt::format("empty column label in '{}'", line));
+    if (cell.empty()) fail_at(origin, number, fmt::format("column {}: empty column label", labels.size() + 1));
     for (const auto& other : labels)
-      if (other == cell) fail_at(origin, number, fmt::format("column '{}' appears twice", cell));
+      if (other == cell) fail_at(origin, number, fmt::format("column '{}' appears twice", excerpt(cell)));
     labels.emplace_back(cell);
   }
   if (labels.empty() || (labels[0] != "time" && labels[0] != "Time"))
     fail_at(origin, number,
-            fmt::format("column 'time': the first label must be time, not '{}'", line));
+            labels.empty() ? std::string("column 'time': no column labels after endheader")
+                           : fmt::format("column 'time': the first label must be time, not '{}'", excerpt(labels[0])));
   return labels;
 }
 
@@ -112,21 +113,21 @@ void add_row(std::string_view line, size_t number, const std::vector<std::string
   if (fields.size() != labels.size()) {
     const std::string& last = labels[std::min(fields.size(), labels.size() - 1)];
     fail_at(origin, number,
-            fmt::format("column '{}': {} values for {} columns in '{}'", last, fields.size(),
-                        labels.size(), trim(line)));
+            fmt::format("column '{}': {} values for {} columns", excerpt(last), fields.size(),
+                        labels.size()));
   }
   for (size_t i = 0; i < fields.size(); ++i) {
     const auto value = parse_finite_number(fields[i]);
     if (!value)
       fail_at(origin, number,
-              fmt::format("column '{}': '{}' is not a finite number", labels[i], fields[i]));
+              fmt::format("column '{}': '{}' is not a finite number", excerpt(labels[i]), excerpt(fields[i])));
     if (i > 0) {
       ts.columns[i - 1].values.push_back(*value);
     } else if (!ts.time_s.empty() && !(*value > ts.time_s.back())) {
       fail_at(origin, number,
               fmt::format("column '{}': time '{}' does not increase (previous "
                           "row: {})",
-                          labels[0], fields[0], ts.time_s.back()));
+                          labels[0], excerpt(fields[0]), ts.time_s.back()));
     } else {
       ts.time_s.push_back(*value);
     }

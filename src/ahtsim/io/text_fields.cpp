@@ -57,4 +57,11 @@ std::optional<double> parse_finite_number(std::string_view s) {
   return value;
 }
 
+std::string excerpt(std::string_view value, std::size_t max_chars) {
+  std::string out;
+  for (char c : value.substr(0, max_chars)) out += (c >= 0x20 && c < 0x7f) ? c : '?';
+  if (value.size() > max_chars) out += "...";
+  return out;
+}
+
 }  // namespace ahtsim::io

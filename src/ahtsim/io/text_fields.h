@@ -24,4 +24,11 @@ std::vector<std::string_view> split_whitespace(std::string_view line);
 /// nullopt for anything else: empty text, trailing characters, NaN, infinities, overflow.
 std::optional<double> parse_finite_number(std::string_view s);
 
+/// A value of a file as an error message quotes it: at most `max_chars` characters (then
+/// "..."), anything but printable ASCII shown as '?'. A reader's message names the one
+/// offending field this way and never quotes a whole line: the file handed in may be any
+/// file at all (e.g. a private one given by mistake), and its lines are not the reader's to
+/// repeat.
+std::string excerpt(std::string_view value, std::size_t max_chars = 32);
+
 }  // namespace ahtsim::io

@@ -30,7 +30,7 @@ std::vector<std::string_view> cells_of(std::string_view line) {
 double number_at(std::string_view text, const std::string& what, const std::string& origin,
                  size_t line) {
   const auto v = parse_finite_number(text);
-  if (!v) fail_at(origin, line, fmt::format("{}: '{}' is not a finite number", what, text));
+  if (!v) fail_at(origin, line, fmt::format("{}: '{}' is not a finite number", what, excerpt(text)));
   return *v;
 }
 
@@ -38,7 +38,7 @@ int count_at(std::string_view text, const std::string& what, const std::string& 
              size_t line) {
   const double v = number_at(text, what, origin, line);
   if (v != std::floor(v) || v < 0 || v > 1e9)
-    fail_at(origin, line, fmt::format("{}: '{}' is not a count", what, text));
+    fail_at(origin, line, fmt::format("{}: '{}' is not a count", what, excerpt(text)));
   return static_cast<int>(v);
 }
 
@@ -51,8 +51,7 @@ struct Header {
 Header read_rates(const Lines& lines, const std::string& origin, MarkerTrajectories& out) {
   if (lines.size() < 5) fail_at(origin, lines.size(), "a TRC file needs at least 5 header lines");
   if (trim(lines[0]).rfind("PathFileType", 0) != 0)
-    fail_at(origin, 1, fmt::format("not a TRC file: the first line must start with PathFileType, not '{}'",
-                                   trim(lines[0])));
+    fail_at(origin, 1, "not a TRC file: the first line does not start with PathFileType");
   const auto keys = cells_of(trim(lines[1])), values = cells_of(trim(lines[2]));
   if (keys.size() != values.size())
     fail_at(origin, 3, fmt::format("{} values for the {} keywords of line 2", values.size(), keys.size()));
@@ -79,11 +78,11 @@ void read_marker_names(std::string_view line, size_t number, const Header& h,
                        const std::string& origin, MarkerTrajectories& out) {
   const auto cells = cells_of(line);
   if (cells.size() < 2 || cells[0] != "Frame#" || cells[1] != "Time")
-    fail_at(origin, number, fmt::format("the marker-name line must start with Frame# and Time, not '{}'", line));
+    fail_at(origin, number, "the marker-name line must start with Frame# and Time");
   for (size_t i = 2; i < cells.size(); ++i) {
     if (cells[i].empty()) continue;
     for (const auto& other : out.marker_names)
-      if (other == cells[i]) fail_at(origin, number, fmt::format("marker '{}' appears twice", cells[i]));
+      if (other == cells[i]) fail_at(origin, number, fmt::format("marker '{}' appears twice", excerpt(cells[i])));
     out.marker_names.emplace_back(cells[i]);
   }
   if (static_cast<int>(out.marker_names.size()) != h.num_markers)
@@ -98,12 +97,12 @@ void add_frame(std::string_view line, size_t number, double scale, const std::st
   for (size_t i = wanted; i < cells.size(); ++i)
     if (!cells[i].empty())
       fail_at(origin, number, fmt::format("{} fields for {} markers (at most {}): extra '{}'", cells.size(), nm,
-                                          wanted, cells[i]));
-  if (cells.size() < 2) fail_at(origin, number, fmt::format("a frame line needs Frame# and Time: '{}'", line));
+                                          wanted, excerpt(cells[i])));
+  if (cells.size() < 2) fail_at(origin, number, fmt::format("a frame line needs Frame# and Time ({} field)", cells.size()));
   out.frame_numbers.push_back(count_at(cells[0], "Frame#", origin, number));
   const double t = number_at(cells[1], "Time", origin, number);
   if (!out.time_s.empty() && !(t > out.time_s.back()))
-    fail_at(origin, number, fmt::format("Time '{}' does not increase (previous frame: {})", cells[1], out.time_s.back()));
+    fail_at(origin, number, fmt::format("Time '{}' does not increase (previous frame: {})", excerpt(cells[1]), out.time_s.back()));
   out.time_s.push_back(t);
   std::vector<std::array<double, 3>> frame(nm, {kNaN, kNaN, kNaN});
   for (size_t m = 0; m < nm; ++m) {
@@ -114,7 +113,7 @@ void add_frame(std::string_view line, size_t number, double scale, const std::st
       const auto v = parse_finite_number(cells[c]);
       if (!v)
         fail_at(origin, number, fmt::format("marker '{}' {}: '{}' is not a finite number", out.marker_names[m],
-                                            "XYZ"[k], cells[c]));
+                                            "XYZ"[k], excerpt(cells[c])));
       frame[m][k] = *v * scale;
     }
     if (empty != 0 && empty != 3)

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cerrno>
 #include <cstring>
+#include <limits>
 #include <optional>
 #include <type_traits>
 #include <vector>
@@ -119,32 +121,56 @@ std::vector<double> ascii_values(const VtpFile& f, const pugi::xml_node& array, 
   return values;
 }
 
-// One header word at `pos` of `bytes`.
+// One header word at `pos` of `bytes`, read as the unsigned integer it is (a UInt64 above
+// 2^53 would not survive a detour through double).
 std::uint64_t header_word(const VtpFile& f, const pugi::xml_node& array, const std::string& bytes, std::size_t pos) {
-  if (pos + f.header_bytes > bytes.size()) f.fail(array, "binary data ends inside its header (file truncated?)");
-  return f.header_bytes == 8 ? static_cast<std::uint64_t>(binary_value(Scalar::kUInt64, bytes.data() + pos, f.swap_bytes))
-                             : static_cast<std::uint64_t>(binary_value(Scalar::kUInt32, bytes.data() + pos, f.swap_bytes));
+  if (pos > bytes.size() || f.header_bytes > bytes.size() - pos)
+    f.fail(array, "binary data ends inside its header (file truncated?)");
+  unsigned char b[8];
+  std::memcpy(b, bytes.data() + pos, f.header_bytes);
+  if (f.swap_bytes) std::reverse(b, b + f.header_bytes);
+  if (f.header_bytes == 8) {
+    std::uint64_t v;
+    std::memcpy(&v, b, 8);
+    return v;
+  }
+  std::uint32_t v;
+  std::memcpy(&v, b, 4);
+  return v;
 }
 
-// The data bytes of [header][data] starting at `start` of `bytes`.
+// Deflate (RFC 1951), zlib's format, cannot expand data by more than 1032:1 (zlib's
+// technical notes, "Maximum Compression Factor"): a block announcing more than that many
+// bytes per compressed byte is corrupt, and is rejected before any memory is reserved for it.
+constexpr std::uint64_t kDeflateMaxExpansion = 1032;
+
+// The data bytes of [header][data] starting at `start` of `bytes`. Every size read from
+// the header is checked against the bytes that are there before it is used (no arithmetic
+// that could wrap, no allocation the data cannot fill).
 std::string unpack(const VtpFile& f, const pugi::xml_node& array, const std::string& bytes, std::size_t start) {
   const std::size_t hb = f.header_bytes;
   if (!f.zlib) {
     const std::uint64_t n = header_word(f, array, bytes, start);
-    if (start + hb + n > bytes.size())
-      f.fail(array, fmt::format("header announces {} bytes but only {} follow (file truncated?)", n, bytes.size() - start - hb));
+    const std::size_t available = bytes.size() - start - hb;
+    if (n > available)
+      f.fail(array, fmt::format("header announces {} bytes but only {} follow (file truncated?)", n, available));
     return bytes.substr(start + hb, n);
   }
   const std::uint64_t blocks = header_word(f, array, bytes, start);
   const std::uint64_t block_size = header_word(f, array, bytes, start + hb);
   const std::uint64_t last_size = header_word(f, array, bytes, start + 2 * hb);
-  if (blocks > bytes.size()) f.fail(array, fmt::format("compression header announces {} blocks (corrupt header)", blocks));
+  if (blocks > (bytes.size() - start) / hb - 3)
+    f.fail(array, fmt::format("compression header announces {} blocks but the data ends before their sizes (corrupt header)", blocks));
   std::size_t pos = start + (3 + blocks) * hb;
   std::string out;
   for (std::uint64_t b = 0; b < blocks; ++b) {
     const std::uint64_t packed = header_word(f, array, bytes, start + (3 + b) * hb);
     const std::uint64_t size = (b + 1 == blocks && last_size != 0) ? last_size : block_size;
-    if (pos + packed > bytes.size()) f.fail(array, fmt::format("compressed block {} runs past the end of the data (file truncated?)", b + 1));
+    if (packed > bytes.size() - pos)
+      f.fail(array, fmt::format("compressed block {} runs past the end of the data (file truncated?)", b + 1));
+    if (size > kDeflateMaxExpansion * packed)
+      f.fail(array, fmt::format("compression header: block {} of {} compressed bytes announces {} bytes, more than "
+                                "zlib can expand them to ({}:1)", b + 1, packed, size, kDeflateMaxExpansion));
     std::string block(size, '\0');
     uLongf got = static_cast<uLongf>(size);
     const int rc = uncompress(reinterpret_cast<Bytef*>(block.data()), &got,
@@ -207,8 +233,13 @@ std::size_t count_attribute(const VtpFile& f, const pugi::xml_node& node, const 
   const auto attr = node.attribute(name);
   if (!attr) return 0;
   char* end = nullptr;
+  errno = 0;
   const long long n = std::strtoll(attr.value(), &end, 10);
-  if (end == attr.value() || *end || n < 0) f.fail(node, fmt::format("{}=\"{}\" is not a count", name, attr.value()));
+  if (end == attr.value() || *end || n < 0 || errno == ERANGE)
+    f.fail(node, fmt::format("{}=\"{}\" is not a count", name, attr.value()));
+  // Triangle vertex indices are int (anatomy::TriangleMesh): no count can exceed that.
+  if (n > std::numeric_limits<int>::max() / 3)
+    f.fail(node, fmt::format("{}=\"{}\" is more than a mesh can hold ({})", name, attr.value(), std::numeric_limits<int>::max() / 3));
   return static_cast<std::size_t>(n);
 }
 
@@ -230,16 +261,21 @@ void read_polys(const VtpFile& f, const pugi::xml_node& piece, std::size_t point
   std::vector<double> offsets = array_values(f, offsets_node, std::nullopt);
   if (offsets.size() == polys + 1 && offsets.front() == 0) offsets.erase(offsets.begin());
   if (offsets.size() != polys) f.fail(offsets_node, fmt::format("{} values, expected NumberOfPolys = {}", offsets.size(), polys));
+  // The connectivity first, so that every offset is checked against its length.
+  const std::vector<double> conn = array_values(f, conn_node, std::nullopt);
   std::size_t begin = 0;
   std::vector<std::size_t> ends;
   for (std::size_t i = 0; i < offsets.size(); ++i) {
     const double e = offsets[i];
     if (e != std::floor(e) || e < static_cast<double>(begin) + 3)
       f.fail(offsets_node, fmt::format("cell {} ends at offset {}: a polygon needs at least 3 vertices after offset {}", i + 1, e, begin));
+    if (e > static_cast<double>(conn.size()))
+      f.fail(offsets_node, fmt::format("cell {} ends at offset {}, past the {} connectivity values", i + 1, e, conn.size()));
     begin = static_cast<std::size_t>(e);
     ends.push_back(begin);
   }
-  const std::vector<double> conn = array_values(f, conn_node, ends.empty() ? 0 : ends.back());
+  const std::size_t used = ends.empty() ? 0 : ends.back();
+  if (conn.size() != used) f.fail(conn_node, fmt::format("{} values, expected {}", conn.size(), used));
   begin = 0;
   for (std::size_t end : ends) {
     auto vertex = [&](std::size_t k) { return static_cast<int>(first_vertex + as_index(f, conn_node, conn[k], points, k)); };

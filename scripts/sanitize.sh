@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# The test suite under AddressSanitizer + UndefinedBehaviorSanitizer, and a short smoke run
+# of every libFuzzer harness (fuzz/README.md). Called by .ci/run after scripts/test.sh (which
+# installs the other Debian packages); safe to run again. Builds ./build-asan (log:
+# build-asan.log) with clang-14.
+#
+#   bash scripts/sanitize.sh                 # everything
+#   AHTSIM_FUZZ_SMOKE_S=60 bash scripts/sanitize.sh    # longer smoke runs (default 15 s each)
+#
+# What is sanitized: every translation unit of ahtsim, its tests and harnesses (ASan and
+# UBSan's default group: -fsanitize=address,undefined, errors halt). Debian's libraries
+# (libSimTK*, Ceres, SUNDIALS, Open MPI, ...) are not rebuilt, so their own code runs
+# uninstrumented; Simbody's and Eigen's header code inlined into ahtsim is instrumented.
+# Exclusions are listed in scripts/sanitize-suppressions/ with their reasons.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+root=$(pwd)
+
+packages=(clang-14 libclang-rt-14-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "ahtsim: installing missing Debian packages: ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# -O1: the usual sanitizer trade-off between build and run time. No -DNDEBUG (SPEC §13):
+# build type None adds no flags of its own. fuzzer-no-link: coverage instrumentation for the
+# harnesses of fuzz/, harmless in the other programs.
+san="-fsanitize=address,undefined -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -gline-tables-only"
+launcher=()
+command -v ccache > /dev/null && launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+  "${launcher[@]}" "-DCMAKE_C_FLAGS=-O1 $san" "-DCMAKE_CXX_FLAGS=-O1 $san" \
+  -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined \
+  -DAHTSIM_BUILD_BENCH=OFF -DAHTSIM_BUILD_FUZZ=ON > build-asan.log 2>&1 || { cat build-asan.log; exit 1; }
+cmake --build build-asan -j"$(nproc)" >> build-asan.log 2>&1 || { tail -60 build-asan.log; exit 1; }
+echo "ahtsim: built in ./build-asan with ASan+UBSan (log: build-asan.log)"
+
+supp="$root/scripts/sanitize-suppressions"
+export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=0"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp"
+export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+
+# The suite, except the tests listed in scripts/sanitize-suppressions/slow-tests.txt
+# (ctest -E): each is a run of minutes under the sanitizers, and what they run is run by
+# other tests too (see that file).
+exclude=$(grep -v '^#' "$supp/slow-tests.txt" | grep -v '^$' | paste -sd'|' || true)
+start=$(date +%s)
+ctest --test-dir build-asan --output-on-failure -j"$(nproc)" ${exclude:+-E "$exclude"}
+echo "ahtsim: sanitized test suite passed in $(( $(date +%s) - start )) s"
+
+# Fuzz smoke run: every harness on its seeds and regression inputs, then briefly mutating.
+# shellcheck source=../fuzz/harnesses.sh
+source fuzz/harnesses.sh
+out="$root/build-asan/fuzz-run"
+fuzz_prepare "$root" "$root/build-asan" "$out"
+seconds=${AHTSIM_FUZZ_SMOKE_S:-15}
+failed=()
+for h in "${FUZZ_HARNESSES[@]}"; do
+  if fuzz_run "$root" "$root/build-asan" "$out" "$h" -max_total_time="$seconds" > "$out/$h/log" 2>&1; then
+    echo "fuzz $h: $(grep -o 'stat::number_of_executed_units: [0-9]*' "$out/$h/log" | grep -o '[0-9]*$') executions, no finding"
+  else
+    echo "fuzz $h: FINDING (log: $out/$h/log)"
+    tail -40 "$out/$h/log"
+    failed+=("$h")
+  fi
+done
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "ahtsim: fuzz smoke run found problems in: ${failed[*]}"
+  exit 1
+fi
+echo "ahtsim: sanitizer run and fuzz smoke run passed"
