@@ -7,7 +7,9 @@
 #include <zlib.h>
 
 #include <cstdint>
+#include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -146,6 +148,41 @@ TEST(HostileVtp, CountsAndOffsetsBeyondTheMeshIndexTypeAreRejected) {
              "<DataArray type=\"Int32\" Name=\"offsets\">1e300</DataArray></Polys></Piece></PolyData></VTKFile>";
   const std::string offsets_message = ahtsim_error_of([&] { ahtsim::io::parse_vtp_mesh(polys, "o.vtp"); });
   EXPECT_NE(offsets_message.find("past the 3 connectivity values"), std::string::npos) << offsets_message;
+}
+
+std::string text_of(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// Whole numbers read as TOML floats and converted to int: beyond int (or NaN) the conversion
+// is undefined, so the reader must reject them first.
+TEST(HostileToml, CountsBeyondIntAreRejectedBeforeTheConversion) {
+  const std::string identify = std::string(AHTSIM_SOURCE_DIR) + "/examples/identify/phantom-200g.toml";
+  const std::string fit = text_of(identify);
+  for (const auto& [to, field] : std::vector<std::pair<std::string, std::string>>{
+           {"threads = 1e300", "fit.threads"}, {"threads = 1\nmax_iterations = 1e300", "fit.max_iterations"}}) {
+    SCOPED_TRACE(to);
+    const std::string message =
+        ahtsim_error_of([&] { ahtsim::io::parse_identification(replaced(fit, "threads = 0", to), identify); });
+    EXPECT_NE(message.find(field), std::string::npos) << message;
+  }
+  const std::string study = std::string(AHTSIM_SOURCE_DIR) + "/examples/studies/d-combined-4.5mo.toml";
+  for (const std::string min : {"nan", "1e300", "-1", "2.5"}) {
+    SCOPED_TRACE(min);
+    const std::string message = ahtsim_error_of(
+        [&] { ahtsim::io::parse_study(text_of(study) + "\n[extremes]\nmin = " + min + "\n", study); });
+    EXPECT_NE(message.find("extremes.min: must be a whole number"), std::string::npos) << message;
+  }
 }
 
 // Another file handed to a reader (a password file as a marker file, say): the error names

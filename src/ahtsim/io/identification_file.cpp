@@ -1,6 +1,7 @@
 #include "ahtsim/io/identification_file.h"
 
 #include <cmath>
+#include <limits>
 
 #include "ahtsim/error.h"
 #include "ahtsim/io/atomic_file.h"
@@ -206,14 +207,20 @@ identify::FreeParameter read_parameter(TomlTable& t) {
 
 void read_fit(TomlTable& t, Identification& id) {
   identify::FitSettings& f = id.fit;
-  f.max_iterations = static_cast<int>(positive(t, "max_iterations", f.max_iterations));
+  const double max_iterations = positive(t, "max_iterations", f.max_iterations);
+  // Whole and within int before the conversion (a larger double converted to int is undefined).
+  if (max_iterations != std::floor(max_iterations) || max_iterations > std::numeric_limits<int>::max())
+    t.fail("max_iterations", "must be a whole number from 1 to " + std::to_string(std::numeric_limits<int>::max()) +
+                                 ", not " + toml_number(max_iterations));
+  f.max_iterations = static_cast<int>(max_iterations);
   f.function_tolerance = positive(t, "function_tolerance", f.function_tolerance);
   f.parameter_tolerance = positive(t, "parameter_tolerance", f.parameter_tolerance);
   f.gradient_tolerance = positive(t, "gradient_tolerance", f.gradient_tolerance);
   f.central_differences = t.boolean("central_differences").value_or(f.central_differences);
   f.relative_step = positive(t, "relative_step", f.relative_step);
   const double threads = t.number("threads").value_or(0);
-  if (!(threads >= 0) || threads != std::floor(threads)) t.fail("threads", "must be a whole number ≥ 0 (0 = every core)");
+  if (!(threads >= 0) || threads != std::floor(threads) || threads > std::numeric_limits<int>::max())
+    t.fail("threads", "must be a whole number ≥ 0 (0 = every core), not " + toml_number(threads));
   f.threads = static_cast<int>(threads);
   t.reject_unknown_keys();
 }

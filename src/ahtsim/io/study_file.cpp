@@ -1,6 +1,7 @@
 #include "ahtsim/io/study_file.h"
 
 #include <cmath>
+#include <limits>
 #include <filesystem>
 
 #include "ahtsim/error.h"
@@ -97,7 +98,11 @@ study::Study parse_study(const std::string& text, const std::string& origin) {
   }
   if (auto ex = root.table("extremes")) {
     s.extremes_fraction = ex->number("fraction").value_or(s.extremes_fraction);
-    s.extremes_min = static_cast<int>(ex->number("min").value_or(s.extremes_min));
+    const double min = ex->number("min").value_or(s.extremes_min);
+    // Whole and within int before the conversion (NaN or a larger double converted to int is undefined).
+    if (!(min >= 0) || min != std::floor(min) || min > std::numeric_limits<int>::max())
+      ex->fail("min", "must be a whole number ≥ 0, not " + toml_number(min));
+    s.extremes_min = static_cast<int>(min);
     if (!(s.extremes_fraction >= 0 && s.extremes_fraction <= 1)) ex->fail("fraction", "must lie in [0, 1]");
     ex->reject_unknown_keys();
   }
