@@ -185,6 +185,20 @@ TEST(HostileToml, CountsBeyondIntAreRejectedBeforeTheConversion) {
   }
 }
 
+// A file name longer than the system's limit (ENAMETOOLONG): std::filesystem's throwing
+// lookups raise std::filesystem::filesystem_error for it; a reader says "not found".
+TEST(HostileInput, PathsTooLongToLookUpAreNotFoundErrors) {
+  const std::string long_name(5000, 'a');
+  TempFile loads("el.xml", "<OpenSimDocument><ExternalLoads name=\"x\"><objects><ExternalForce name=\"f\">"
+                           "<applied_to_body>b</applied_to_body><force_identifier>f_v</force_identifier>"
+                           "</ExternalForce></objects><datafile>" + long_name + ".mot</datafile></ExternalLoads></OpenSimDocument>");
+  const std::string message = ahtsim_error_of([&] { ahtsim::io::osim::read_external_loads(loads.path(), "."); });
+  EXPECT_NE(message.find("not found"), std::string::npos) << message;
+  // A model named by a study or on the command line: neither a shipped name nor a file.
+  const std::string model_message = ahtsim_error_of([&] { ahtsim::io::load_model(long_name + ".toml"); });
+  EXPECT_NE(model_message.find("no such file exists"), std::string::npos) << model_message.substr(0, 100);
+}
+
 // Another file handed to a reader (a password file as a marker file, say): the error names
 // the file and says what is wrong, but repeats none of its lines.
 TEST(HostileInput, ErrorsOfEveryReaderDoNotRepeatTheLinesOfAForeignFile) {

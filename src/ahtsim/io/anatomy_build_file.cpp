@@ -116,7 +116,8 @@ BoneInput read_bone(TomlTable& b, const fs::path& dir) {
     const fs::path p = fs::path(*mesh).is_absolute() ? fs::path(*mesh) : dir / *mesh;
     in.mesh_path = p.lexically_normal().string();
     check_mesh_scale(in.mesh_path, scale);
-    if (!fs::exists(p))
+    std::error_code ec;  // a path the system cannot look up (too long, say) is not found, not an exception
+    if (!fs::exists(p, ec) || ec)
       b.fail("mesh", fmt::format("file '{}' not found (resolved to '{}')", *mesh, in.mesh_path));
     raw = read_mesh(in.mesh_path, scale);
     s.mesh = anatomy::transformed(*raw, place);

@@ -26,7 +26,8 @@ NamedText read_shipped_or_file(const std::string& folder, const std::string& nam
                                const std::string& option) {
   if (const EmbeddedFile* f = find_embedded(folder, name_or_path))
     return {f->text, folder + "/" + f->name + ".toml"};
-  if (std::filesystem::is_regular_file(name_or_path)) return {read_text_file(name_or_path), name_or_path};
+  std::error_code ec;  // a name the system cannot look up (too long, say) is no file, not an exception
+  if (std::filesystem::is_regular_file(name_or_path, ec) && !ec) return {read_text_file(name_or_path), name_or_path};
   std::string known;
   for (const auto& n : embedded_names(folder)) known += (known.empty() ? "" : ", ") + n;
   throw Error(option + " " + name_or_path + ": no shipped " + folder +

@@ -6,9 +6,17 @@
 
 #include "ahtsim/error.h"
 #include "ahtsim/io/osim/tool_setup_xml.h"
+#include "ahtsim/io/text_fields.h"
 
 namespace ahtsim::io::osim {
 namespace {
+
+// Whether `p` names an existing file; a path the system cannot look up (too long, say) does not
+// (std::filesystem::exists would throw for it).
+bool file_exists(const std::filesystem::path& p) {
+  std::error_code ec;
+  return std::filesystem::exists(p, ec) && !ec;
+}
 
 ExternalForceSpec read_force(const SetupDocument& d, const pugi::xml_node& e) {
   ExternalForceSpec f;
@@ -60,10 +68,10 @@ ExternalLoadsSetup read_external_loads(const std::string& path, const std::strin
     out.datafile = *datafile;
   } else {
     const fs::path in_run = (fs::path(run_folder.empty() ? "." : run_folder) / file).lexically_normal();
-    out.datafile = fs::exists(in_run) ? in_run.string() : d.resolve(*datafile);
+    out.datafile = file_exists(in_run) ? in_run.string() : d.resolve(*datafile);
   }
-  if (!fs::exists(out.datafile))
-    throw Error(fmt::format("{}: datafile '{}' not found (looked for {}{})", out.datafile_where, *datafile,
+  if (!file_exists(out.datafile))
+    throw Error(fmt::format("{}: datafile '{}' not found (looked for {}{})", out.datafile_where, excerpt(*datafile, 200),
                             file.is_absolute() ? "" : (fs::path(run_folder.empty() ? "." : run_folder) / file).lexically_normal().string() + " and ",
                             out.datafile));
   out.model_kinematics_file = d.text_of(d.tool, "external_loads_model_kinematics_file");

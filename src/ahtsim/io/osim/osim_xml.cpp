@@ -1,11 +1,13 @@
 #include "ahtsim/io/osim/osim_xml.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 
 #include "ahtsim/error.h"
+#include "ahtsim/io/text_fields.h"
 
 namespace ahtsim::io::osim {
 
@@ -44,13 +46,13 @@ std::vector<double> XmlDocument::parse_numbers(const pugi::xml_node& node, const
     while (*p && *p != ' ' && *p != '\t' && *p != '\n' && *p != '\r' && *p != ',') ++p;
     std::string token(start, p);
     std::string lower = token;
-    std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (lower == "inf" || lower == "+inf" || lower == "infinity") { out.push_back(INFINITY); continue; }
     if (lower == "-inf" || lower == "-infinity") { out.push_back(-INFINITY); continue; }
-    if (lower == "nan") fail(node, "value \"" + token + "\" is not a number");
+    if (lower == "nan") fail(node, "value \"" + excerpt(token) + "\" is not a number");
     char* end = nullptr;
     const double v = std::strtod(token.c_str(), &end);
-    if (end == token.c_str() || *end) fail(node, "value \"" + token + "\" is not a number");
+    if (end == token.c_str() || *end) fail(node, "value \"" + excerpt(token) + "\" is not a number");
     out.push_back(v);
   }
   return out;
@@ -86,10 +88,10 @@ bool XmlDocument::boolean(const pugi::xml_node& owner, const char* property, boo
   const pugi::xml_node n = owner.child(property);
   if (!n) return fallback;
   std::string t = n.text().get();
-  t.erase(std::remove_if(t.begin(), t.end(), ::isspace), t.end());
+  t.erase(std::remove_if(t.begin(), t.end(), [](unsigned char c) { return std::isspace(c) != 0; }), t.end());
   if (t == "true" || t == "1") return true;
   if (t == "false" || t == "0" || t.empty()) return false;
-  fail(n, "\"" + t + "\" is not true or false");
+  fail(n, "\"" + excerpt(t) + "\" is not true or false");
 }
 
 std::string XmlDocument::text(const pugi::xml_node& owner, const char* property) const {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 
@@ -37,11 +38,11 @@ double SetupDocument::number(const pugi::xml_node& parent, const char* name, dou
   const auto t = text_of(parent, name);
   if (!t) return fallback;
   std::string lower = *t;
-  std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (lower == "inf" || lower == "infinity") return INFINITY;
   if (lower == "-inf" || lower == "-infinity") return -INFINITY;
   const auto v = parse_finite_number(*t);
-  if (!v) throw Error(fmt::format("{}: '{}' is not a number", where(parent.child(name)), *t));
+  if (!v) throw Error(fmt::format("{}: '{}' is not a number", where(parent.child(name)), excerpt(*t)));
   return *v;
 }
 
@@ -50,7 +51,7 @@ bool SetupDocument::flag(const pugi::xml_node& parent, const char* name, bool fa
   if (!t) return fallback;
   if (*t == "true") return true;
   if (*t == "false") return false;
-  throw Error(fmt::format("{}: '{}' is neither true nor false", where(parent.child(name)), *t));
+  throw Error(fmt::format("{}: '{}' is neither true nor false", where(parent.child(name)), excerpt(*t)));
 }
 
 std::optional<std::array<double, 2>> SetupDocument::range(const pugi::xml_node& parent, const char* name) const {
@@ -60,7 +61,7 @@ std::optional<std::array<double, 2>> SetupDocument::range(const pugi::xml_node& 
   const auto b = w.size() == 2 ? parse_finite_number(w[1]) : std::nullopt;
   if (!a || !b || !(*a <= *b))
     throw Error(fmt::format("{}: '{}' is not two increasing numbers", where(parent.child(name)),
-                            *text_of(parent, name)));
+                            excerpt(*text_of(parent, name))));
   return std::array<double, 2>{*a, *b};
 }
 
