@@ -47,13 +47,43 @@ export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_stri
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 
-# The suite, except the tests listed in scripts/sanitize-suppressions/slow-tests.txt
-# (ctest -E): each is a run of minutes under the sanitizers, and what they run is run by
-# other tests too (see that file).
-exclude=$(grep -v '^#' "$supp/slow-tests.txt" | grep -v '^$' | paste -sd'|' || true)
+# The suite. One exclusion is forced by the sanitizer runtime: the chain engine loads SUNDIALS
+# CVODE with dlopen(RTLD_DEEPBIND) (engine/chain/cvode_solver.cpp: Simbody exports
+# incompatible copies of CVODE's N_Vector functions), and ASan refuses RTLD_DEEPBIND (it
+# stops the process: google/sanitizers#611). A test that fails with exactly that report is
+# listed as excluded (it runs the chain engine's CVODE integrator); any other failure fails.
+# Tests listed in scripts/sanitize-suppressions/excluded-tests.txt (ctest -E) are not run.
+exclude=$(grep -v '^#' "$supp/excluded-tests.txt" | grep -v '^$' | paste -sd'|' || true)
 start=$(date +%s)
-ctest --test-dir build-asan --output-on-failure -j"$(nproc)" ${exclude:+-E "$exclude"}
-echo "ahtsim: sanitized test suite passed in $(( $(date +%s) - start )) s"
+log="$root/build-asan/ctest.log"
+set +e
+ctest --test-dir build-asan --output-on-failure -j"$(nproc)" ${exclude:+-E "$exclude"} > "$log" 2>&1
+set -e
+grep -E "tests passed|Total Test time" "$log" || true
+failed_list="$root/build-asan/Testing/Temporary/LastTestsFailed.log"
+deepbind=()
+real=()
+if [ -s "$failed_list" ]; then
+  while IFS=: read -r number name; do
+    # The test's output: from its result line to the next result line.
+    section=$(awk -v n="$number" '
+      $0 ~ "Test +#" n ":" { on = 1; print; next }
+      on && /^ *[0-9]+\/[0-9]+ Test +#/ { exit }
+      on { print }' "$log")
+    if grep -q "RTLD_DEEPBIND flag which is incompatible with sanitizer runtime" <<< "$section"; then
+      deepbind+=("$name")
+    else
+      real+=("$name")
+    fi
+  done < "$failed_list"
+fi
+echo "ahtsim: sanitized suite in $(( $(date +%s) - start )) s; ${#deepbind[@]} tests excluded by the RTLD_DEEPBIND limit (they run CVODE)"
+[ ${#deepbind[@]} -eq 0 ] || printf '  excluded (RTLD_DEEPBIND): %s\n' "${deepbind[@]}"
+if [ ${#real[@]} -gt 0 ]; then
+  printf '  FAILED under ASan/UBSan: %s\n' "${real[@]}"
+  echo "ahtsim: sanitizer findings (log: $log)"
+  exit 1
+fi
 
 # Fuzz smoke run: every harness on its seeds and regression inputs, then briefly mutating.
 # shellcheck source=../fuzz/harnesses.sh
