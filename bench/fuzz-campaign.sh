@@ -7,6 +7,7 @@
 #   bash bench/fuzz-campaign.sh                  # all harnesses, 1e5 executions each
 #   bash bench/fuzz-campaign.sh vtp obj          # some of them
 #   AHTSIM_FUZZ_RUNS=1000000 AHTSIM_FUZZ_JOBS=2 bash bench/fuzz-campaign.sh
+#   AHTSIM_FUZZ_MAX_S=600 bash bench/fuzz-campaign.sh    # also stop each harness after 600 s
 #
 # A finding stops that harness (libFuzzer's behaviour); its input is saved as
 # build-asan/fuzz-campaign/<harness>/crash-* (or leak-, timeout-, oom-). Fixed findings go to
@@ -33,7 +34,9 @@ fuzz_prepare "$root" "$build" "$out"
 
 one() {
   local h=$1 t0=$(date +%s)
-  fuzz_run "$root" "$build" "$out" "$h" -runs="$runs" > "$out/$h/log" 2>&1
+  local cap=()
+  [ -n "${AHTSIM_FUZZ_MAX_S:-}" ] && cap=(-max_total_time="$AHTSIM_FUZZ_MAX_S")
+  fuzz_run "$root" "$build" "$out" "$h" -runs="$runs" "${cap[@]}" > "$out/$h/log" 2>&1
   echo "$? $(( $(date +%s) - t0 ))" > "$out/$h/status"
 }
 running=0
@@ -56,6 +59,7 @@ for h in "${harnesses[@]}"; do
     result="FINDING: $(grep -m1 -E 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error|fuzz finding' "$out/$h/log" | cut -c1-120)"
     found=1
   fi
+  if [ "$result" = ok ] && [ "${execs:-0}" -lt "$runs" ] 2>/dev/null; then result="ok, stopped by AHTSIM_FUZZ_MAX_S before $runs"; fi
   printf '%-20s %12s %8s %8s %8s  %s\n' "$h" "${execs:-?}" "$seconds" "$corpus" "$findings" "$result"
 done
 exit $found

@@ -84,9 +84,15 @@ fuzz_run() {
     identification) origin="$root/examples/identify/fuzz-input.toml" ;;  # its data files resolve
     imu_analysis_setup) origin="$root/examples/imu/fuzz-input.toml" ;;
   esac
+  # Line tables and meshes: inputs up to 16 kB (longer seeds are cut there; a few hundred
+  # lines exercise every branch, and 200 kB seeds would slow the fuzzer a hundredfold).
+  local limit=()
+  case $h in
+    trc|storage|csv|imu_csv|obj) limit=(-max_len=16384) ;;
+  esac
   local dirs=("$out/$h/corpus" "$out/$h/seeds")
   [ -d "$root/fuzz/regressions/$h" ] && dirs+=("$root/fuzz/regressions/$h")
   (cd "$out/$h/work" &&
    AHTSIM_FUZZ_ORIGIN="$origin" "$build/fuzz/fuzz_$h" -artifact_prefix="$out/$h/" -timeout=10 \
-     -rss_limit_mb=2048 -malloc_limit_mb=512 -print_final_stats=1 "$@" "${dirs[@]}")
+     -rss_limit_mb=2048 -malloc_limit_mb=512 -print_final_stats=1 "${limit[@]}" "$@" "${dirs[@]}")
 }
