@@ -94,8 +94,9 @@ TEST(CsvFile, ErrorsNameFileColumnLineAndText) {
   expect_error("time,x,y\n0,1,2\n0.1,1,abc\n", "y", 3, "'abc'");
   expect_error("time,x,y\n0,1,2\n0.1,nan,2\n", "x", 3, "'nan'");
   expect_error("time,x,y\n0,1,2\n0.1,,2\n", "x", 3, "''");
-  expect_error("time,x,y\n0,1,2\n0.1,1\n", "y", 3, "'0.1,1'");           // too few cells
-  expect_error("time,x,y\n0,1,2\n0.1,1,2,3\n", "y", 3, "'0.1,1,2,3'");   // too many
+  // Too few, too many cells: counted, the line not repeated (io/text_fields.h, excerpt).
+  expect_error("time,x,y\n0,1,2\n0.1,1\n", "y", 3, "2 cells for 3 columns");
+  expect_error("time,x,y\n0,1,2\n0.1,1,2,3\n", "y", 3, "4 cells for 3 columns");
   expect_error("time,x\n0,1\n0.2,1\n# c\n0.2,1\n", "time", 5, "'0.2'");  // repeated time
   expect_error("time,x\n0,1\n-0.5,1\n", "time", 3, "'-0.5'");            // decreasing
   expect_error("time,x [m,y\n0,1,2\n", "x", 1, "'x [m'");                // malformed unit

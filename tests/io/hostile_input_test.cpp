@@ -169,8 +169,11 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 TEST(HostileToml, CountsBeyondIntAreRejectedBeforeTheConversion) {
   const std::string identify = std::string(AHTSIM_SOURCE_DIR) + "/examples/identify/phantom-200g.toml";
   const std::string fit = text_of(identify);
-  for (const auto& [to, field] : std::vector<std::pair<std::string, std::string>>{
+  // (no structured bindings: C++17 lambdas cannot capture them)
+  for (const auto& change : std::vector<std::pair<std::string, std::string>>{
            {"threads = 1e300", "fit.threads"}, {"threads = 1\nmax_iterations = 1e300", "fit.max_iterations"}}) {
+    const std::string& to = change.first;
+    const std::string& field = change.second;
     SCOPED_TRACE(to);
     const std::string message =
         ahtsim_error_of([&] { ahtsim::io::parse_identification(replaced(fit, "threads = 0", to), identify); });
@@ -220,8 +223,9 @@ TEST(HostileInput, ErrorsOfEveryReaderDoNotRepeatTheLinesOfAForeignFile) {
       {"id setup", [](const std::string& t) { TempFile f("id.xml", t); ahtsim::io::osim::read_id_setup(f.path()); }},
       {"external loads", [](const std::string& t) { TempFile f("el.xml", t); ahtsim::io::osim::read_external_loads(f.path(), "."); }},
   };
-  for (const auto& [name, read] : readers) {
-    SCOPED_TRACE(name);
+  for (const auto& reader : readers) {
+    const auto& read = reader.second;
+    SCOPED_TRACE(reader.first);
     const std::string message = ahtsim_error_of([&] { read(foreign); });
     EXPECT_EQ(message.find(marker), std::string::npos) << message;
     // A CSV header line of that file as a first row: only a short excerpt of one cell.
