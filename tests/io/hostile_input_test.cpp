@@ -62,7 +62,7 @@ TEST(HostileObj, VertexCoordinatesThatAreNotNumbersAreErrorsNotZeros) {
 
 TEST(HostileObj, FaceIndicesMustNameExistingVertices) {
   for (const std::string bad : {"f 1 2 9223372036854775807\n", "f 1 2 4\n", "f 1 2 0\n", "f 1 2 -4\n", "f 1 2 3x\n",
-                                "f 1/5 2 3\n", "f 1//1 2 3\n", "f 1 2\n"}) {
+                                "f 1/99999999999 2 3\n", "f 1//0 2 3\n", "f 1/2/3/4 2 3\n", "f 1 2\n"}) {
     SCOPED_TRACE(bad);
     const std::string message = ahtsim_error_of([&] { ahtsim::io::parse_obj_mesh(kTetrahedronVertices + bad, "m.obj"); });
     EXPECT_NE(message.find("m.obj:4:"), std::string::npos) << message;

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <initializer_list>
+#include <limits>
 #include <cmath>
 #include <string_view>
 #include <vector>
@@ -18,9 +19,9 @@ namespace ahtsim::io {
 
 namespace {
 
-// Counts of the three indexed element kinds defined so far.
+// Vertices defined so far.
 struct ObjCounts {
-  long long vertices = 0, texcoords = 0, normals = 0;
+  long long vertices = 0;
 };
 
 void check_numbers(const std::string& origin, std::size_t line, const std::vector<std::string_view>& fields,
@@ -71,8 +72,9 @@ void check_element(const std::string& origin, std::size_t line, const std::vecto
     // a negative one counts back from the vertices defined so far.
     const bool back = !parts[0].empty() && parts[0].front() == '-';
     check_index(origin, line, parts[0], "vertex", back ? seen.vertices : vertex_total, true);
-    check_index(origin, line, parts[1], "texture coordinate", seen.texcoords, false);
-    check_index(origin, line, parts[2], "normal", seen.normals, false);
+    // Texture and normal indices are not used (obj_mesh.h): whole numbers within int suffice.
+    check_index(origin, line, parts[1], "texture coordinate", std::numeric_limits<int>::max(), false);
+    check_index(origin, line, parts[2], "normal", std::numeric_limits<int>::max(), false);
   }
 }
 
@@ -95,10 +97,8 @@ void check_obj_text(const std::string& origin, const std::string& text) {
       ++seen.vertices;
     } else if (key == "vt") {
       check_numbers(origin, line, fields, "vt", {1, 2, 3}, "u [v [w]]");
-      ++seen.texcoords;
     } else if (key == "vn") {
       check_numbers(origin, line, fields, "vn", {3}, "x y z");
-      ++seen.normals;
     } else if (key == "f") {
       check_element(origin, line, fields, seen, vertex_total, 3);
     } else if (key == "l") {

@@ -16,8 +16,9 @@
 // cannot parse as 0 (a coordinate `nan`, `abc` or a missing one) and does not range-check
 // indices: a `v`, `vt` or `vn` line must hold only finite decimal numbers (v: x y z, with an
 // optional w or r g b [a]; vt: 1 to 3; vn: 3), an index of an `f`, `l` or `p` element must
-// be a whole number ≠ 0 naming an existing vertex (texture coordinate, normal): 1..count, or
-// negative, counted back from the last one defined before the line. Keywords other than
+// be a whole number ≠ 0: a vertex index names an existing vertex (1..count, or negative,
+// counted back from the last vertex defined before the line); texture and normal indices,
+// unused, need only fit in an int. Keywords other than
 // v vt vn f l p g o s usemtl mtllib (and `#` comments) are rejected, not skipped.
 //
 // Bad files (cannot open, a malformed line, no vertex, a face with fewer than 3 vertices or
