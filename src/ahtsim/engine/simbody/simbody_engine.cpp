@@ -14,10 +14,10 @@ namespace ahtsim {
 namespace {
 using namespace SimTK;
 
-Eigen::Vector3d eig(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+::Eigen::Vector3d eig(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
 std::array<double, 3> arr(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
-Eigen::Matrix3d eig(const Rotation& R) {
-  Eigen::Matrix3d m;
+::Eigen::Matrix3d eig(const Rotation& R) {
+  ::Eigen::Matrix3d m;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) m(i, j) = R[i][j];
   return m;
@@ -121,7 +121,7 @@ void observe(const Model& m, const SimbodySystem& sys, const State& s, Observati
   o.head_linear_acceleration = arr(head.findStationAccelerationInGround(s, SimTK::Vec3(hb.com_m[0], hb.com_m[1], hb.com_m[2])));
   const Rotation R_TH = ~base.getBodyRotation(s) * head.getBodyRotation(s);
   o.head_angle_rel_torso_rad = std::atan2(R_TH[1][0], R_TH[0][0]);
-  const Eigen::Vector3d g(m.gravity_mps2[0], m.gravity_mps2[1], m.gravity_mps2[2]);
+  const ::Eigen::Vector3d g(m.gravity_mps2[0], m.gravity_mps2[1], m.gravity_mps2[2]);
   for (size_t i = 0; i < m.imus.size(); ++i) {
     const Imu& imu = m.imus[i];
     const MobilizedBody& mb = sys.mobods[imu.body_index];
