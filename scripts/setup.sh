@@ -30,17 +30,9 @@ AHTSIM_PACKAGES=(
 
 # Callers may ask for more (scripts/test.sh: chromium, for the report test).
 read -r -a extra <<< "${AHTSIM_EXTRA_PACKAGES:-}"
-missing=()
-for p in "${AHTSIM_PACKAGES[@]}" "${extra[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "ahtsim: installing missing Debian packages: ${missing[*]}"
-  SUDO=""
-  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+# shellcheck source=install-missing.sh
+source scripts/install-missing.sh
+install_missing "${AHTSIM_PACKAGES[@]}" "${extra[@]}"
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build.log 2>&1 || { cat build.log; exit 1; }
 cmake --build build -j"$(nproc)" >> build.log 2>&1 || { tail -60 build.log; exit 1; }
