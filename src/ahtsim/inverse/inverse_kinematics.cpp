@@ -90,10 +90,12 @@ class Tracker {
                                          SimTK::Vec3(pos[0], pos[1], pos[2]), w->second);
       tracked_.push_back({mk.name, d, ix});
     }
-    for (const auto& [name, w] : p.marker_weights)
-      if (w > 0 && model_.markers.end() == std::find_if(model_.markers.begin(), model_.markers.end(),
-                                                        [&](const Marker& m) { return m.name == name; }))
+    for (const auto& task : p.marker_weights) {
+      const std::string& name = task.first;  // a named copy: lambdas capture no structured bindings in C++17
+      if (task.second > 0 && model_.markers.end() == std::find_if(model_.markers.begin(), model_.markers.end(),
+                                                                  [&](const Marker& m) { return m.name == name; }))
         throw Error(fmt::format("inverse kinematics: marker task '{}' names no marker of model '{}'", name, model_.name));
+    }
     if (tracked_.empty())
       throw Error(fmt::format("inverse kinematics: no weighted model marker of '{}' has a trajectory in the data",
                               model_.name));
