@@ -1,7 +1,11 @@
 // ahtsim command line: a thin shell over the library (see README.md for a tour).
+// Exit codes, one convention for every command (README "Exit codes"): 0 the command ran
+// and its checks passed; 1 it ran but a check it reports failed (e.g. a fit that did not
+// converge); 2 bad input or usage, before any output is written; 3 an internal error.
 #include <iostream>
 
 #include "ahtsim/cli/commands.h"
+#include "ahtsim/cli/numeric_options.h"
 #include "ahtsim/error.h"
 #include "ahtsim/version.h"
 
@@ -20,10 +24,13 @@ int main(int argc, char** argv) {
   ahtsim::cli::add_id_command(app);
   ahtsim::cli::add_identify_command(app);
   ahtsim::cli::add_sensitivity_command(app);
+  ahtsim::cli::check_numeric_options(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version
+    std::cerr << "ahtsim: error: " << e.what() << " (see --help)\n";
+    return 2;
   } catch (const ahtsim::Error& e) {
     std::cerr << "ahtsim: error: " << e.what() << "\n";
     return 2;

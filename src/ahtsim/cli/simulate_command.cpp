@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "ahtsim/cli/commands.h"
+#include "ahtsim/cli/numeric_options.h"
 #include "ahtsim/cli/print.h"
 #include "ahtsim/error.h"
 #include "ahtsim/tools/simulate_tool.h"
@@ -16,7 +17,8 @@ struct SimulateCommandOptions {
   tools::SimulateOptions settings;
   std::string shake = "arc";
   std::string integrator = "cpodes";
-  std::string amplitudes;
+  std::optional<std::string> amplitudes;
+  std::string base_extend = "none";
   std::vector<std::string> base_columns;
   std::vector<std::string> sets;
   std::string out = "ahtsim-out";
@@ -26,44 +28,56 @@ std::pair<std::string, double> parse_set(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0) throw Error("--set " + text + ": expected name=value");
   const std::string name = text.substr(0, eq), value = text.substr(eq + 1);
-  try {
-    size_t used = 0;
-    double v = std::stod(value, &used);
-    if (used != value.size()) throw std::invalid_argument(value);
-    return {name, v};
-  } catch (const std::exception&) {
-    throw Error("--set " + text + ": value '" + value + "' is not a number");
-  }
+  const std::optional<double> v = parse_finite(value);
+  if (!v) throw Error("--set " + text + ": value '" + value + "' is not a finite number");
+  return {name, *v};
 }
 
+// Exactly three finite numbers separated by commas; anything else (empty, a fourth value,
+// trailing text) is refused rather than dropped.
 std::array<double, 3> parse_amplitudes(const std::string& text) {
-  std::array<double, 3> a{};
-  std::stringstream ss(text);
-  std::string item;
-  int n = 0;
-  while (std::getline(ss, item, ',')) {
-    if (n == 3) break;
-    try {
-      a[n++] = std::stod(item);
-    } catch (const std::exception&) {
-      throw Error("--amplitudes " + text + ": '" + item + "' is not a number (rad)");
-    }
+  std::vector<std::string> items;
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = text.find(',', start);
+    items.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
   }
-  if (n != 3 || std::getline(ss, item, ','))
-    throw Error("--amplitudes " + text + ": expected three numbers SH,EL,WR (rad)");
+  if (items.size() != 3)
+    throw Error(fmt::format("--amplitudes \"{}\": expected exactly three numbers SH,EL,WR (rad), got {} value{}", text,
+                            items.size(), items.size() == 1 ? "" : "s"));
+  std::array<double, 3> a{};
+  for (int i = 0; i < 3; ++i) {
+    const std::optional<double> v = parse_finite(items[i]);
+    if (!v) throw Error(fmt::format("--amplitudes \"{}\": '{}' is not a finite number (rad)", text, items[i]));
+    a[i] = *v;
+  }
   return a;
+}
+
+// What the run moves the base with, for the progress line.
+std::string base_description(const SimulateCommandOptions& o) {
+  if (o.settings.still_base) return "base held still";
+  if (!o.settings.base_csv.empty()) return "measured base motion " + o.settings.base_csv;
+  if (!o.settings.base_motion.empty()) return "measured base motion " + o.settings.base_motion;
+  return o.shake + " shake";
 }
 
 void run(SimulateCommandOptions& o) {
   o.settings.shake = o.shake == "linear" ? tools::ShakeKind::kLinear : tools::ShakeKind::kArc;
   o.settings.solver.integrator = o.integrator == "rkm" ? IntegratorKind::kRungeKuttaMerson : IntegratorKind::kCpodes;
-  if (!o.amplitudes.empty()) o.settings.amplitudes_rad = parse_amplitudes(o.amplitudes);
+  if (o.amplitudes) o.settings.amplitudes_rad = parse_amplitudes(*o.amplitudes);
+  o.settings.hold_base_after_end = o.base_extend == "hold";
   if (!o.base_columns.empty()) {
     if (o.base_columns.size() != 3) throw Error("--base-columns: expected three column names X,Y,PITCH");
     o.settings.base_columns = std::array<std::string, 3>{o.base_columns[0], o.base_columns[1], o.base_columns[2]};
   }
   for (const auto& s : o.sets) o.settings.sets.push_back(parse_set(s));
-  std::cerr << "simulating " << o.settings.model << " (" << o.shake << " shake) ...\n";
+  std::cerr << "simulating " << o.settings.model << " (" << base_description(o) << ") ...\n";
+  if (o.settings.solver.integrator == IntegratorKind::kRungeKuttaMerson && o.settings.engine != "chain")
+    std::cerr << "note: --integrator rkm runs on the Simbody engine (the chain engine integrates with CVODE BDF); "
+                 "this is slower, and no progress is printed until it ends\n";
   const tools::SimulateRun run = tools::run_simulate(o.settings);
   if (!run.result.ok) throw Error("the integrator failed: " + run.result.failure + " (no outputs written)");
   const auto files = tools::write_simulate_outputs(run, o.out);
@@ -103,15 +117,23 @@ void add_simulate_command(CLI::App& app) {
                 "above manual shaking and its first harmonic (1-5 Hz, thesis Ch. 6), below marker noise; "
                 "summary.json's base_motion records the value used")
       ->check(CLI::PositiveNumber)->capture_default_str();
+  c->add_option("--base-extend", o->base_extend,
+                "After a measured base motion ends: none (the run must not outlast it) or hold (hold the last pose)")
+      ->check(CLI::IsMember({"none", "hold"}))->capture_default_str();
   c->add_flag("--still", o->settings.still_base, "Hold the base at rest instead of shaking it (free motion under gravity)");
   c->add_option("--head", o->settings.head_body, "Body whose kinematics are the outputs (default: the model's head; .osim: last body)");
   c->add_option("--base", o->settings.base_body, "OpenSim models: the body to prescribe, attached to ground (default: ground)");
   c->add_option("--set", o->sets, "Set a model parameter or field: name=value (repeatable)");
-  c->add_option("--duration", o->settings.duration_s, "Shaking time after settling (s); default 5")->check(CLI::PositiveNumber);
+  c->add_option("--duration", o->settings.duration_s, fmt::format("Shaking time after settling (s, at most {:g}); default 5", kMaxRunDuration_s))
+      ->check(CLI::PositiveNumber);
   c->add_option("--output-step", o->settings.output_step_s, "Output grid step (s)")->check(CLI::PositiveNumber)->capture_default_str();
   c->add_option("--accuracy", o->settings.solver.accuracy, "Integrator accuracy (relative tolerance)")->check(CLI::Range(1e-14, 0.1))->capture_default_str();
   c->add_option("--integrator", o->integrator, "cpodes (implicit BDF, default) or rkm (Runge-Kutta-Merson)")
       ->check(CLI::IsMember({"cpodes", "rkm"}))->capture_default_str();
+  c->add_option("--max-steps", o->settings.solver.max_steps, "Integrator steps allowed in the run, settling included")
+      ->check(CLI::Range(1L, 1000000000000L))->capture_default_str();
+  c->add_option("--max-wall-time", o->settings.solver.max_wall_time_s, "Wall time allowed for the run (s)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   c->add_option("--engine", o->settings.engine,
                  "auto (the chain engine where the model qualifies, else Simbody), chain, or simbody")
       ->check(CLI::IsMember({"auto", "chain", "simbody"}))->capture_default_str();

@@ -1,6 +1,9 @@
 #include "ahtsim/engine/engine.h"
 
+#include <chrono>
 #include <cmath>
+
+#include <fmt/format.h>
 
 #include "ahtsim/engine/chain/chain_engine.h"
 #include "ahtsim/engine/chain/chain_model.h"
@@ -18,15 +21,46 @@ void SolverOptions::validate() const {
     throw Error("accuracy = " + std::to_string(accuracy) + ": must lie in (0, 1)");
   if (internal_step_limit <= 0)
     throw Error("internal_step_limit = " + std::to_string(internal_step_limit) + ": must be positive");
+  if (max_steps <= 0) throw Error(fmt::format("max_steps (--max-steps) = {}: must be positive", max_steps));
+  if (!(max_wall_time_s > 0) || !std::isfinite(max_wall_time_s))
+    throw Error(fmt::format("max_wall_time_s (--max-wall-time) = {}: must be a positive number of seconds", max_wall_time_s));
+}
+
+namespace {
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+RunLimits::RunLimits(const SolverOptions& solver)
+    : max_steps_(solver.max_steps), max_wall_time_s_(solver.max_wall_time_s), start_s_(now_s()) {}
+
+void RunLimits::step(double time_s) {
+  ++steps_;
+  if (steps_ > max_steps_)
+    throw Error(fmt::format("the run took {} integrator steps (the limit, --max-steps) and reached only t = {:.6g} s; "
+                            "the model has become too stiff to integrate (check stiffnesses, masses and durations) "
+                            "or the run needs a larger --max-steps",
+                            max_steps_, time_s));
+  if ((steps_ & 63) == 0 && now_s() - start_s_ > max_wall_time_s_)
+    throw Error(fmt::format("the run exceeded its wall-time limit of {} s (--max-wall-time) after {} integrator steps "
+                            "and reached only t = {:.6g} s",
+                            max_wall_time_s_, steps_, time_s));
 }
 
 void Protocol::validate() const {
   auto bad = [](const std::string& what, double v, const std::string& why) {
-    throw Error(what + " = " + std::to_string(v) + ": " + why);
+    throw Error(fmt::format("{} = {:g}: {}", what, v, why));
   };
-  if (!(settle_duration_s >= 0) || !std::isfinite(settle_duration_s)) bad("settle_duration_s", settle_duration_s, "must be zero or positive");
-  if (!(duration_s > 0) || !std::isfinite(duration_s)) bad("duration_s", duration_s, "must be positive");
+  const std::string bound = fmt::format("at most {:g} s", kMaxRunDuration_s);
+  if (!(settle_duration_s >= 0) || !(settle_duration_s <= kMaxRunDuration_s))
+    bad("settle_duration_s (the model's initial_state.settle_duration_s)", settle_duration_s, "must be zero or positive and " + bound);
+  if (!(duration_s > 0) || !(duration_s <= kMaxRunDuration_s)) bad("duration_s (shaking time)", duration_s, "must be positive and " + bound);
   if (!(output_step_s > 0) || output_step_s > duration_s) bad("output_step_s", output_step_s, "must be positive and at most the duration");
+  if (duration_s / output_step_s > kMaxOutputSamples)
+    throw Error(fmt::format("duration_s / output_step_s = {:g} / {:g} = {:g} output samples: at most {:g} (lengthen --output-step "
+                            "or shorten --duration)",
+                            duration_s, output_step_s, duration_s / output_step_s, kMaxOutputSamples));
   if (!(window_start_s >= 0) || window_start_s >= window_end_s) bad("window_start_s", window_start_s, "must be ≥ 0 and before window_end_s");
   if (window_end_s > duration_s + 1e-12) bad("window_end_s", window_end_s, "must not exceed the duration");
   if (head_load) head_load->validate();

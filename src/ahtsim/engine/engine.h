@@ -25,9 +25,39 @@ struct SolverOptions {
   IntegratorKind integrator = IntegratorKind::kCpodes;
   double accuracy = 1e-6;            ///< relative error tolerance of the integrator
   int internal_step_limit = 1000000; ///< internal steps allowed between two output times
+  /// Integrator steps allowed in a whole run, settling included (`--max-steps`). The default
+  /// is about 70 times the most any shipped model takes on a shipped 5 s shake at the default
+  /// accuracy (14 154, lamb5 arc), so only a run that has gone stiff beyond use (e.g. a
+  /// contact stiffness of 1e20) reaches it.
+  long max_steps = 1000000;
+  /// Wall time allowed for one run (s, `--max-wall-time`); a guard against a run that would
+  /// never end, not a measurement (outputs never depend on it).
+  double max_wall_time_s = 3600.0;
   /// Throws ahtsim::Error naming the bad setting.
   void validate() const;
 };
+
+/// Counts a run's integrator steps and its wall time against SolverOptions::max_steps and
+/// max_wall_time_s; step() throws ahtsim::Error naming the limit and the time reached.
+class RunLimits {
+ public:
+  explicit RunLimits(const SolverOptions& solver);
+  /// One integrator step ended at `time_s` (s; negative while settling).
+  void step(double time_s);
+
+ private:
+  long max_steps_;
+  double max_wall_time_s_;
+  long steps_ = 0;
+  double start_s_;
+};
+
+/// The largest settling or shaking duration a run accepts (s). An assumption, not a physical
+/// limit: about three hours, far beyond any shake or settling of SPEC §11.1, and small enough
+/// that a mistyped duration (1e9 s) is refused before any work instead of exhausting memory.
+inline constexpr double kMaxRunDuration_s = 1e4;
+/// The most output samples a run records (duration / output step): 1e7 rows of every output.
+inline constexpr double kMaxOutputSamples = 1e7;
 
 /// What a run does (SPEC §11.1): settle with the base held at its starting pose, then
 /// shake from t = 0 to `duration_s`; sample outputs every `output_step_s`; take peaks

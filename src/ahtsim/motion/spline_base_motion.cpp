@@ -70,6 +70,10 @@ SplineBaseMotion::SplineBaseMotion(const TimeSeries& poses, double lambda,
       pitch_(fit(poses, "pitch_rad", lambda, source)) {}
 
 BaseKinematics SplineBaseMotion::at(double time_s) const {
+  if (hold_after_end_ && time_s > duration_s_) {
+    const double t_last = t_first_ + duration_s_;
+    return {{x_.value(t_last), y_.value(t_last), pitch_.value(t_last)}, {}, {}};
+  }
   const double t = t_first_ + time_s;
   BaseKinematics k;
   k.position = {x_.value(t), y_.value(t), pitch_.value(t)};
@@ -82,8 +86,10 @@ std::string SplineBaseMotion::describe() const {
   const std::string smoothing =
       cutoff_hz_ ? fmt::format("cutoff {} Hz (λ = {:.6g} s³)", *cutoff_hz_, lambda())
                  : fmt::format("λ = {:.6g} s³", lambda());
-  return fmt::format("measured base pose spline: {} samples over {} s, {}, from {}", samples_,
-                     duration_s_, smoothing, source_);
+  return fmt::format("measured base pose spline: {} samples over {} s, {}, from {}{}", samples_,
+                     duration_s_, smoothing, source_,
+                     hold_after_end_ ? fmt::format("; after t = {} s the base holds its last pose (--base-extend hold)", duration_s_)
+                                     : std::string());
 }
 
 }  // namespace ahtsim

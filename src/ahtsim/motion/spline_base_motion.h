@@ -6,7 +6,10 @@
 //
 // Time origin: measured times may start anywhere; shaking time t = 0 is the first sample,
 // so at(t) evaluates the splines at t_first + t. Beyond the samples (t < 0 or
-// t > t_last − t_first) the splines continue linearly: constant velocity, zero acceleration.
+// t > t_last − t_first) the splines continue linearly: constant velocity, zero acceleration,
+// unless hold_last_pose() was called: then the base stays at its last fitted pose (zero
+// velocity and acceleration) after t_last − t_first. A run must not outlast the samples
+// without that explicit choice (tools/simulate_tool.h checks end_time_s()).
 // (A run's settling phase holds at(0) still itself; see base_motion.h.)
 //
 // Smoothing: either λ directly, or a cutoff frequency f_c mapped to
@@ -36,6 +39,10 @@ class SplineBaseMotion final : public BaseMotion {
   std::string describe() const override;
 
   double start_time_s() const { return t_first_; }
+  /// Shaking time of the last sample, t_last − t_first (s).
+  double end_time_s() const { return duration_s_; }
+  /// After end_time_s() the base holds its last fitted pose (said in describe()).
+  void hold_last_pose() { hold_after_end_ = true; }
   double lambda() const { return x_.lambda(); }
 
  private:
@@ -45,6 +52,7 @@ class SplineBaseMotion final : public BaseMotion {
   double t_first_;
   double duration_s_;
   size_t samples_;
+  bool hold_after_end_ = false;
   std::optional<double> cutoff_hz_;
   std::string source_;
   SmoothingSpline x_, y_, pitch_;

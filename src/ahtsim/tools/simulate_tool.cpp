@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "ahtsim/error.h"
@@ -51,16 +52,30 @@ SimulateRun run_simulate(const SimulateOptions& st) {
   EngineChoice engine = choose_engine(st.engine, run.model, run.solver.integrator);
   run.engine_note = engine.note;
   std::unique_ptr<BaseMotion> base;
+  if (st.hold_base_after_end && st.base_csv.empty() && st.base_motion.empty())
+    throw Error("--base-extend hold: applies to a measured base motion (--base-csv or --base-motion) only");
   if (!st.base_csv.empty() && !st.base_motion.empty())
     throw Error("--base-csv and --base-motion: give one measured base motion, not both");
   if (st.still_base && (!st.base_csv.empty() || !st.base_motion.empty()))
     throw Error("--still and --base-csv / --base-motion exclude each other");
   if (st.still_base) {
     base = std::make_unique<FixedBaseMotion>();
-  } else if (!st.base_csv.empty()) {
-    base = io::read_base_motion_csv(st.base_csv, st.base_cutoff_hz);
-  } else if (!st.base_motion.empty()) {
-    base = io::read_base_motion(st.base_motion, st.base_cutoff_hz, st.base_columns);
+  } else if (!st.base_csv.empty() || !st.base_motion.empty()) {
+    const bool csv = !st.base_csv.empty();
+    const std::string& file = csv ? st.base_csv : st.base_motion;
+    std::unique_ptr<SplineBaseMotion> spline = csv ? io::read_base_motion_csv(file, st.base_cutoff_hz)
+                                                   : io::read_base_motion(file, st.base_cutoff_hz, st.base_columns);
+    // Beyond its samples a spline only extrapolates (SPEC §5.1 fits the data, nothing after):
+    // the run's shaking time must lie within them unless the user chose to hold the last pose.
+    const double end_s = spline->end_time_s(), run_s = run.protocol.duration_s;
+    if (run_s > end_s * (1 + 1e-9) && !st.hold_base_after_end)
+      throw Error(fmt::format("{} {}: the base motion covers shaking time 0 to {:g} s (file times {:g} to {:g} s), "
+                              "but the run shakes from 0 to {:g} s; give --duration {:g} or less, or --base-extend hold "
+                              "to hold the last pose after the data end",
+                              csv ? "--base-csv" : "--base-motion", file, end_s, spline->start_time_s(),
+                              spline->start_time_s() + end_s, run_s, end_s));
+    if (st.hold_base_after_end) spline->hold_last_pose();
+    base = std::move(spline);
   } else {
     run.arm = io::load_shaker(st.shaker);
     shaker::ShakeSinusoids s = st.shake == ShakeKind::kArc ? run.arm->arc_shake : run.arm->linear_shake;

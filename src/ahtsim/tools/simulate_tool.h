@@ -37,6 +37,10 @@ struct SimulateOptions {
   /// Smoothing-spline cutoff for base_csv / base_motion: `simulate --base-cutoff`, whose
   /// documented default this is ([assumption], cli/simulate_command.cpp, README).
   double base_cutoff_hz = 10.0;
+  /// A measured base motion must cover the run's shaking time [0, duration]; with
+  /// hold_base_after_end the base instead holds its last pose after the data end (said in
+  /// summary.json's base_motion).
+  bool hold_base_after_end = false;
   std::vector<std::pair<std::string, double>> sets;  ///< --set name=value, in order
   std::optional<double> duration_s;       ///< default 5 s
   double output_step_s = 1e-3;

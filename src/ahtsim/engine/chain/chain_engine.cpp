@@ -188,6 +188,7 @@ RunResult ChainEngine::run(const Model& m, const BaseMotion& base, const Protoco
   Recorder rec(m, p);
   Observation obs(m);
   std::array<double, 2 * kMaxDof> y{}, yi{};
+  RunLimits limits(o);
   for (size_t ji = 0, k = 0; ji < m.joints.size(); ++ji, ++k) {
     // Chain joint order may differ from model order: place defaults by model coordinate.
     for (int cj = 0; cj < c.dof; ++cj)
@@ -200,7 +201,7 @@ RunResult ChainEngine::run(const Model& m, const BaseMotion& base, const Protoco
     if (p.settle_duration_s > 0) {
       ode.shaking = false;
       solver.start(-p.settle_duration_s, y.data(), 0.0);
-      while (solver.time() < 0.0) solver.step();
+      while (solver.time() < 0.0) limits.step(solver.step());
       std::copy(solver.state(), solver.state() + 2 * c.dof, y.begin());
     }
     ode.shaking = true;  // the base's velocity jumps here; relative angles and rates stay continuous
@@ -212,6 +213,7 @@ RunResult ChainEngine::run(const Model& m, const BaseMotion& base, const Protoco
     long k = 1;
     while (solver.time() < p.duration_s) {
       const double t = solver.step();
+      limits.step(t);
       for (; k <= n && (k == n ? p.duration_s : k * p.output_step_s) <= t; ++k) {
         const double tk = k == n ? p.duration_s : k * p.output_step_s;
         solver.interpolate(tk, yi.data());

@@ -162,8 +162,11 @@ void add_stats(SolverStats& st, const Integrator& integ) {
 
 // Advances to `t_end` (s) without recording (the settling phase). Integrator failures
 // throw SimTK exceptions, which run() reports.
-void advance_to(Integrator& integ, double t_end) {
-  while (integ.getTime() < t_end) integ.stepTo(t_end, t_end);
+void advance_to(Integrator& integ, double t_end, RunLimits& limits) {
+  while (integ.getTime() < t_end) {
+    integ.stepTo(t_end, t_end);
+    limits.step(integ.getTime());
+  }
 }
 
 }  // namespace
@@ -183,12 +186,13 @@ RunResult SimbodyEngine::run(const Model& m, const BaseMotion& base, const Proto
   State state = sys.make_state(m, -p.settle_duration_s);
   Recorder rec(m, p);
   Observation obs(m);
+  RunLimits limits(o);
   try {
     if (p.settle_duration_s > 0) {
       auto integ = make_integrator(sys.system, o);
       sys.phase->shaking = false;
       integ->initialize(state);
-      advance_to(*integ, 0.0);
+      advance_to(*integ, 0.0, limits);
       add_stats(r.stats, *integ);
       state = integ->getState();
       state.setTime(0.0);
@@ -204,6 +208,7 @@ RunResult SimbodyEngine::run(const Model& m, const BaseMotion& base, const Proto
       const double t_k = k == n ? p.duration_s : k * p.output_step_s;
       while (integ->getTime() < t_k) {
         const Integrator::SuccessfulStepStatus st = integ->stepTo(t_k, p.duration_s);
+        limits.step(integ->getTime());
         const bool on_grid = st == Integrator::ReachedReportTime || integ->getTime() >= t_k;
         observe(m, sys, integ->getState(), obs);
         rec.observe(obs, on_grid);
