@@ -29,7 +29,7 @@ std::pair<std::string, double> parse_set(const std::string& text) {
   if (eq == std::string::npos || eq == 0) throw Error("--set " + text + ": expected name=value");
   const std::string name = text.substr(0, eq), value = text.substr(eq + 1);
   const std::optional<double> v = parse_finite(value);
-  if (!v) throw Error("--set " + text + ": value '" + value + "' is not a finite number");
+  if (!v) throw Error("--set " + text + ": value '" + value + "' is not a number (a finite one is needed)");
   return {name, *v};
 }
 
