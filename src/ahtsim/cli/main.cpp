@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version
+    // A command that ran and reports a failed check (exit 1) has already said why.
+    if (dynamic_cast<const CLI::RuntimeError*>(&e)) return e.get_exit_code();
     std::cerr << "ahtsim: error: " << e.what() << " (see --help)\n";
     return 2;
   } catch (const ahtsim::Error& e) {
