@@ -169,4 +169,22 @@ TEST_F(EdgeCli, TheProgressLineSaysWhatIsSimulated) {
   EXPECT_EQ(r.output.find("arc shake"), std::string::npos) << r.output;
 }
 
+TEST_F(EdgeCli, IdentifyOutIsCheckedBeforeTheFit) {
+  const std::string file = (dir_ / "a-file").string();
+  std::ofstream(file) << "not a directory\n";
+  const std::string id = std::string(AHTSIM_SOURCE_DIR) + "/examples/identify/phantom-200g.toml";
+  for (const std::string& out : {file, file + "/sub"}) {
+    const Result r = run("identify " + id + " --out " + out);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("--out " + out), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("not a directory"), std::string::npos) << r.output;
+    // Refused before the fit: no fit progress printed.
+    EXPECT_EQ(r.output.find("parameters,"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+  }
+  const Result s = run("sensitivity " + id + " --out " + file);
+  EXPECT_EQ(s.exit_code, 2) << s.output;
+  EXPECT_EQ(s.output.find("running the sweeps"), std::string::npos) << s.output;
+}
+
 }  // namespace

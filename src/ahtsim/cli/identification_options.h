@@ -16,7 +16,12 @@ struct IdentificationFileOptions {
 /// Adds the positional `file` and --out, --threads to the subcommand `c` (named `command`).
 void add_identification_file_options(CLI::App& c, IdentificationFileOptions& o, const std::string& command);
 
-/// The output directory: --out, or ahtsim-out/<command>/<file stem>; created if missing.
+/// The output directory: --out, or ahtsim-out/<command>/<file stem>. Throws ahtsim::Error
+/// naming --out when it is an existing file or lies under one; creates nothing. Called
+/// before the fit, so a bad --out fails at once.
+std::string check_output_directory(const IdentificationFileOptions& o, const std::string& command);
+
+/// check_output_directory(), then the directory created if missing.
 std::string make_output_directory(const IdentificationFileOptions& o, const std::string& command);
 
 }  // namespace ahtsim::cli

@@ -27,6 +27,7 @@ void run(const IdentifyOptions& o) {
     for (const std::string& p : tools::write_synthetic_data(id)) std::cout << "wrote " << p << " (synthetic)\n";
     return;
   }
+  check_output_directory(o, "identify");
   std::cerr << fmt::format("identify '{}': {} parameters, {} starts\n", id.name, id.parameters.size(), id.starts());
   const identify::IdentificationResult r = tools::run_identification(
       id, [](int s, int it, double F) { std::cerr << fmt::format("\r  start {} iteration {:>3}: F = {:<14.8g}", s + 1, it, F) << std::flush; },

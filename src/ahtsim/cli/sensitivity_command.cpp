@@ -15,6 +15,7 @@ namespace {
 
 void run(const IdentificationFileOptions& o) {
   const identify::Identification id = io::read_identification_file(o.file);
+  check_output_directory(o, "sensitivity");
   const identify::SimulationObjective objective = tools::prepare_objective(id);
   std::cerr << "sensitivity '" << id.name << "': running the sweeps...\n";
   const identify::SensitivityResult r = identify::run_sensitivity(objective, o.threads);
