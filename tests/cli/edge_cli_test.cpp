@@ -161,6 +161,11 @@ TEST_F(EdgeCli, AStepLimitEndsARunThatWouldNotFinish) {
                  {"--integrator rkm runs on the Simbody engine", "50 integrator steps", "--max-steps"});
 }
 
+TEST_F(EdgeCli, ANonFiniteStartNamesTheValuesChanged) {
+  // A head of 1e308 kg: the first right-hand side overflows.
+  expect_refused("simulate --set head_mass=1e308 --duration 0.1", {"not finite at the start", "--set head_mass=1e308"});
+}
+
 TEST_F(EdgeCli, TheProgressLineSaysWhatIsSimulated) {
   expect_refused("simulate --still --duration 1e9", {"(base held still)"});
   expect_refused("simulate --base-csv " + kSway, {"(measured base motion " + kSway + ")"});

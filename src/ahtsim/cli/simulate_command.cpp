@@ -79,7 +79,17 @@ void run(SimulateCommandOptions& o) {
     std::cerr << "note: --integrator rkm runs on the Simbody engine (the chain engine integrates with CVODE BDF); "
                  "this is slower, and no progress is printed until it ends\n";
   const tools::SimulateRun run = tools::run_simulate(o.settings);
-  if (!run.result.ok) throw Error("the integrator failed: " + run.result.failure + " (no outputs written)");
+  if (!run.result.ok) {
+    // A failure at the first right-hand side means the model's equations are not finite at
+    // the start: an input is out of any sensible range. Name the values the user changed.
+    std::string hint;
+    if (run.result.failure.find("FIRST_RHSFUNC") != std::string::npos) {
+      hint = "; the model's equations are not finite at the start of the run: check the model's values for extremes";
+      for (const auto& s : o.sets) hint += (s == o.sets.front() ? " (--set " : ", --set ") + s;
+      if (!o.sets.empty()) hint += ")";
+    }
+    throw Error("the integrator failed: " + run.result.failure + hint + " (no outputs written)");
+  }
   const auto files = tools::write_simulate_outputs(run, o.out);
   print_run_summary(std::cout, run);
   for (const auto& f : files) std::cout << "wrote " << f << "\n";
