@@ -21,8 +21,10 @@ std::vector<ChannelFit> channel_fits(const SimulationObjective& o, const Simulat
     out.push_back(f);
   }
   if (id.objective == ObjectiveKind::kAccelerationMagnitude) {
-    const auto [b, e] = o.objective_samples();
-    auto period = [&](const std::vector<double>& v) { return std::vector<double>(v.begin() + b, v.begin() + e); };
+    const std::pair<int, int> samples = o.objective_samples();  // [first, last): the objective period
+    auto period = [&](const std::vector<double>& v) {
+      return std::vector<double>(v.begin() + samples.first, v.begin() + samples.second);
+    };
     const std::vector<double> exp = period(o.measured_magnitude());
     ChannelFit f;
     f.name = "|a| (objective period)";
