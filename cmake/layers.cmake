@@ -13,7 +13,7 @@
 #   inverse   inverse kinematics and dynamics, external loads, model coordinates
 #   analysis  contact onset angles, peak explanations, IMU signal analysis
 #   shaker    the shaker's arm, its motion and kinetics
-#   injury    thresholds and injury regions
+#   injury    thresholds and injury regions, published thresholds of the SPEC §14.2 criteria
 #   anatomy   meshes, registration, model building
 #   study     Monte Carlo studies (resolved model and shaker in, trials out)
 #   identify  parameter identification (resolved model and measured data in)

@@ -21,7 +21,7 @@ bool ends_with(const std::string& s, const std::string& tail) {
 TEST(PeakQuantities, TableIsInIdOrderWithUniqueNamesCarryingTheirUnit) {
   // docs/vocabulary.md: the suffix of each unit.
   const std::pair<const char*, const char*> suffix_of_unit[] = {
-      {"rad/s", "_rad_per_s"}, {"rad/s^2", "_rad_per_s2"}, {"m/s^2", "_mps2"}, {"N", "_N"}};
+      {"rad/s", "_rad_per_s"}, {"rad/s^2", "_rad_per_s2"}, {"m/s^2", "_mps2"}, {"N", "_N"}, {"", ""}};
   std::set<std::string> names;
   for (size_t i = 0; i < kPeakCount; ++i) {
     const PeakQuantity& q = peak_quantities()[i];
@@ -71,7 +71,9 @@ TEST(PeakQuantities, RecorderTakesEachMaximumMagnitudeInsideTheWindow) {
   EXPECT_EQ(r.peaks[PeakId::kContactForce].time_s, 0.1);
 }
 
-TEST(PeakQuantities, AnInstantCouldSetAPeakOnlyThroughItsHeadAccelerations) {
+TEST(PeakQuantities, EveryInstantInTheWindowCountsForTheCriteriaOverWindows) {
+  // HIC and RIC integrate |a| and |α| over windows (SPEC §14.2): no instant in the analysis
+  // window can be skipped, whatever its head accelerations.
   const Model m = io::load_model("infant-4.5mo");
   Recorder rec(m, Protocol::for_model(m, 1.0));
   Observation o(m);
@@ -80,14 +82,10 @@ TEST(PeakQuantities, AnInstantCouldSetAPeakOnlyThroughItsHeadAccelerations) {
   o.head_linear_acceleration = {3, 4, 0};
   rec.observe(o, false);
   Observation estimate(m);
-  estimate.head_angular_velocity = {0, 0, 1e3};  // ω needs no acceleration: never a reason
-  estimate.head_angular_acceleration = {0, 0, -70};
-  EXPECT_FALSE(rec.could_set_peak(estimate, 0.75));  // 70 < 0.75 · 100, 0 < 0.75 · 5
-  estimate.head_angular_acceleration = {0, 0, -80};
   EXPECT_TRUE(rec.could_set_peak(estimate, 0.75));
-  estimate.head_angular_acceleration = {0, 0, 0};
-  estimate.head_linear_acceleration = {0, 4, 0};
-  EXPECT_TRUE(rec.could_set_peak(estimate, 0.75));  // 4 ≥ 3.75
+  bool integrated = false;
+  for (const PeakQuantity& q : peak_quantities()) integrated |= q.needs == PeakNeeds::kHeadAccelerationsEveryStep;
+  EXPECT_TRUE(integrated);
 }
 
 }  // namespace

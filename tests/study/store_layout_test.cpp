@@ -1,12 +1,13 @@
 // Study stores of the older layout ("ahtsim-store/1": peak_alpha, peak_omega, …), written
 // here by SQL as that layout had them: opening one upgrades it in place to the names of
-// docs/vocabulary.md with every value kept, and a store lacking an output is refused with
-// how to re-run, untouched.
+// docs/vocabulary.md with every value kept (the injury criteria of layout 3 added empty),
+// and a store lacking an output is refused with how to re-run, untouched.
 #include <sqlite3.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -88,7 +89,7 @@ TEST_F(StoreLayout, Layout1IsUpgradedInPlaceKeepingEveryValue) {
   const std::string p = path("old.sqlite");
   write_layout1_store(p);
   const Store store = Store::open_read_only(p);
-  EXPECT_EQ(store.meta("format"), "ahtsim-store/2");
+  EXPECT_EQ(store.meta("format"), "ahtsim-store/3");
   const std::vector<TrialResult> t = store.trials();
   ASSERT_EQ(t.size(), 2u);
   EXPECT_EQ(t[0].peaks[PeakId::kAngularAcceleration].value, 6000.5);
@@ -114,15 +115,25 @@ TEST_F(StoreLayout, Layout1IsUpgradedInPlaceKeepingEveryValue) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "trial,status,reason,shake.frequency_hz,peak_angular_velocity_rad_per_s,peak_angular_velocity_time_s,"
             "peak_angular_acceleration_rad_per_s2,peak_angular_acceleration_time_s,peak_linear_acceleration_mps2,"
-            "peak_linear_acceleration_time_s,max_contact_force_N,max_contact_force_time_s,steps,"
+            "peak_linear_acceleration_time_s,max_contact_force_N,max_contact_force_time_s,hic15,hic15_time_s,hic36,"
+            "hic36_time_s,bric,bric_time_s,ric36,ric36_time_s,peak_delta_angular_velocity_rad_per_s,"
+            "peak_delta_angular_velocity_time_s,steps,"
             "peak_positive_torque_shoulder_Nm,peak_negative_torque_shoulder_Nm,peak_positive_torque_elbow_Nm,"
             "peak_negative_torque_elbow_Nm,peak_positive_torque_wrist_Nm,peak_negative_torque_wrist_Nm,within_strength");
-  EXPECT_NE(csv.find("\n0,ok,,2.5,42.25,0.5,6000.5,0.75,150,,80,,900,10,11,12,13,14,15,1\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n0,ok,,2.5,42.25,0.5,6000.5,0.75,150,,80,,,,,,,,,,,,900,10,11,12,13,14,15,1\n"), std::string::npos) << csv;
   // The summary reads it as any store: the two α, and the extreme's change 6006.5/6000.5 − 1.
   const StudySummary s = summarise_store(store);
   EXPECT_EQ(s.all.ecdf[PeakId::kAngularAcceleration].sorted, (std::vector<double>{3800.0, 6000.5}));
   EXPECT_EQ(s.extremes_checked, 1);
   EXPECT_NEAR(s.extremes_max_change[PeakId::kAngularAcceleration], 6.0 / 6000.5, 1e-15);
+  // The injury criteria of layout 3 were not recorded: added empty, left out of the summary.
+  EXPECT_TRUE(std::isnan(t[0].peaks[PeakId::kHic15].value));
+  EXPECT_EQ(s.all.unrecorded[PeakId::kHic15], 2);
+  EXPECT_EQ(s.all.unrecorded[PeakId::kAngularAcceleration], 0);
+  EXPECT_TRUE(s.all.ecdf[PeakId::kBric].sorted.empty());
+  std::ostringstream printed;
+  print_study_summary(printed, s);
+  EXPECT_NE(printed.str().find("HIC15 head COM: not recorded for 2 of 2 trials"), std::string::npos) << printed.str();
   // Opening again finds nothing to do.
   EXPECT_EQ(Store::open_read_only(p).trials().size(), 2u);
 }

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "ahtsim/analysis/peak_explanation.h"
+#include "ahtsim/injury/metric_thresholds.h"
 
 namespace ahtsim::cli {
 
@@ -17,9 +18,12 @@ void print_run_summary(std::ostream& out, const tools::SimulateRun& run) {
   out << fmt::format("settled head angle (relative to torso, t = 0): {:.2f} deg\n", r.settled_head_angle_rad * 180 / M_PI);
   for (const PeakQuantity& q : peak_quantities()) {
     const PeakRecord& p = r.peaks[q.id];
-    out << fmt::format("  {:<20} {:10.{}f} {:<8} at t = {:.4f} s\n", q.text_label, p.value, q.decimals, q.unit, p.time_s);
+    out << fmt::format("  {:<20} {:10.{}f} {:<8} at t = {:.4f} s", q.text_label, p.value, q.decimals, q.unit, p.time_s);
+    if (const auto thr = injury::metric_threshold_of(q.id)) out << fmt::format("   ({} {:g})", thr->what, thr->value);
+    out << "\n";
     if (q.explained) out << "      at the peak: " << analysis::describe(analysis::explain_peak(run.model, p.at)) << "\n";
   }
+  out << "  (" << injury::metric_caveat() << ")\n";
   for (const auto& pr : run.model.pairs) {
     int n = 0;
     double peak = 0;

@@ -9,6 +9,7 @@
 #include "ahtsim/cli/commands.h"
 #include "ahtsim/cli/print.h"
 #include "ahtsim/error.h"
+#include "ahtsim/injury/metric_thresholds.h"
 #include "ahtsim/tools/simulate_tool.h"
 
 namespace ahtsim::cli {
@@ -50,6 +51,16 @@ void run(const ReferenceOptions& o) {
                              r.peaks[PeakId::kAngularAcceleration].value, kThesisFig65[i].alpha_rad_per_s2,
                              r.peaks[PeakId::kContactForce].value, r.stats.steps_taken);
   }
+  std::cout << "Injury criteria (SPEC §14.2) beside their published thresholds:\n";
+  std::cout << fmt::format("  {:<24} {:>14} {:>14}   {}\n", "criterion", "arc", "linear", "published threshold");
+  for (const PeakQuantity& q : peak_quantities()) {
+    if (!injury::is_injury_criterion(q.id)) continue;
+    const auto thr = injury::metric_threshold_of(q.id);
+    std::cout << fmt::format("  {:<24} {:>14.{}f} {:>14.{}f}   {}\n", q.text_label, runs[0].result.peaks[q.id].value, q.decimals,
+                             runs[1].result.peaks[q.id].value, q.decimals,
+                             thr ? fmt::format("{} {:g} ({})", thr->what, thr->value, thr->source) : std::string("none in SPEC §14.2"));
+  }
+  std::cout << "  " << injury::metric_caveat() << "\n";
   std::cout << "Model geometry is partly assumed (SPEC §11.1), so agreement is expected in magnitude and trend.\n";
   std::cout << "Outputs: " << o.out << "/{arc,linear}/{timeseries.csv,timeseries.sto,summary.json}\n";
 }

@@ -14,6 +14,7 @@
 namespace ahtsim {
 
 struct Observation;
+class InjuryCriteria;
 
 /// Index of a peak quantity in peak_quantities() (and in every PerPeak).
 enum class PeakId : std::size_t {
@@ -21,8 +22,13 @@ enum class PeakId : std::size_t {
   kAngularAcceleration,  ///< max |α| of the head in ground
   kLinearAcceleration,   ///< max |a| of the head COM in ground
   kContactForce,         ///< max normal force of any contact pair
+  kHic15,                ///< HIC over windows up to 15 ms (SPEC §14.2)
+  kHic36,                ///< HIC over windows up to 36 ms
+  kBric,                 ///< brain injury criterion BrIC
+  kRic36,                ///< rotational injury criterion over windows up to 36 ms
+  kDeltaAngularVelocity, ///< largest change of |ω| over the stated interval
 };
-inline constexpr std::size_t kPeakCount = 4;
+inline constexpr std::size_t kPeakCount = 9;
 
 /// One value per peak quantity, indexed by PeakId, in table order.
 template <class T>
@@ -42,23 +48,29 @@ struct PeakValue {
   double time_s = 0.0;
 };
 
-/// What an engine must evaluate for a quantity: positions and velocities only, or the
-/// head's accelerations too (the chain engine skips those where no peak can be set).
-enum class PeakNeeds { kKinematics, kHeadAccelerations };
+/// What an engine must evaluate for a quantity: positions and velocities only, the head's
+/// accelerations where they could set the peak (the chain engine skips them elsewhere), or
+/// the head's accelerations at every observation in the window (the windowed criteria of
+/// SPEC §14.2 integrate them).
+enum class PeakNeeds { kKinematics, kHeadAccelerations, kHeadAccelerationsEveryStep };
 
 /// One row of the table.
 struct PeakQuantity {
   PeakId id;
   const char* name;       ///< "peak_angular_velocity_rad_per_s": JSON key, CSV header, SQLite column
   const char* time_name;  ///< "peak_angular_velocity_time_s": when it occurred (s)
-  const char* unit;       ///< "rad/s" (ASCII)
+  const char* unit;       ///< "rad/s" (ASCII); "" for a dimensionless criterion
   const char* label;      ///< report label, Unicode: "peak |ω|"
   const char* text_label; ///< terminal label, ASCII: "peak |omega| head"
   int decimals;           ///< printed decimals (terminal and report tables)
   const char* doc;        ///< one line: what it is
   /// How the recorder obtains the instantaneous value whose maximum over the analysis
-  /// window is the peak (magnitudes are ≥ 0).
+  /// window is the peak (magnitudes are ≥ 0); nullptr for a criterion over windows.
   double (*observe)(const Observation& observation);
+  /// For a criterion over windows of the head's history (SPEC §14.2; observe is nullptr):
+  /// its value so far and when it was reached (the end of its window), from the recorder's
+  /// running criteria.
+  PeakValue (*criterion)(const InjuryCriteria& criteria);
   PeakNeeds needs;
   /// The recorder keeps the model's state at the peak (PeakContext) to explain it.
   bool explained;

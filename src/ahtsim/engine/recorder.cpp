@@ -79,7 +79,13 @@ void Recorder::observe(const Observation& o, bool on_grid) {
     }
   }
   if (!in_window(o.time_s)) return;
+  criteria_.add(o);
   for (const PeakQuantity& q : peak_quantities()) {
+    if (!q.observe) {
+      const PeakValue c = q.criterion(criteria_);
+      peaks_[q.id].value = c.value, peaks_[q.id].time_s = c.time_s;
+      continue;
+    }
     const double v = q.observe(o);
     PeakRecord& p = peaks_[q.id];
     if (!(v > p.value)) continue;
@@ -93,8 +99,10 @@ void Recorder::observe(const Observation& o, bool on_grid) {
 }
 
 bool Recorder::could_set_peak(const Observation& estimate, double fraction) const {
-  for (const PeakQuantity& q : peak_quantities())
+  for (const PeakQuantity& q : peak_quantities()) {
+    if (q.needs == PeakNeeds::kHeadAccelerationsEveryStep) return true;
     if (q.needs == PeakNeeds::kHeadAccelerations && q.observe(estimate) >= fraction * peaks_[q.id].value) return true;
+  }
   return false;
 }
 

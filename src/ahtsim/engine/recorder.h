@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ahtsim/engine/engine.h"
+#include "ahtsim/engine/injury_criteria.h"
 
 namespace ahtsim {
 
@@ -51,7 +52,8 @@ class Recorder {
   bool in_window(double t) const;
   /// Whether an instant whose head accelerations are about `estimate`'s could set (or come
   /// within `fraction` of) the peak of a quantity that needs them (PeakNeeds); only the
-  /// head's accelerations of `estimate` are read by those quantities.
+  /// head's accelerations of `estimate` are read by those quantities. Always true when a
+  /// quantity integrates them over windows (PeakNeeds::kHeadAccelerationsEveryStep).
   bool could_set_peak(const Observation& estimate, double fraction) const;
 
  private:
@@ -59,6 +61,7 @@ class Recorder {
   Protocol protocol_;
   TimeSeries series_;
   Peaks peaks_;
+  InjuryCriteria criteria_;  ///< the windowed criteria of SPEC §14.2, over the analysis window
   std::vector<ContactEvent> events_;
   std::vector<int> open_event_;  ///< per pair, index into events_ or -1
   double last_time_s_ = 0.0;

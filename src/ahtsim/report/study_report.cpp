@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "ahtsim/engine/injury_criteria.h"
+#include "ahtsim/injury/metric_thresholds.h"
 #include "ahtsim/report/chart_json.h"
 #include "ahtsim/report/html_page.h"
 #include "ahtsim/study/runner.h"
@@ -34,6 +36,7 @@ json ecdf_points(const study::Ecdf& e) {
 // A unit as the report prints it (Unicode superscripts).
 std::string unit_label(const PeakQuantity& q) {
   std::string u = q.unit;
+  if (u.empty()) return "dimensionless";
   const auto at = u.find("^2");
   if (at != std::string::npos) u.replace(at, 2, "²");
   return u;
@@ -58,7 +61,8 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
   auto block_rows = [&](const std::string& name, const StudySummary::Block& b) {
     std::vector<std::string> row = {name, std::to_string(b.trials), pct(b.alpha_over_sdh), pct(b.omega_over_sdh),
                                     pct(b.in_concussion_region), pct(b.in_sdh_region)};
-    for (const PeakQuantity& q : peak_quantities()) row.push_back(fmt::format("{:.{}f}", b.ecdf[q.id].sorted.back(), q.decimals));
+    for (const PeakQuantity& q : peak_quantities())
+      row.push_back(b.ecdf[q.id].sorted.empty() ? "not recorded" : fmt::format("{:.{}f}", b.ecdf[q.id].sorted.back(), q.decimals));
     rows.push_back(row);
   };
   block_rows("every ok trial", s.all);
@@ -104,16 +108,62 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
 
   // 2. CDFs of every peak quantity, with the scaled thresholds where it has them.
   for (const PeakQuantity& q : peak_quantities()) {
+    if (s.all.ecdf[q.id].sorted.empty()) continue;  // not recorded by an older store's layout
     json ds = json::array({line_dataset("every ok trial", "#1f77b4", ecdf_points(s.all.ecdf[q.id]), false, true)});
-    if (s.within_strength) ds.push_back(line_dataset("within the shaker's strength", "#2ca02c", ecdf_points(s.within_strength->ecdf[q.id]), false, true));
+    if (s.within_strength && !s.within_strength->ecdf[q.id].sorted.empty())
+      ds.push_back(line_dataset("within the shaker's strength", "#2ca02c", ecdf_points(s.within_strength->ecdf[q.id]), false, true));
     const auto thr = study::injury_thresholds_of(q.id, th);
     if (thr) {
       ds.push_back(line_dataset("concussion threshold", "#e69500", vertical(thr->first), true));
       ds.push_back(line_dataset("SDH threshold", "#d62728", vertical(thr->second), true));
     }
+    const auto published = injury::metric_threshold_of(q.id);
+    if (published) ds.push_back(line_dataset(published->what + " " + fmt::format("{:g}", published->value), "#d62728", vertical(published->value), true));
     page.chart({std::string("cdf_") + q.name, "Cumulative distribution of " + std::string(q.label),
-                thr ? "(thesis Figs 6.8, 6.10) with the scaled thresholds." : "(every ok trial, and those within the shaker's strength).",
+                thr ? "(thesis Figs 6.8, 6.10) with the scaled thresholds."
+                : published ? "(every ok trial, and those within the shaker's strength) with the published " + published->what + " (" +
+                                  published->source + "); an adult value, see Injury criteria."
+                            : "(every ok trial, and those within the shaker's strength).",
                 chart_config("scatter", ds, axes(axis_label(q), "probability"))});
+  }
+
+  // 3. The injury criteria of SPEC §14.2 beside their published thresholds.
+  page.heading("Injury criteria");
+  page.caveat(injury::metric_caveat());
+  {
+    std::vector<std::vector<std::string>> criteria;
+    auto criterion_rows = [&](const std::string& trials_name, const StudySummary::Block& b) {
+      for (const PeakQuantity& q : peak_quantities()) {
+        if (!injury::is_injury_criterion(q.id)) continue;
+        const study::Ecdf& e = b.ecdf[q.id];
+        const auto published = injury::metric_threshold_of(q.id);
+        if (e.sorted.empty()) {
+          criteria.push_back({q.label, trials_name, "not recorded", "", "", "", "",
+                              "the store was made by an older ahtsim: re-run the study into a new store for it"});
+          continue;
+        }
+        criteria.push_back({q.label, trials_name, fmt::format("{:.{}f}", e.quantile(0.5), q.decimals),
+                            fmt::format("{:.{}f}", e.quantile(0.95), q.decimals), fmt::format("{:.{}f}", e.sorted.back(), q.decimals),
+                            published ? fmt::format("{:g} ({})", published->value, published->what) : std::string("none in SPEC §14.2"),
+                            published ? pct(b.over_metric_threshold[q.id]) : std::string("–"), q.doc});
+      }
+    };
+    criterion_rows("every ok trial", s.all);
+    if (s.within_strength) criterion_rows(fmt::format("within strength ×{}", s.strength_factor), *s.within_strength);
+    page.table({"criterion", "trials", "median", "95th percentile", "highest", "published threshold", "P(> threshold)", "definition and source"},
+               criteria);
+    std::string sources;
+    for (const PeakQuantity& q : peak_quantities())
+      if (const auto published = injury::metric_threshold_of(q.id))
+        sources += fmt::format("{}{} {:g}: {}", sources.empty() ? "" : "; ", q.label, published->value, published->source);
+    const InjuryCriteriaReference& r = injury_criteria_reference();
+    page.paragraph(escape_html(fmt::format(
+        "Thresholds: {}. HIC uses the head COM's |a| in g ({:g} m/s²) and RIC |α| in rad/s², both integrated by the trapezoid "
+        "rule between the integrator's steps; BrIC's critical values are {:g}, {:g}, {:g} rad/s about its x, y, z axes "
+        "(Takhounts et al. 2013, Stapp Car Crash J 57:243–266), the sagittal ω of the planar models being BrIC's ω_y; the "
+        "change of |ω| is over {:g} ms, an assumed interval (SPEC §14.2 asks for a stated one).",
+        sources, r.gravity_mps2, r.bric_critical_rad_per_s[0], r.bric_critical_rad_per_s[1], r.bric_critical_rad_per_s[2],
+        1e3 * r.delta_angular_velocity_interval_s)));
   }
 
   // 4. Sensitivity factors.
@@ -187,7 +237,8 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
                             c.converged ? "met" : "not met"),
                 chart_config("scatter", ds, axes("trials", "probability at the level"))});
   };
-  for (const PeakQuantity& q : peak_quantities()) trace_chart(std::string("conv_") + q.name, q.label, main.convergence[q.id]);
+  for (const PeakQuantity& q : peak_quantities())
+    if (!main.ecdf[q.id].sorted.empty()) trace_chart(std::string("conv_") + q.name, q.label, main.convergence[q.id]);
   page.paragraph("The thesis's criterion alone is weak evidence: for 3000 independent trials the change between 2500 and 3000 "
                  "trials has a sampling spread of 0.0025–0.004, larger than its 0.002 tolerance; the confidence intervals above "
                  "carry the real uncertainty.");

@@ -63,9 +63,13 @@ class Statement {
 
 // Store layouts: "ahtsim-store/1" named the peaks peak_alpha, peak_omega, … and did not
 // keep the times of the linear-acceleration and contact-force peaks; "ahtsim-store/2"
-// names every output column as docs/vocabulary.md does (engine/outputs.h for the peaks).
-constexpr const char* kFormat = "ahtsim-store/2";
+// names every output column as docs/vocabulary.md does (engine/outputs.h for the peaks);
+// "ahtsim-store/3" adds the injury criteria of SPEC §14.2 (hic15, hic36, bric, ric36,
+// peak_delta_angular_velocity_rad_per_s and their times), which an older store's trials
+// cannot be given without re-running them.
+constexpr const char* kFormat = "ahtsim-store/3";
 constexpr const char* kFormatLayout1 = "ahtsim-store/1";
+constexpr const char* kFormatLayout2 = "ahtsim-store/2";
 
 std::string torque_column(const char* sign, const char* joint) {
   return fmt::format("peak_{}_torque_{}_Nm", sign, joint);
@@ -211,10 +215,11 @@ std::vector<Rename> layout1_renames() {
 }
 
 // The statements that bring an existing store to kFormat (none when it is there already or
-// the file is new). Renamed columns keep their values; a peak's time or an extreme's value
-// that the older layout did not keep is added empty (NULL: read back as not recorded). A
-// trial output that the store lacks cannot be made up: the store is refused, saying how to
-// re-run.
+// the file is new). Renamed columns keep their values; a peak's time, an injury criterion of
+// SPEC §14.2 (layout 3) or an extreme's value that the older layout did not keep is added
+// empty (NULL: read back as not recorded; the summary leaves such a criterion out, saying
+// so). Any other trial output that the store lacks cannot be made up: the store is refused,
+// saying how to re-run.
 std::vector<std::string> upgrade_statements(sqlite3* db, const std::string& path) {
   std::vector<std::string> sql;
   if (table_columns(db, path, "meta").empty()) return sql;  // a new file
@@ -223,7 +228,7 @@ std::vector<std::string> upgrade_statements(sqlite3* db, const std::string& path
     Statement q(db, "SELECT value FROM meta WHERE key = 'format'", path);
     if (q.step()) format = q.text(0);
   }
-  if (format != kFormat && format != kFormatLayout1)
+  if (format != kFormat && format != kFormatLayout1 && format != kFormatLayout2)
     throw Error(path + ": not an ahtsim study store (format '" + format + "', expected '" + kFormat + "')");
   std::map<std::string, std::set<std::string>> columns = {{"trials", table_columns(db, path, "trials")},
                                                           {"extremes", table_columns(db, path, "extremes")}};
@@ -236,13 +241,16 @@ std::vector<std::string> upgrade_statements(sqlite3* db, const std::string& path
     }
     sql.push_back(fmt::format("UPDATE extremes SET metric = '{}' WHERE metric = 'alpha'", peak_quantity(PeakId::kAngularAcceleration).name));
     sql.push_back(fmt::format("UPDATE extremes SET metric = '{}' WHERE metric = 'omega'", peak_quantity(PeakId::kAngularVelocity).name));
-    sql.push_back(fmt::format("UPDATE meta SET value = '{}' WHERE key = 'format'", kFormat));
   }
-  std::set<std::string> times;
-  for (const PeakQuantity& q : peak_quantities()) times.insert(q.time_name);
+  if (format != kFormat) sql.push_back(fmt::format("UPDATE meta SET value = '{}' WHERE key = 'format'", kFormat));
+  std::set<std::string> may_be_empty;
+  for (const PeakQuantity& q : peak_quantities()) {
+    may_be_empty.insert(q.time_name);
+    if (q.criterion) may_be_empty.insert(q.name);
+  }
   for (const auto& c : output_columns()) {
     if (columns["trials"].count(c)) continue;
-    if (!times.count(c))
+    if (!may_be_empty.count(c))
       throw Error(path + ": this study store has no column '" + c + "' (it was made by an older ahtsim, before that output " +
                   "was recorded); re-run the study into a new store: ahtsim study run STUDY.toml --store NEW.sqlite " +
                   "(or delete this store and run again)");

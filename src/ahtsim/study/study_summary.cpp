@@ -21,8 +21,11 @@ StudySummary::Block summarise_block(const std::vector<const TrialResult*>& trial
     b.trial_indices.push_back(t->index);
   }
   for (const PeakQuantity& q : peak_quantities()) {
-    b.ecdf[q.id] = make_ecdf(b.values[q.id]);
-    b.convergence[q.id] = convergence_trace(b.values[q.id]);
+    const auto& v = b.values[q.id];
+    b.unrecorded[q.id] = std::count_if(v.begin(), v.end(), [](double x) { return std::isnan(x); });
+    if (b.unrecorded[q.id] > 0) continue;
+    b.ecdf[q.id] = make_ecdf(v);
+    b.convergence[q.id] = convergence_trace(v);
   }
   // The region rule lives in injury::classify (SPEC §7); here it is only counted.
   const injury::ClassificationCounts n =
@@ -33,13 +36,21 @@ StudySummary::Block summarise_block(const std::vector<const TrialResult*>& trial
   b.omega_over_sdh = clopper_pearson_interval(n.omega_over_sdh, n.trials);
   b.in_concussion_region = clopper_pearson_interval(n.concussion_region, n.trials);
   b.in_sdh_region = clopper_pearson_interval(n.sdh_region, n.trials);
+  for (const PeakQuantity& q : peak_quantities())
+    if (const auto thr = injury::metric_threshold_of(q.id); thr && b.unrecorded[q.id] == 0) {
+      const auto& v = b.values[q.id];
+      const long over = std::count_if(v.begin(), v.end(), [&](double x) { return x > thr->value; });
+      b.over_metric_threshold[q.id] = clopper_pearson_interval(over, b.trials);
+    }
   if (trials.size() >= 2 && inputs > 0) {
     Eigen::MatrixXd X(trials.size(), inputs), Y(trials.size(), kPeakCount);
     for (size_t i = 0; i < trials.size(); ++i) {
       for (size_t j = 0; j < inputs; ++j) X(i, j) = trials[i]->inputs.at(j);
-      for (size_t k = 0; k < kPeakCount; ++k) Y(i, k) = b.values.values[k][i];
+      for (size_t k = 0; k < kPeakCount; ++k) Y(i, k) = b.unrecorded.values[k] > 0 ? 0.0 : b.values.values[k][i];
     }
     b.sensitivity = sensitivity_factors(X, Y);
+    for (size_t k = 0; k < kPeakCount; ++k)
+      if (b.unrecorded.values[k] > 0) b.sensitivity.col(static_cast<Eigen::Index>(k)).setConstant(std::nan(""));
   }
   return b;
 }
@@ -114,8 +125,17 @@ void print_block(std::ostream& out, const StudySummary& s, const StudySummary::B
   };
   for (const PeakQuantity& q : peak_quantities()) {
     const Ecdf& e = b.ecdf[q.id];
-    out << fmt::format("  {} ({}): median {:.{}f}, 95th {:.{}f}, max {:.{}f}\n", q.text_label, q.unit, e.quantile(0.5), q.decimals,
-                       e.quantile(0.95), q.decimals, e.sorted.back(), q.decimals);
+    if (b.unrecorded[q.id] > 0) {
+      out << fmt::format("  {}: not recorded for {} of {} trials (the store was made by an older ahtsim; re-run the study into "
+                         "a new store for it)\n", q.text_label, b.unrecorded[q.id], b.trials);
+      continue;
+    }
+    out << fmt::format("  {}{}: median {:.{}f}, 95th {:.{}f}, max {:.{}f}", q.text_label,
+                       *q.unit ? fmt::format(" ({})", q.unit) : std::string(), e.quantile(0.5), q.decimals, e.quantile(0.95),
+                       q.decimals, e.sorted.back(), q.decimals);
+    if (const auto thr = injury::metric_threshold_of(q.id))
+      out << fmt::format("; P(> {:g}, {}) {}", thr->value, thr->what, pct(b.over_metric_threshold[q.id]));
+    out << "\n";
   }
   out << "  probabilities (estimate, 95 % Clopper–Pearson interval):\n";
   out << "    P(alpha > concussion)    " << pct(b.alpha_over_concussion) << "\n";
@@ -143,7 +163,8 @@ void print_block(std::ostream& out, const StudySummary& s, const StudySummary::B
                                                       : std::string("not checked (needs more than 500 trials)");
   };
   out << "  thesis convergence criterion (Appendix D: CDF levels 3, 10, 18 of 20, N vs N − 500):\n";
-  for (const PeakQuantity& q : peak_quantities()) out << "    " << q.name << ": " << conv(b.convergence[q.id]) << "\n";
+  for (const PeakQuantity& q : peak_quantities())
+    if (b.unrecorded[q.id] == 0) out << "    " << q.name << ": " << conv(b.convergence[q.id]) << "\n";
 }
 
 }  // namespace
@@ -159,6 +180,13 @@ void print_study_summary(std::ostream& out, const StudySummary& s) {
                      th.concussion_omega_rad_per_s, th.sdh_alpha_rad_per_s2, th.sdh_omega_rad_per_s);
   out << "  region rule: " << injury::region_rule() << "\n";
   out << "  " << injury::threshold_caveat() << "\n";
+  out << "injury criteria (SPEC §14.2; engine/injury_criteria.h):";
+  for (const PeakQuantity& q : peak_quantities())
+    if (injury::is_injury_criterion(q.id)) {
+      out << "\n  " << q.name << ": " << q.doc;
+      if (const auto thr = injury::metric_threshold_of(q.id)) out << fmt::format("; {} {:g} ({})", thr->what, thr->value, thr->source);
+    }
+  out << "\n  " << injury::metric_caveat() << "\n";
   out << fmt::format("every ok trial ({}):\n", s.all.trials);
   print_block(out, s, s.all);
   if (s.kinetic_filter) {

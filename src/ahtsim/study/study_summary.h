@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "ahtsim/injury/metric_thresholds.h"
 #include "ahtsim/injury/thresholds.h"
 #include "ahtsim/study/statistics.h"
 #include "ahtsim/study/store.h"
@@ -30,11 +31,18 @@ struct StudySummary {
   struct Block {
     long trials = 0;
     PerPeak<std::vector<double>> values;  ///< per peak quantity (engine/outputs.h), in trial order
+    /// Trials whose store did not record the quantity (an injury criterion of SPEC §14.2 in
+    /// a store upgraded from an older layout). Where any is missing, the quantity's ECDF and
+    /// convergence trace are left empty and its sensitivity column NaN.
+    PerPeak<long> unrecorded;
     PerPeak<Ecdf> ecdf;
     PerPeak<ConvergenceTrace> convergence;
     /// injury::classify() of every trial against the thresholds, as proportions.
     Proportion alpha_over_concussion, omega_over_concussion, alpha_over_sdh, omega_over_sdh;
     Proportion in_concussion_region, in_sdh_region;
+    /// P(criterion > its published threshold) for the criteria of SPEC §14.2 that have one
+    /// (injury::metric_threshold_of); zero trials elsewhere.
+    PerPeak<Proportion> over_metric_threshold;
     Eigen::MatrixXd sensitivity;  ///< |ρ|, inputs × peak quantities (table order)
     std::vector<long> trial_indices;
   };

@@ -6,7 +6,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "ahtsim/engine/injury_criteria.h"
 #include "ahtsim/error.h"
+#include "ahtsim/injury/metric_thresholds.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/base_motion_csv.h"
 #include "ahtsim/io/base_motion_storage.h"
@@ -133,6 +135,25 @@ std::string format_summary_json(const SimulateRun& run) {
     j[q.name] = p.value;
     j[q.time_name] = p.time_s;
     if (q.explained) j[std::string("at_") + q.name] = context(p.at);
+  }
+  {
+    // What the injury criteria of SPEC §14.2 mean: their constants, sources and thresholds.
+    const InjuryCriteriaReference& ic = injury_criteria_reference();
+    json thresholds = json::object();
+    for (const PeakQuantity& q : peak_quantities())
+      if (const auto thr = injury::metric_threshold_of(q.id))
+        thresholds[q.name] = {{"value", thr->value}, {"what", thr->what}, {"source", thr->source}};
+    j["injury_criteria"] = {
+        {"gravity_mps2", ic.gravity_mps2}, {"exponent", ic.exponent},
+        {"hic15_window_s", ic.hic15_window_s}, {"hic36_window_s", ic.hic36_window_s}, {"ric36_window_s", ic.ric36_window_s},
+        {"bric_critical_rad_per_s", ic.bric_critical_rad_per_s},
+        {"delta_angular_velocity_interval_s", ic.delta_angular_velocity_interval_s},
+        {"sources", "SPEC §14.2: HIC NHTSA; BrIC critical values Takhounts et al. 2013, Stapp Car Crash J 57:243-266; "
+                    "RIC Kimpara & Iwamoto 2012; the change of |omega| over an [assumption] interval"},
+        {"integration", "|a|/g and |alpha| piecewise linear (trapezoid) between the integrator's steps and output times"},
+        {"times", "each *_time_s is the end of the window that sets the criterion (BrIC: when a component last rose)"},
+        {"thresholds", thresholds},
+        {"caveat", injury::metric_caveat()}};
   }
   j["accuracy"] = r.stats.accuracy;
   j["steps"] = r.stats.steps_taken;

@@ -40,6 +40,8 @@ struct RunComparison {
   double omega_peak_rel = 0, alpha_peak_rel = 0, force_peak_rel = 0;
   double force_peak_N = 0;
   double linear_peak_rel = 0, imu_accel_diff_rel = 0;
+  // The injury criteria of SPEC §14.2 (HIC15, HIC36, BrIC, RIC36, Δω): relative difference each.
+  std::vector<std::pair<PeakId, double>> criteria_rel;
   int events_chain = 0, events_simbody = 0;
   // Significant contact events (peak force > 1 % of the run's largest): matched in order.
   int significant_chain = 0, significant_simbody = 0;
@@ -77,6 +79,8 @@ RunComparison compare_runs(const Model& m, const RunResult& c, const RunResult& 
       rel(c.peaks[PeakId::kAngularAcceleration].value, s.peaks[PeakId::kAngularAcceleration].value);
   r.force_peak_N = s.peaks[PeakId::kContactForce].value;
   r.linear_peak_rel = rel(c.peaks[PeakId::kLinearAcceleration].value, s.peaks[PeakId::kLinearAcceleration].value);
+  for (const PeakQuantity& q : peak_quantities())
+    if (q.criterion) r.criteria_rel.push_back({q.id, rel(c.peaks[q.id].value, s.peaks[q.id].value)});
   r.events_chain = static_cast<int>(c.contact_events.size());
   r.events_simbody = static_cast<int>(s.contact_events.size());
   const auto ec = significant_events(c, s.peaks[PeakId::kContactForce].value),
@@ -114,6 +118,10 @@ void print(const char* what, const RunComparison& r, const RunResult& c, const R
       r.force_peak_rel, r.force_peak_N, r.linear_peak_rel, r.imu_accel_diff_rel, r.events_chain,
       r.events_simbody, r.significant_chain, r.significant_simbody, r.event_start_diff_s,
       r.event_peak_rel, c.stats.wall_time_s, s.stats.wall_time_s);
+  std::printf("[ %s ] criteria (chain / simbody, relative difference):", what);
+  for (const auto& [id, d] : r.criteria_rel)
+    std::printf(" %s %.6g / %.6g (%.2e)", peak_quantity(id).name, c.peaks[id].value, s.peaks[id].value, d);
+  std::printf("\n");
 }
 
 // Tolerances. Both engines solve the same equations (tests/engine/chain/
@@ -144,6 +152,7 @@ void expect_agree(const RunComparison& r, const std::string& what, bool contact)
   EXPECT_LT(r.omega_peak_rel, kPeakTol) << what;
   EXPECT_LT(r.alpha_peak_rel, kPeakTol) << what;
   EXPECT_LT(r.linear_peak_rel, kPeakTol) << what;
+  for (const auto& [id, d] : r.criteria_rel) EXPECT_LT(d, kPeakTol) << what << " " << peak_quantity(id).name;
   EXPECT_LT(r.imu_accel_diff_rel, kImuGridTol) << what;
   if (contact) {
     EXPECT_LT(r.force_peak_rel, kPeakTol) << what;

@@ -139,7 +139,9 @@ void observe(const ChainModel& c, ChainOde& ode, double t, const double* y, Obse
 // - the exact forward dynamics is evaluated only when a peak quantity that needs the head's
 //   accelerations (|α|, |a|; PeakNeeds in engine/outputs.h) at y* comes within
 //   kScreenMargin of its running peak (a miss would need y*'s estimate to be 25 % low,
-//   where CVODE's error and convergence tests bound y_n − y* by a few times the tolerance);
+//   where CVODE's error and convergence tests bound y_n − y* by a few times the tolerance),
+//   and always inside the analysis window while a quantity integrates them over windows
+//   (HIC, RIC of SPEC §14.2: PeakNeeds::kHeadAccelerationsEveryStep, Recorder::could_set_peak);
 // - the contact forces at y_n are known to be zero without evaluating them when every
 //   pair's depth at y* plus the most the actual y_n − y* can move its surfaces is negative
 //   (pairs_certainly_apart: a rigorous bound, not an estimate);

@@ -1,0 +1,130 @@
+// Sliding-window maxima of an irregularly sampled signal (SPEC §14.2); see window_metrics.h.
+#include "ahtsim/numerics/window_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "ahtsim/error.h"
+
+namespace ahtsim {
+namespace {
+
+void require_positive(double v, const char* what, const char* name) {
+  if (!std::isfinite(v) || !(v > 0)) throw Error(fmt::format("{}: {} = {:g}: must be a positive finite number", what, name, v));
+}
+
+void require_time(double t, double last, bool has_last, const char* what) {
+  if (!std::isfinite(t)) throw Error(fmt::format("{}: sample time {:g} s is not finite", what, t));
+  if (has_last && t < last)
+    throw Error(fmt::format("{}: sample time {:g} s is before the previous sample's {:g} s (times must not decrease)", what, t, last));
+}
+
+// Index k of the step [t_k, t_{k+1}] of `samples` that holds t (t_0 ≤ t ≤ t_back).
+template <class Samples>
+size_t step_holding(const Samples& samples, double t) {
+  auto it = std::upper_bound(samples.begin(), samples.end(), t, [](double x, const auto& s) { return x < s.t; });
+  const size_t k = static_cast<size_t>(it - samples.begin());
+  return k == 0 ? 0 : std::min(k - 1, samples.size() - 2);
+}
+
+}  // namespace
+
+SlidingWindowPowerMaximum::SlidingWindowPowerMaximum(double window_s, double exponent, double scale)
+    : window_s_(window_s), exponent_(exponent), scale_(scale) {
+  const char* what = "sliding-window criterion";
+  require_positive(window_s, what, "window (s)");
+  require_positive(scale, what, "scale");
+  if (!std::isfinite(exponent) || !(exponent > 1)) throw Error(fmt::format("{}: exponent = {:g}: must be above 1", what, exponent));
+}
+
+double SlidingWindowPowerMaximum::integral_at(double t) const {
+  const size_t k = step_holding(kept_, t);
+  const Sample& a = kept_[k];
+  const Sample& b = kept_[k + 1];
+  const double h = b.t - a.t, tau = t - a.t;
+  if (!(h > 0)) return a.integral;
+  const double x = a.x + (b.x - a.x) * (tau / h);  // the linear interpolant at t
+  return a.integral + 0.5 * (a.x + x) * tau;
+}
+
+void SlidingWindowPowerMaximum::consider(double t1, double i1, double t2, double i2) {
+  const double d = t2 - t1;
+  if (!(d > 0)) return;
+  const double mean = (i2 - i1) / d;
+  if (!(mean > 0)) return;
+  const double v = d * std::pow(mean, exponent_);
+  if (v > best_.value) best_ = {v, t1, t2};
+}
+
+void SlidingWindowPowerMaximum::add(double t, double value) {
+  const char* what = "sliding-window criterion";
+  require_time(t, kept_.empty() ? 0.0 : kept_.back().t, !kept_.empty(), what);
+  if (!std::isfinite(value) || value < 0)
+    throw Error(fmt::format("{}: value {:g} at t = {:g} s: must be a finite magnitude (>= 0)", what, value, t));
+  const double x = value * scale_;
+  if (kept_.empty()) {
+    kept_.push_back({t, x, 0.0});
+    return;
+  }
+  const double t_prev = kept_.back().t;
+  const double integral = kept_.back().integral + 0.5 * (kept_.back().x + x) * (t - t_prev);  // trapezoid
+  kept_.push_back({t, x, integral});
+  const size_t n = kept_.size() - 1;
+  // Windows that end at this sample: from every earlier sample within w, and of length w
+  // from a point inside a step.
+  for (size_t i = 0; i < n; ++i)
+    if (t - kept_[i].t <= window_s_) consider(kept_[i].t, kept_[i].integral, t, integral);
+  const double start = t - window_s_;
+  if (start > kept_.front().t) consider(start, integral_at(start), t, integral);
+  // Windows of length w from a sample to a point inside the new step (t_prev, t).
+  for (size_t i = 0; i < n; ++i) {
+    const double end = kept_[i].t + window_s_;
+    if (end > t_prev && end < t) consider(kept_[i].t, kept_[i].integral, end, integral_at(end));
+  }
+  // Keep the samples a later window can reach, and the one before them (interpolation).
+  while (kept_.size() >= 2 && kept_[1].t <= t - window_s_) kept_.pop_front();
+}
+
+SlidingWindowChangeMaximum::SlidingWindowChangeMaximum(double interval_s) : interval_s_(interval_s) {
+  require_positive(interval_s, "largest change over an interval", "interval (s)");
+}
+
+double SlidingWindowChangeMaximum::value_at(double t) const {
+  const size_t k = step_holding(kept_, t);
+  const Sample& a = kept_[k];
+  const Sample& b = kept_[k + 1];
+  const double h = b.t - a.t;
+  if (!(h > 0)) return a.x;
+  return a.x + (b.x - a.x) * ((t - a.t) / h);
+}
+
+void SlidingWindowChangeMaximum::consider(double t1, double x1, double t2, double x2) {
+  const double v = std::abs(x2 - x1);
+  if (t2 > t1 && v > best_.value) best_ = {v, t1, t2};
+}
+
+void SlidingWindowChangeMaximum::add(double t, double x) {
+  const char* what = "largest change over an interval";
+  require_time(t, kept_.empty() ? 0.0 : kept_.back().t, !kept_.empty(), what);
+  if (!std::isfinite(x)) throw Error(fmt::format("{}: value {:g} at t = {:g} s is not finite", what, x, t));
+  if (kept_.empty()) {
+    kept_.push_back({t, x});
+    return;
+  }
+  const double t_prev = kept_.back().t;
+  kept_.push_back({t, x});
+  const size_t n = kept_.size() - 1;
+  for (size_t i = 0; i < n; ++i)
+    if (t - kept_[i].t <= interval_s_) consider(kept_[i].t, kept_[i].x, t, x);
+  const double start = t - interval_s_;
+  if (start > kept_.front().t) consider(start, value_at(start), t, x);
+  for (size_t i = 0; i < n; ++i) {
+    const double end = kept_[i].t + interval_s_;
+    if (end > t_prev && end < t) consider(kept_[i].t, kept_[i].x, end, value_at(end));
+  }
+  while (kept_.size() >= 2 && kept_[1].t <= t - interval_s_) kept_.pop_front();
+}
+
+}  // namespace ahtsim

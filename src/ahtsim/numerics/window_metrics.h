@@ -1,0 +1,76 @@
+#pragma once
+// Running maxima over sliding windows of an irregularly sampled signal, computed online
+// (one sample at a time, no stored series beyond the samples inside one window): the
+// windowed-average power of the head injury criterion family and the largest change of a
+// signal over an interval (SPEC §14.2). Both treat the signal as piecewise linear between
+// samples (the integrator's step ends), and both evaluate the same candidate windows:
+//   - every pair of samples t_i < t_j with t_j − t_i ≤ w;
+//   - every window of length exactly w with one end at a sample and the other between two
+//     samples (the interpolant there), so that a window limit that falls between steps
+//     still counts.
+// Per sample the cost is the number of samples inside the window: O(n·w/h) in all.
+#include <cstddef>
+#include <deque>
+
+namespace ahtsim {
+
+/// One window [start_s, end_s] and the criterion's value over it.
+struct WindowMaximum {
+  double value = 0.0;
+  double start_s = 0.0;
+  double end_s = 0.0;
+};
+
+/// max over windows t₁ < t₂, t₂ − t₁ ≤ w, of (t₂ − t₁)·[(1/(t₂ − t₁)) ∫ x dt]^p with x ≥ 0
+/// the signal scaled by `scale` (HIC_w: x = |a|/g, p = 2.5; RIC_w: x = |α|, p = 2.5; SPEC
+/// §14.2). The integral is the trapezoid rule between samples, i.e. exact for the piecewise
+/// linear interpolant; between a sample and a point inside a step (the windows of length w)
+/// it is the integral of that interpolant (a quadratic in the step's fraction). The
+/// criterion's maximum over continuous t₁, t₂ lies within O(h²) of this one.
+class SlidingWindowPowerMaximum {
+ public:
+  /// window_s > 0, exponent > 1, scale > 0; throws ahtsim::Error otherwise.
+  SlidingWindowPowerMaximum(double window_s, double exponent, double scale = 1.0);
+  /// Adds a sample; times must not decrease (an equal time is a jump of the interpolant), and
+  /// value must be finite and ≥ 0 (a magnitude). Throws ahtsim::Error otherwise.
+  void add(double time_s, double value);
+  /// The largest value so far (0 with fewer than two samples).
+  const WindowMaximum& maximum() const { return best_; }
+  double window_s() const { return window_s_; }
+
+ private:
+  struct Sample {
+    double t, x, integral;  ///< time, scaled value, ∫ x from the first sample to t
+  };
+  double integral_at(double t) const;  ///< ∫ x up to t, t within the kept samples
+  void consider(double t1, double i1, double t2, double i2);
+  double window_s_, exponent_, scale_;
+  std::deque<Sample> kept_;  ///< samples with t ≥ latest − w, and the one before them
+  WindowMaximum best_;
+};
+
+/// max over t₁ < t₂, t₂ − t₁ ≤ L, of |x(t₂) − x(t₁)| for the piecewise linear interpolant of
+/// the samples (Δω of SPEC §14.2 with x = |ω|). Because x(t₂) − x(t₁) is linear on each
+/// pair of steps, its maximum over continuous t₁, t₂ is attained at one of the candidate
+/// windows above: the result is exact for the interpolant.
+class SlidingWindowChangeMaximum {
+ public:
+  /// interval_s > 0; throws ahtsim::Error otherwise.
+  explicit SlidingWindowChangeMaximum(double interval_s);
+  /// As SlidingWindowPowerMaximum::add, but any finite value.
+  void add(double time_s, double value);
+  const WindowMaximum& maximum() const { return best_; }
+  double interval_s() const { return interval_s_; }
+
+ private:
+  struct Sample {
+    double t, x;
+  };
+  double value_at(double t) const;
+  void consider(double t1, double x1, double t2, double x2);
+  double interval_s_;
+  std::deque<Sample> kept_;
+  WindowMaximum best_;
+};
+
+}  // namespace ahtsim
