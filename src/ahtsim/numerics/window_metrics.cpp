@@ -73,13 +73,24 @@ void SlidingWindowPowerMaximum::add(double t, double value) {
   kept_.push_back({t, x, integral});
   const size_t n = kept_.size() - 1;
   // Windows that end at this sample: from every earlier sample within w, and of length w
-  // from a point inside a step.
-  for (size_t i = 0; i < n; ++i)
-    if (t - kept_[i].t <= window_s_) consider(kept_[i].t, kept_[i].integral, t, integral);
+  // from a point inside a step. With HIC's and RIC's exponent 2.5 a window beats the best
+  // B only if ΔI⁵ > B²·d³ (v = ΔI^2.5 / d^1.5 squared): products only, pow for a new best.
+  const bool hic_exponent = exponent_ == 2.5;
+  const double best_squared = best_.value * best_.value;
+  for (auto it = kept_.begin(), last = kept_.end() - 1; it != last; ++it) {
+    const double d = t - it->t;
+    if (!(d <= window_s_)) continue;
+    if (hic_exponent) {
+      const double di = integral - it->integral, di2 = di * di;
+      if (!(di > 0) || !(di2 * di2 * di > best_squared * d * d * d)) continue;
+    }
+    consider(it->t, it->integral, t, integral);
+  }
   const double start = t - window_s_;
   if (start > kept_.front().t) consider(start, integral_at(start), t, integral);
-  // Windows of length w from a sample to a point inside the new step (t_prev, t).
-  for (size_t i = 0; i < n; ++i) {
+  // Windows of length w from a sample to a point inside the new step (t_prev, t): the
+  // samples in (t_prev − w, t − w), at the front of the kept ones.
+  for (size_t i = 0; i < n && kept_[i].t < start; ++i) {
     const double end = kept_[i].t + window_s_;
     if (end > t_prev && end < t) consider(kept_[i].t, kept_[i].integral, end, integral_at(end));
   }
@@ -116,11 +127,11 @@ void SlidingWindowChangeMaximum::add(double t, double x) {
   const double t_prev = kept_.back().t;
   kept_.push_back({t, x});
   const size_t n = kept_.size() - 1;
-  for (size_t i = 0; i < n; ++i)
-    if (t - kept_[i].t <= interval_s_) consider(kept_[i].t, kept_[i].x, t, x);
+  for (auto it = kept_.begin(), last = kept_.end() - 1; it != last; ++it)
+    if (t - it->t <= interval_s_ && std::abs(x - it->x) > best_.value) consider(it->t, it->x, t, x);
   const double start = t - interval_s_;
   if (start > kept_.front().t) consider(start, value_at(start), t, x);
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = 0; i < n && kept_[i].t < start; ++i) {
     const double end = kept_[i].t + interval_s_;
     if (end > t_prev && end < t) consider(kept_[i].t, kept_[i].x, end, value_at(end));
   }
