@@ -164,6 +164,14 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
         "change of |ω| is over {:g} ms, an assumed interval (SPEC §14.2 asks for a stated one).",
         sources, r.gravity_mps2, r.bric_critical_rad_per_s[0], r.bric_critical_rad_per_s[1], r.bric_critical_rad_per_s[2],
         1e3 * r.delta_angular_velocity_interval_s)));
+    if (s.extremes_checked > 0) {
+      std::string changes;
+      for (const PeakQuantity& q : peak_quantities())
+        if (injury::is_injury_criterion(q.id))
+          changes += fmt::format("{}{} {:.3f} %", changes.empty() ? "" : ", ", q.label, 100 * s.extremes_max_change[q.id]);
+      page.paragraph(escape_html(fmt::format("On the {} extreme trials re-simulated at a tenfold tighter accuracy (see Convergence) "
+                                             "the criteria changed by at most: {}.", s.extremes_checked, changes)));
+    }
   }
 
   // 4. Sensitivity factors.

@@ -105,8 +105,11 @@ StudySummary summarise_store(const Store& store) {
     const TrialResult* t = by_index.count(e.trial) ? by_index[e.trial] : nullptr;
     if (!t) continue;
     ++s.extremes_checked;
-    for (const PeakId id : kExtremeMetrics)
-      s.extremes_max_change[id] = std::max(s.extremes_max_change[id], std::abs(e.peaks[id] / t->peaks[id].value - 1));
+    // Every quantity the re-simulation recorded (the criteria too, where both runs have them).
+    for (const PeakQuantity& q : peak_quantities()) {
+      const double change = std::abs(e.peaks[q.id] / t->peaks[q.id].value - 1);
+      if (std::isfinite(change)) s.extremes_max_change[q.id] = std::max(s.extremes_max_change[q.id], change);
+    }
   }
   return s;
 }
@@ -203,6 +206,10 @@ void print_study_summary(std::ostream& out, const StudySummary& s) {
       worst = std::max(worst, s.extremes_max_change[id]);
     }
     out << (worst > 0.01 ? "  — ABOVE 1 %: tighten the study's accuracy\n" : "\n");
+    out << "  on the same trials, the injury criteria changed by at most";
+    for (const PeakQuantity& q : peak_quantities())
+      if (injury::is_injury_criterion(q.id)) out << fmt::format(" {} {:.3f} %", q.name, 100 * s.extremes_max_change[q.id]);
+    out << "\n";
   }
 }
 

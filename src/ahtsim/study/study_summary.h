@@ -49,7 +49,8 @@ struct StudySummary {
   Block all;                    ///< every ok trial (without the filter: design d)
   std::optional<Block> within_strength;  ///< with the kinetic filter (design e), when on and any trial passes
   long extremes_checked = 0;
-  /// Per peak quantity of kExtremeMetrics (study/runner.h): the largest relative change
+  /// Per peak quantity (those of kExtremeMetrics, study/runner.h, choose the trials; every
+  /// quantity recorded by both runs is compared): the largest relative change
   /// |tight − nominal| / nominal over the re-simulated extremes.
   PerPeak<double> extremes_max_change;
   std::vector<std::string> failure_examples;  ///< a few reasons, for the user

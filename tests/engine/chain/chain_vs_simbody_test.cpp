@@ -42,6 +42,7 @@ struct RunComparison {
   double linear_peak_rel = 0, imu_accel_diff_rel = 0;
   // The injury criteria of SPEC §14.2 (HIC15, HIC36, BrIC, RIC36, Δω): relative difference each.
   std::vector<std::pair<PeakId, double>> criteria_rel;
+  double delta_omega_diff = 0;  ///< |Δω_chain − Δω_simbody| (rad/s)
   int events_chain = 0, events_simbody = 0;
   // Significant contact events (peak force > 1 % of the run's largest): matched in order.
   int significant_chain = 0, significant_simbody = 0;
@@ -81,6 +82,7 @@ RunComparison compare_runs(const Model& m, const RunResult& c, const RunResult& 
   r.linear_peak_rel = rel(c.peaks[PeakId::kLinearAcceleration].value, s.peaks[PeakId::kLinearAcceleration].value);
   for (const PeakQuantity& q : peak_quantities())
     if (q.criterion) r.criteria_rel.push_back({q.id, rel(c.peaks[q.id].value, s.peaks[q.id].value)});
+  r.delta_omega_diff = std::abs(c.peaks[PeakId::kDeltaAngularVelocity].value - s.peaks[PeakId::kDeltaAngularVelocity].value);
   r.events_chain = static_cast<int>(c.contact_events.size());
   r.events_simbody = static_cast<int>(s.contact_events.size());
   const auto ec = significant_events(c, s.peaks[PeakId::kContactForce].value),
@@ -152,7 +154,15 @@ void expect_agree(const RunComparison& r, const std::string& what, bool contact)
   EXPECT_LT(r.omega_peak_rel, kPeakTol) << what;
   EXPECT_LT(r.alpha_peak_rel, kPeakTol) << what;
   EXPECT_LT(r.linear_peak_rel, kPeakTol) << what;
-  for (const auto& [id, d] : r.criteria_rel) EXPECT_LT(d, kPeakTol) << what << " " << peak_quantity(id).name;
+  // HIC, RIC (integrals) and BrIC (peaks) agree as peaks do (measured worst 4.3e-4 over
+  // these runs). Δω takes |ω| at a window end inside a step from the linear interpolant
+  // between step ends, whose error (≈ h²/8 · |dα/dt|, largest around impacts) depends on
+  // where each engine's steps fall: measured worst 0.19 rad/s (0.9 % of Δω, newborn linear
+  // shake) where ω on the grid differs by 0.028 rad/s. Bound: kOmegaGridTol of peak |ω| at
+  // each of the window's two ends.
+  for (const auto& [id, d] : r.criteria_rel)
+    if (id != PeakId::kDeltaAngularVelocity) EXPECT_LT(d, kPeakTol) << what << " " << peak_quantity(id).name;
+  EXPECT_LT(r.delta_omega_diff, 2 * kOmegaGridTol * r.peak_omega) << what;
   EXPECT_LT(r.imu_accel_diff_rel, kImuGridTol) << what;
   if (contact) {
     EXPECT_LT(r.force_peak_rel, kPeakTol) << what;
