@@ -24,9 +24,13 @@ void require_time(double t, double last, bool has_last, const char* what) {
 // Index k of the step [t_k, t_{k+1}] of `samples` that holds t (t_0 ≤ t ≤ t_back).
 template <class Samples>
 size_t step_holding(const Samples& samples, double t) {
-  auto it = std::upper_bound(samples.begin(), samples.end(), t, [](double x, const auto& s) { return x < s.t; });
-  const size_t k = static_cast<size_t>(it - samples.begin());
-  return k == 0 ? 0 : std::min(k - 1, samples.size() - 2);
+  size_t lo = 0, hi = samples.size();  // the first sample later than t, by bisection
+  while (lo < hi) {
+    const size_t mid = lo + (hi - lo) / 2;
+    if (t < samples[mid].t) hi = mid;
+    else lo = mid + 1;
+  }
+  return lo == 0 ? 0 : std::min(lo - 1, samples.size() - 2);
 }
 
 }  // namespace
@@ -77,14 +81,15 @@ void SlidingWindowPowerMaximum::add(double t, double value) {
   // B only if ΔI⁵ > B²·d³ (v = ΔI^2.5 / d^1.5 squared): products only, pow for a new best.
   const bool hic_exponent = exponent_ == 2.5;
   const double best_squared = best_.value * best_.value;
-  for (auto it = kept_.begin(), last = kept_.end() - 1; it != last; ++it) {
-    const double d = t - it->t;
+  for (size_t i = 0; i < n; ++i) {
+    const Sample& k = kept_[i];
+    const double d = t - k.t;
     if (!(d <= window_s_)) continue;
     if (hic_exponent) {
-      const double di = integral - it->integral, di2 = di * di;
+      const double di = integral - k.integral, di2 = di * di;
       if (!(di > 0) || !(di2 * di2 * di > best_squared * d * d * d)) continue;
     }
-    consider(it->t, it->integral, t, integral);
+    consider(k.t, k.integral, t, integral);
   }
   const double start = t - window_s_;
   if (start > kept_.front().t) consider(start, integral_at(start), t, integral);
@@ -127,8 +132,10 @@ void SlidingWindowChangeMaximum::add(double t, double x) {
   const double t_prev = kept_.back().t;
   kept_.push_back({t, x});
   const size_t n = kept_.size() - 1;
-  for (auto it = kept_.begin(), last = kept_.end() - 1; it != last; ++it)
-    if (t - it->t <= interval_s_ && std::abs(x - it->x) > best_.value) consider(it->t, it->x, t, x);
+  for (size_t i = 0; i < n; ++i) {
+    const Sample& k = kept_[i];
+    if (t - k.t <= interval_s_ && std::abs(x - k.x) > best_.value) consider(k.t, k.x, t, x);
+  }
   const double start = t - interval_s_;
   if (start > kept_.front().t) consider(start, value_at(start), t, x);
   for (size_t i = 0; i < n && kept_[i].t < start; ++i) {

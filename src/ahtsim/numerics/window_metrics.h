@@ -8,11 +8,39 @@
 //   - every window of length exactly w with one end at a sample and the other between two
 //     samples (the interpolant there), so that a window limit that falls between steps
 //     still counts.
-// Per sample the cost is the number of samples inside the window: O(n·w/h) in all.
+// Per sample the cost is the number of samples inside the window: O(n·w/h) in all; the
+// samples kept are those of one window (SampleRing).
 #include <cstddef>
-#include <deque>
+#include <vector>
 
 namespace ahtsim {
+
+/// The samples inside one window, oldest first: a ring over a vector whose capacity (a power
+/// of two) only grows, so that a run allocates only until its densest window is held (the
+/// engines' integration loops allocate nothing per step).
+template <class T>
+class SampleRing {
+ public:
+  size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  T& operator[](size_t i) { return data_[(head_ + i) & (data_.size() - 1)]; }
+  const T& operator[](size_t i) const { return data_[(head_ + i) & (data_.size() - 1)]; }
+  const T& front() const { return (*this)[0]; }
+  const T& back() const { return (*this)[size_ - 1]; }
+  void pop_front() { head_ = (head_ + 1) & (data_.size() - 1), --size_; }
+  void push_back(const T& x) {
+    if (size_ == data_.size()) {
+      std::vector<T> grown(data_.empty() ? 64 : 2 * data_.size());
+      for (size_t i = 0; i < size_; ++i) grown[i] = (*this)[i];
+      data_.swap(grown), head_ = 0;
+    }
+    data_[(head_ + size_) & (data_.size() - 1)] = x, ++size_;
+  }
+
+ private:
+  std::vector<T> data_;
+  size_t head_ = 0, size_ = 0;
+};
 
 /// One window [start_s, end_s] and the criterion's value over it.
 struct WindowMaximum {
@@ -45,7 +73,7 @@ class SlidingWindowPowerMaximum {
   double integral_at(double t) const;  ///< ∫ x up to t, t within the kept samples
   void consider(double t1, double i1, double t2, double i2);
   double window_s_, exponent_, scale_;
-  std::deque<Sample> kept_;  ///< samples with t ≥ latest − w, and the one before them
+  SampleRing<Sample> kept_;  ///< samples with t ≥ latest − w, and the one before them
   WindowMaximum best_;
 };
 
@@ -69,7 +97,7 @@ class SlidingWindowChangeMaximum {
   double value_at(double t) const;
   void consider(double t1, double x1, double t2, double x2);
   double interval_s_;
-  std::deque<Sample> kept_;
+  SampleRing<Sample> kept_;
   WindowMaximum best_;
 };
 
