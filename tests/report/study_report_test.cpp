@@ -14,7 +14,9 @@
 
 #include <gtest/gtest.h>
 
+#include "ahtsim/injury/metric_thresholds.h"
 #include "ahtsim/io/model_file.h"
+#include "ahtsim/report/html_page.h"
 #include "ahtsim/io/study_file.h"
 #include "ahtsim/study/runner.h"
 #include "support/headless_chromium.h"
@@ -56,6 +58,13 @@ TEST(StudyReport, SaysItsCaveatFirstAndRendersInHeadlessChromiumWithEveryChartDr
   EXPECT_EQ(html.find("http://"), std::string::npos);   // self-contained: nothing to fetch
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
   EXPECT_EQ(html.find("https://cdn"), std::string::npos);
+  // The injury criteria of SPEC §14.2 in their own section, with the adult caveat and the
+  // published thresholds beside them.
+  const size_t criteria = html.find("<h2>Injury criteria</h2>");
+  ASSERT_NE(criteria, std::string::npos);
+  EXPECT_NE(html.find(escape_html(injury::metric_caveat()), criteria), std::string::npos);
+  EXPECT_NE(html.find("700 (adult limit)", criteria), std::string::npos);
+  EXPECT_NE(html.find("1000 (adult limit)", criteria), std::string::npos);
   const fs::path page = dir / "report.html";
   std::ofstream(page) << html;
   AHTSIM_REQUIRE_CHROMIUM_OR_SKIP();
