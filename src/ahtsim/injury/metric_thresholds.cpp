@@ -9,10 +9,7 @@ std::optional<MetricThreshold> metric_threshold_of(PeakId id, const MetricThresh
   return std::nullopt;
 }
 
-bool is_injury_criterion(PeakId id) {
-  return id == PeakId::kHic15 || id == PeakId::kHic36 || id == PeakId::kBric || id == PeakId::kRic36 ||
-         id == PeakId::kDeltaAngularVelocity;
-}
+bool is_injury_criterion(PeakId id) { return peak_quantity(id).criterion != nullptr; }
 
 const char* metric_caveat() {
   return "HIC15, HIC36, BrIC, RIC36 and the change of |omega| were developed for adults and crash dummies, not for infants; "

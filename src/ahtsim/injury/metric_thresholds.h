@@ -35,8 +35,8 @@ struct MetricThresholdReference {
 /// The threshold of a criterion, or nullopt (peak quantities of SPEC §6, RIC, Δω).
 std::optional<MetricThreshold> metric_threshold_of(PeakId id, const MetricThresholdReference& reference = {});
 
-/// Whether a quantity is one of the criteria of SPEC §14.2 (computed over windows or from
-/// the per-axis peaks), as opposed to the peaks of SPEC §6.
+/// Whether a quantity is one of the criteria of SPEC §14.2 (a row of the peak table that the
+/// recorder's InjuryCriteria computes), as opposed to the peaks of SPEC §6.
 bool is_injury_criterion(PeakId id);
 
 /// The caveat every output that shows these criteria must carry (SPEC §14.2).
