@@ -1,4 +1,4 @@
-// Study stores of the older layout ("ahtsim-store/1": peak_alpha, peak_omega, …), written
+// Study stores of the older layouts ("ahtsim-store/1": peak_alpha, peak_omega, …; "/2": without the injury criteria), written
 // here by SQL as that layout had them: opening one upgrades it in place to the names of
 // docs/vocabulary.md with every value kept (the injury criteria of layout 3 added empty),
 // and a store lacking an output is refused with how to re-run, untouched.
@@ -136,6 +136,33 @@ TEST_F(StoreLayout, Layout1IsUpgradedInPlaceKeepingEveryValue) {
   EXPECT_NE(printed.str().find("HIC15 head COM: not recorded for 2 of 2 trials"), std::string::npos) << printed.str();
   // Opening again finds nothing to do.
   EXPECT_EQ(Store::open_read_only(p).trials().size(), 2u);
+}
+
+TEST_F(StoreLayout, Layout2GetsTheInjuryCriteriaEmpty) {
+  // A layout-2 store: layout 1 upgraded, then without the columns layout 3 added.
+  const std::string p = path("layout2.sqlite");
+  write_layout1_store(p);
+  Store::open_read_only(p);
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(p.c_str(), &db), SQLITE_OK);
+    for (const PeakQuantity& q : peak_quantities())
+      if (q.criterion) {
+        sql(db, std::string("ALTER TABLE trials DROP COLUMN ") + q.name + "; ALTER TABLE trials DROP COLUMN " + q.time_name +
+                    "; ALTER TABLE extremes DROP COLUMN " + q.name);
+      }
+    sql(db, "UPDATE meta SET value = 'ahtsim-store/2' WHERE key = 'format'");
+    sqlite3_close(db);
+  }
+  ASSERT_EQ(query_text(p, "SELECT count(*) FROM pragma_table_info('trials') WHERE name = 'hic15'"), "0");
+  const Store store = Store::open_read_only(p);
+  EXPECT_EQ(store.meta("format"), "ahtsim-store/3");
+  const std::vector<TrialResult> t = store.trials();
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[1].peaks[PeakId::kAngularAcceleration].value, 3800.0);
+  for (const PeakQuantity& q : peak_quantities())
+    if (q.criterion) EXPECT_TRUE(std::isnan(t[1].peaks[q.id].value)) << q.name;
+  EXPECT_EQ(summarise_store(store).all.unrecorded[PeakId::kRic36], 2);
 }
 
 TEST_F(StoreLayout, AStoreWithoutAnOutputIsRefusedUntouchedSayingHowToReRun) {
