@@ -39,40 +39,26 @@ export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_stri
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 
-# The suite. One exclusion is forced by the sanitizer runtime: the chain engine loads SUNDIALS
-# CVODE with dlopen(RTLD_DEEPBIND) (engine/chain/cvode_solver.cpp: Simbody exports
-# incompatible copies of CVODE's N_Vector functions), and ASan refuses RTLD_DEEPBIND (it
-# stops the process: google/sanitizers#611). A test that fails with exactly that report is
-# listed as excluded (it runs the chain engine's CVODE integrator); any other failure fails.
-# Tests listed in scripts/sanitize-suppressions/excluded-tests.txt (ctest -E) are not run.
+# The suite, every test (scripts/sanitize-suppressions/excluded-tests.txt, ctest -E, is
+# empty). The chain engine's CVODE, which a normal build loads with dlopen(RTLD_DEEPBIND)
+# (engine/chain/cvode_solver.cpp: Simbody exports incompatible copies of CVODE's N_Vector
+# functions), is loaded under ASan into a link namespace of its own with dlmopen, since ASan
+# refuses RTLD_DEEPBIND (google/sanitizers#611); a report of that refusal means the
+# sanitizer detection in cvode_solver.cpp failed, and fails the run like any other finding.
 exclude=$(grep -v '^#' "$supp/excluded-tests.txt" | grep -v '^$' | paste -sd'|' || true)
 start=$(date +%s)
 log="$root/build-asan/ctest.log"
 set +e
 ctest --test-dir build-asan --output-on-failure -j"$(nproc)" ${exclude:+-E "$exclude"} > "$log" 2>&1
+suite=$?
 set -e
 grep -E "tests passed|Total Test time" "$log" || true
-failed_list="$root/build-asan/Testing/Temporary/LastTestsFailed.log"
-deepbind=()
-real=()
-if [ -s "$failed_list" ]; then
-  while IFS=: read -r number name; do
-    # The test's output: from its result line to the next result line.
-    section=$(awk -v n="$number" '
-      $0 ~ "Test +#" n ":" { on = 1; print; next }
-      on && /^ *[0-9]+\/[0-9]+ Test +#/ { exit }
-      on { print }' "$log")
-    if grep -q "RTLD_DEEPBIND flag which is incompatible with sanitizer runtime" <<< "$section"; then
-      deepbind+=("$name")
-    else
-      real+=("$name")
-    fi
-  done < "$failed_list"
-fi
-echo "ahtsim: sanitized suite in $(( $(date +%s) - start )) s; ${#deepbind[@]} tests excluded by the RTLD_DEEPBIND limit (they run CVODE)"
-[ ${#deepbind[@]} -eq 0 ] || printf '  excluded (RTLD_DEEPBIND): %s\n' "${deepbind[@]}"
-if [ ${#real[@]} -gt 0 ]; then
-  printf '  FAILED under ASan/UBSan: %s\n' "${real[@]}"
+echo "ahtsim: sanitized suite in $(( $(date +%s) - start )) s"
+if [ "$suite" != 0 ]; then
+  failed_list="$root/build-asan/Testing/Temporary/LastTestsFailed.log"
+  [ -s "$failed_list" ] && sed 's/^[0-9]*:/  FAILED under ASan\/UBSan: /' "$failed_list"
+  grep -q "RTLD_DEEPBIND flag which is incompatible" "$log" &&
+    echo "  (CVODE was loaded with RTLD_DEEPBIND: cvode_solver.cpp did not detect the sanitizer build)"
   echo "ahtsim: sanitizer findings (log: $log)"
   exit 1
 fi

@@ -147,23 +147,25 @@ TEST_F(EdgeCli, DurationsHaveAnUpperBoundCheckedBeforeAnyWork) {
   ASSERT_NE(at, std::string::npos) << "the exported model's settle duration line changed";
   s.replace(at, key.size(), "settle_duration_s = { value = 1e9");
   std::ofstream(model) << s;
-  expect_refused("simulate --model " + model, {"settle_duration_s", "1e+09", "at most 10000 s"});
+  // Refused when the model is read (the schema's bound), before the run's own check.
+  expect_refused("simulate --model " + model, {"initial_state.settle_duration_s", "1000000000", "at most 10000 s"});
 }
 
 TEST_F(EdgeCli, AStepLimitEndsARunThatWouldNotFinish) {
-  // A contact stiffness of 1e300 N/m^n makes the run stiff beyond use: the integrator's step
-  // shrinks below t's resolution. The step limit ends it with a message naming the limit and
-  // how far it got (the default limit of 1e6 steps does the same, in a few seconds).
-  expect_refused("simulate --set contact_stiffness=1e300 --max-steps 20000",
-                 {"20000 integrator steps", "--max-steps", "reached only t = -"});
+  // A contact stiffness of 1e300 Pa (which made the run stiff beyond use: the integrator's
+  // step shrank below t's resolution) is refused before any work by the schema's bound.
+  expect_refused("simulate --set contact_stiffness=1e300", {"--set", "stiffness_Pa", "1e+300", "at most 1e+12 Pa"});
+  // The step limit ends a run with a message naming the limit and how far it got: 200 steps
+  // do not cover the infant's 2-s settling.
+  expect_refused("simulate --max-steps 200", {"200 integrator steps", "--max-steps", "reached only t = -"});
   // The Simbody engine too, and rkm says where it runs.
   expect_refused("simulate --integrator rkm --max-steps 50",
                  {"--integrator rkm runs on the Simbody engine", "50 integrator steps", "--max-steps"});
 }
 
-TEST_F(EdgeCli, ANonFiniteStartNamesTheValuesChanged) {
-  // A head of 1e308 kg: the first right-hand side overflows.
-  expect_refused("simulate --set head_mass=1e308 --duration 0.1", {"not finite at the start", "--set head_mass=1e308"});
+TEST_F(EdgeCli, AHeadOf1e308kgIsRefusedByTheMassBound) {
+  // Its first right-hand side would overflow; the schema's bound names it first.
+  expect_refused("simulate --set head_mass=1e308 --duration 0.1", {"--set", "mass_kg", "1e+308", "at most 10000 kg"});
 }
 
 TEST_F(EdgeCli, TheProgressLineSaysWhatIsSimulated) {

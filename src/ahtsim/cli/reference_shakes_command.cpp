@@ -37,8 +37,11 @@ void run(const ReferenceOptions& o) {
     std::cerr << fmt::format("simulating {} {} shake ...\n", s.model, pub.shake);
     runs.push_back(tools::run_simulate(s));
     if (!runs.back().result.ok) throw Error(std::string(pub.shake) + " shake: the integrator failed: " + runs.back().result.failure);
-    tools::write_simulate_outputs(runs.back(), o.out + "/" + pub.shake);
-    print_run_summary(std::cout, runs.back());
+  }
+  // Written only once both shakes ran: a failed or limited second shake leaves nothing behind.
+  for (size_t i = 0; i < runs.size(); ++i) {
+    tools::write_simulate_outputs(runs[i], o.out + "/" + kThesisFig65[i].shake);
+    print_run_summary(std::cout, runs[i]);
     std::cout << "\n";
   }
   std::cout << "Reference shakes (2 Hz, mid-range amplitudes; thesis Fig. 6.5, SPEC §12):\n";
@@ -73,6 +76,10 @@ void add_reference_shakes_command(CLI::App& app) {
                                    "Run the 4.5-month arc and linear reference shakes and compare with the thesis");
   c->add_option("--model", o->settings.model, "Model")->capture_default_str();
   c->add_option("--accuracy", o->settings.solver.accuracy, "Integrator accuracy")->check(CLI::Range(1e-14, 0.1))->capture_default_str();
+  c->add_option("--max-steps", o->settings.solver.max_steps, "Integrator steps allowed in each shake, settling included")
+      ->check(CLI::Range(1L, 1000000000000L))->capture_default_str();
+  c->add_option("--max-wall-time", o->settings.solver.max_wall_time_s, "Wall time allowed for each shake (s)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   c->add_option("--out", o->out, "Output directory")->capture_default_str();
   c->callback([o] { run(*o); });
 }

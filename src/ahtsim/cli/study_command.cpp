@@ -26,6 +26,7 @@ struct RunOptionsCli {
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   long trials = 0;
   double busy_timeout_s = study::Store::kDefaultBusyTimeout_s;
+  SolverOptions limits;  ///< only max_steps and max_wall_time_s: the limits of each trial
 };
 
 std::string default_store(const std::string& file) {
@@ -35,6 +36,11 @@ std::string default_store(const std::string& file) {
 void run(const RunOptionsCli& o) {
   study::Study s = io::read_study_file(o.file);
   if (o.trials > 0) s.trials = o.trials;
+  // Per trial (each trial is one run): a trial that reaches a limit is stored as failed
+  // (solver_failed) with the limit in its reason.
+  s.solver.max_steps = o.limits.max_steps;
+  s.solver.max_wall_time_s = o.limits.max_wall_time_s;
+  s.solver.validate();
   const study::PreparedStudy p = io::prepare_study(s);
   const std::string store_path = o.store.empty() ? default_store(o.file) : o.store;
   const study::MpiSession mpi;  // active only under mpirun
@@ -99,6 +105,12 @@ void add_study_command(CLI::App& app) {
   r->add_option("--store", ro->store, "SQLite store (default ahtsim-out/studies/<study>.sqlite)");
   r->add_option("--threads", ro->threads, "Worker threads")->check(CLI::Range(1, 1024))->capture_default_str();
   r->add_option("--trials", ro->trials, "Override the study's number of trials (a different study: its own store)")->check(CLI::PositiveNumber);
+  r->add_option("--max-steps", ro->limits.max_steps,
+                "Integrator steps allowed in each trial, settling included (a trial over it is stored as failed)")
+      ->check(CLI::Range(1L, 1000000000000L))->capture_default_str();
+  r->add_option("--max-wall-time", ro->limits.max_wall_time_s,
+                "Wall time allowed for each trial (s; a trial over it is stored as failed)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   r->add_option("--busy-timeout", ro->busy_timeout_s,
                 "Seconds to wait while another process holds the store's write lock")
       ->check(CLI::Range(0.0, 86400.0))

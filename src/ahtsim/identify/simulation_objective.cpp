@@ -20,6 +20,13 @@ MeasuredData measured_channels(const Identification& id, TimeSeries series) {
   d.resampling = "none";
   if (id.resample_hz) {
     const double rate_in = uniform_sample_rate_hz(series, id.data_file);
+    // Resampling above the recording's rate adds no information: the fit would weigh
+    // interpolated samples as if measured, and its standard errors (SPEC §9) would shrink by
+    // √(resample_hz / rate) for nothing. Refused before the fit.
+    if (*id.resample_hz > rate_in * (1 + 1e-9))
+      throw Error(fmt::format("{}: data.resample_hz = {:g}: above the sampling rate of {} ({:g} Hz); resampling up would fit "
+                              "interpolated samples as if measured: give at most {:g} Hz, or leave resample_hz out",
+                              id.origin, *id.resample_hz, id.data_file, rate_in, rate_in));
     const std::vector<double> recording_times = series.time_s;
     const ResampleDesign design = design_resampler(rate_in, *id.resample_hz);
     TimeSeries resampled = resample(series, *id.resample_hz, id.data_file);

@@ -4,7 +4,11 @@
 #include <limits>
 #include <filesystem>
 
+#include <fmt/format.h>
+
+#include "ahtsim/engine/engine.h"
 #include "ahtsim/error.h"
+#include "ahtsim/injury/thresholds.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/io/relative_path.h"
@@ -72,6 +76,13 @@ study::Study parse_study(const std::string& text, const std::string& origin) {
     s.brain_mass_kg = *m;
   }
   if (s.age.empty() && !s.brain_mass_kg) root.fail("age", "is required (newborn, 4.5mo, 12mo) unless brain_mass_kg is given");
+  // The age fixes the thresholds' brain mass (SPEC §7): checked here, before a store is made
+  // or any trial runs, rather than by the summary after the trials.
+  if (!s.age.empty() && !s.brain_mass_kg && !injury::brain_mass_for_age(s.age)) {
+    std::string known;
+    for (const auto& a : injury::ThresholdReference{}.ages) known += (known.empty() ? "" : ", ") + a.age;
+    root.fail("age", "\"" + s.age + "\" is not a known age (" + known + "); give one of them, or brain_mass_kg");
+  }
   if (auto sv = root.table("solver")) {
     s.engine = sv->string("engine").value_or(s.engine);
     if (s.engine != "auto" && s.engine != "chain" && s.engine != "simbody")
@@ -83,7 +94,8 @@ study::Study parse_study(const std::string& text, const std::string& origin) {
       else if (*integ != "cpodes") sv->fail("integrator", "\"" + *integ + "\" is not cpodes or rkm");
     }
     s.duration_s = sv->number("duration_s").value_or(s.duration_s);
-    if (!(s.duration_s > 0)) sv->fail("duration_s", "must be positive");
+    if (!(s.duration_s > 0) || !(s.duration_s <= kMaxRunDuration_s))
+      sv->fail("duration_s", fmt::format("must be positive and at most {:g} s, not {}", kMaxRunDuration_s, toml_number(s.duration_s)));
     sv->reject_unknown_keys();
   }
   if (auto sh = root.table("shake")) s.shake = read_shake(*sh);

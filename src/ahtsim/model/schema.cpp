@@ -1,5 +1,6 @@
 #include "ahtsim/model/schema.h"
 
+#include <cstdio>
 #include <sstream>
 #include <type_traits>
 
@@ -35,6 +36,39 @@ Field<T> text(const char* key, std::string T::*m, Presence p, const char* doc) {
   return f;
 }
 
+// A field with its physical upper bound and why that value (schema.h, Field::max).
+template <class T>
+Field<T> at_most(Field<T> f, double max, const char* why) {
+  f.max = max;
+  f.max_why = why;
+  return f;
+}
+
+// Upper bounds shared by several fields. Each is far above any value of SPEC §11's models
+// and of OpenSim's example collection (../shared/data, measured: heaviest body 150 kg,
+// largest moment of inertia 1.78 kg·m², largest sphere 0.3 m, stiffest contact 1e8 Pa), so
+// it refuses only mistyped or overflowing values, before any work.
+constexpr double kMaxLength_m = 1e3;
+constexpr const char* kLengthWhy = "a kilometre, far beyond any body segment (OpenSim's examples: under 2 m)";
+// The longest settling or shaking a run accepts: engine.h's kMaxRunDuration_s (1e4 s), held
+// here too because the model layer sits below the engine (a test checks they agree).
+constexpr double kMaxSettle_s = 1e4;
+// Passive laws (SPEC §3): SPEC §11's stiffest is the phantom's 3.81 N·m/rad, its largest
+// damping 0.26 N·m·s/rad and its largest shape 23.87 1/rad.
+constexpr double kMaxLawStiffness = 1e5;
+constexpr const char* kLawStiffnessWhy = "over 2e4 times the stiffest law of SPEC §11 (3.81 N·m/rad, the phantom)";
+constexpr double kMaxLawDamping = 1e4;
+constexpr const char* kLawDampingWhy = "over 3e4 times the largest damping of SPEC §11 (0.26 N·m·s/rad)";
+// exp(B·θ) of SPEC §3.2 stays finite over half a turn: exp(200 π) ≈ 1e273 < 1.8e308.
+constexpr double kMaxShape_per_rad = 200;
+constexpr const char* kShapeWhy = "exp(B·θ) stays finite over half a turn (exp(200π) ≈ 1e273); SPEC §11's largest is 23.87 1/rad";
+constexpr double kMaxFriction = 10;
+constexpr const char* kFrictionWhy = "real surface pairs stay below about 2 (rubber); OpenSim's examples use at most 0.9";
+// OpenSim's CoordinateLimitForce, in SI units: the examples' stiffest is 200 N·m/deg = 1.1e4 N·m/rad.
+constexpr double kMaxLimitStiffness = 1e8;
+constexpr const char* kLimitStiffnessWhy = "about 1e4 times OpenSim's examples' stiffest limit (1.1e4 N·m/rad)";
+constexpr const char* kBushingWhy = "1e4 times OpenSim's examples' stiffest bushing (1e4) and 1e6 times their damping (1)";
+
 std::string article(const std::string& word) {
   return (word.find_first_of("aeiou") == 0 ? "an " : "a ") + word;
 }
@@ -54,8 +88,9 @@ const Fields<Model>& model_fields() {
 
 const Fields<InitialState>& initial_state_fields() {
   static const Fields<InitialState> f = {
-      number("settle_duration_s", &InitialState::settle_duration_s, kOptional, "s", Check::kNonNegative,
-             "time the base is held still before shaking starts at t = 0 (SPEC §11.1)"),
+      at_most(number("settle_duration_s", &InitialState::settle_duration_s, kOptional, "s", Check::kNonNegative,
+                     "time the base is held still before shaking starts at t = 0 (SPEC §11.1)"),
+              kMaxSettle_s, "the longest run accepted, about three hours; SPEC §11 settles 0–2 s"),
   };
   return f;
 }
@@ -65,10 +100,13 @@ const Fields<Body>& body_fields() {
                       "{ Ixx, Iyy, Izz, Ixy, Ixz, Iyz } about the COM in body axes (products as OpenSim's, "
                       "default 0); moments ≥ 0, positive definite, triangle inequality"};
   inertia.inertia = &Body::inertia_kgm2;
+  inertia.max = 1e4;
+  inertia.max_why = "over 5000 times the largest moment of OpenSim's examples (1.78 kg·m², a whole-body pelvis)";
   static const Fields<Body> f = {
-      number("mass_kg", &Body::mass_kg, kRequired, "kg", Check::kNonNegative,
-             "mass (a body may be massless, as OpenSim's frame-carrying bodies are)"),
-      vector("com_m", &Body::com_m, kOptional, "m", "centre of mass in the body frame"),
+      at_most(number("mass_kg", &Body::mass_kg, kRequired, "kg", Check::kNonNegative,
+                     "mass (a body may be massless, as OpenSim's frame-carrying bodies are)"),
+              1e4, "about 70 times the heaviest body of OpenSim's examples (150 kg); an infant's head is 0.6–1 kg"),
+      at_most(vector("com_m", &Body::com_m, kOptional, "m", "centre of mass in the body frame"), kMaxLength_m, kLengthWhy),
       inertia,
   };
   return f;
@@ -81,8 +119,9 @@ const Fields<Joint>& joint_fields() {
   static const Fields<Joint> f = {
       text("parent", &Joint::parent, kRequired, "parent body"),
       text("child", &Joint::child, kRequired, "child body"),
-      frame("frame_in_parent", &Joint::frame_in_parent, "joint frame in the parent (body-fixed X-Y-Z angles)"),
-      frame("frame_in_child", &Joint::frame_in_child, "joint frame in the child"),
+      at_most(frame("frame_in_parent", &Joint::frame_in_parent, "joint frame in the parent (body-fixed X-Y-Z angles)"),
+              kMaxLength_m, kLengthWhy),
+      at_most(frame("frame_in_child", &Joint::frame_in_child, "joint frame in the child"), kMaxLength_m, kLengthWhy),
       coordinates,
   };
   return f;
@@ -122,14 +161,19 @@ const Fields<JointLaw>& law_fields() {
 const LawTable<ExponentialLaw>& law_table(const ExponentialLaw&) {
   using L = ExponentialLaw;
   static const LawTable<L> f = {"exponential", {
-      number("k_extension_Nm", &L::k_extension_Nm, kRequired, "N·m", Check::kPositive, "k_e, gradient in extension (SPEC §3.2)"),
-      number("B_extension_per_rad", &L::B_extension_per_rad, kRequired, "1/rad", Check::kPositive, "B_e, shape in extension"),
-      number("k_flexion_Nm", &L::k_flexion_Nm, kRequired, "N·m", Check::kPositive, "k_f, gradient in flexion"),
-      number("B_flexion_per_rad", &L::B_flexion_per_rad, kRequired, "1/rad", Check::kPositive, "B_f, shape in flexion"),
+      at_most(number("k_extension_Nm", &L::k_extension_Nm, kRequired, "N·m", Check::kPositive, "k_e, gradient in extension (SPEC §3.2)"),
+              kMaxLawStiffness, kLawStiffnessWhy),
+      at_most(number("B_extension_per_rad", &L::B_extension_per_rad, kRequired, "1/rad", Check::kPositive, "B_e, shape in extension"),
+              kMaxShape_per_rad, kShapeWhy),
+      at_most(number("k_flexion_Nm", &L::k_flexion_Nm, kRequired, "N·m", Check::kPositive, "k_f, gradient in flexion"),
+              kMaxLawStiffness, kLawStiffnessWhy),
+      at_most(number("B_flexion_per_rad", &L::B_flexion_per_rad, kRequired, "1/rad", Check::kPositive, "B_f, shape in flexion"),
+              kMaxShape_per_rad, kShapeWhy),
       number("zero_angle_rad", &L::zero_angle_rad, kOptional, "rad", Check::kFinite, "θ₀, the unloaded angle"),
       number("blend_half_width_rad", &L::blend_half_width_rad, kOptional, "rad", Check::kPositive,
              "δ, half-width of the C¹ blend about θ₀ (default 1°: [assumption] SPEC §3.2)"),
-      number("damping_Nms_per_rad", &L::damping_Nms_per_rad, kOptional, "N·m·s/rad", Check::kNonNegative, "c, viscous damping"),
+      at_most(number("damping_Nms_per_rad", &L::damping_Nms_per_rad, kOptional, "N·m·s/rad", Check::kNonNegative, "c, viscous damping"),
+              kMaxLawDamping, kLawDampingWhy),
   }};
   return f;
 }
@@ -137,9 +181,11 @@ const LawTable<ExponentialLaw>& law_table(const ExponentialLaw&) {
 const LawTable<LinearLaw>& law_table(const LinearLaw&) {
   using L = LinearLaw;
   static const LawTable<L> f = {"linear", {
-      number("stiffness_Nm_per_rad", &L::stiffness_Nm_per_rad, kRequired, "N·m/rad", Check::kNonNegative, "k (SPEC §3.1)"),
+      at_most(number("stiffness_Nm_per_rad", &L::stiffness_Nm_per_rad, kRequired, "N·m/rad", Check::kNonNegative, "k (SPEC §3.1)"),
+              kMaxLawStiffness, kLawStiffnessWhy),
       number("zero_angle_rad", &L::zero_angle_rad, kOptional, "rad", Check::kFinite, "θ₀, the unloaded angle"),
-      number("damping_Nms_per_rad", &L::damping_Nms_per_rad, kOptional, "N·m·s/rad", Check::kNonNegative, "c, viscous damping"),
+      at_most(number("damping_Nms_per_rad", &L::damping_Nms_per_rad, kOptional, "N·m·s/rad", Check::kNonNegative, "c, viscous damping"),
+              kMaxLawDamping, kLawDampingWhy),
   }};
   return f;
 }
@@ -156,20 +202,27 @@ const Fields<ContactSurface>& surface_fields() {
     return true;
   };
   shape.choices = "a contact shape (sphere, half_space)";
-  Field<S> radius = number("radius_m", &S::radius_m, kRequired, "m", Check::kPositive, "sphere radius");
+  Field<S> radius = at_most(number("radius_m", &S::radius_m, kRequired, "m", Check::kPositive, "sphere radius"),
+                            kMaxLength_m, kLengthWhy);
   radius.applies = [](const S& s) { return s.shape == ShapeKind::kSphere; };
   radius.applies_doc = "a sphere";
   static const Fields<S> f = {
       text("body", &S::body, kRequired, "the body it is fixed on"),
       shape,
       radius,
-      frame("frame", &S::frame, "sphere centre / half-space frame in the body frame"),
-      number("stiffness_Pa", &S::stiffness_Pa, kRequired, "Pa", Check::kPositive, "per-surface stiffness E (SPEC §4)"),
-      number("dissipation_s_per_m", &S::dissipation_s_per_m, kOptional, "s/m", Check::kNonNegative,
-             "per-surface Hunt–Crossley dissipation c"),
-      number("static_friction", &S::static_friction, kOmitted, "", Check::kNonNegative, "μ_s (0: frictionless)"),
-      number("dynamic_friction", &S::dynamic_friction, kOmitted, "", Check::kNonNegative, "μ_d, at most μ_s"),
-      number("viscous_friction_s_per_m", &S::viscous_friction_s_per_m, kOmitted, "s/m", Check::kNonNegative, "μ_v"),
+      at_most(frame("frame", &S::frame, "sphere centre / half-space frame in the body frame"), kMaxLength_m, kLengthWhy),
+      at_most(number("stiffness_Pa", &S::stiffness_Pa, kRequired, "Pa", Check::kPositive, "per-surface stiffness E (SPEC §4)"),
+              1e12, "above diamond's Young's modulus (1.05e12 Pa), the stiffest solid; tissues are 1e4–1e8 Pa "
+                    "(SPEC §4: 1.3e7 Pa) and a stiffer contact only makes the integrator's steps vanish"),
+      at_most(number("dissipation_s_per_m", &S::dissipation_s_per_m, kOptional, "s/m", Check::kNonNegative,
+                     "per-surface Hunt–Crossley dissipation c"),
+              1e3, "a thousand times OpenSim's examples' largest (1 s/m); SPEC §4 uses 0.5 s/m"),
+      at_most(number("static_friction", &S::static_friction, kOmitted, "", Check::kNonNegative, "μ_s (0: frictionless)"),
+              kMaxFriction, kFrictionWhy),
+      at_most(number("dynamic_friction", &S::dynamic_friction, kOmitted, "", Check::kNonNegative, "μ_d, at most μ_s"),
+              kMaxFriction, kFrictionWhy),
+      at_most(number("viscous_friction_s_per_m", &S::viscous_friction_s_per_m, kOmitted, "s/m", Check::kNonNegative, "μ_v"),
+              1e3, "over a thousand times OpenSim's examples' largest (0.6 s/m)"),
   };
   return f;
 }
@@ -187,7 +240,7 @@ const Fields<ContactPair>& pair_fields() {
 const Fields<Imu>& imu_fields() {
   static const Fields<Imu> f = {
       text("body", &Imu::body, kRequired, "the body it is fixed on"),
-      frame("frame", &Imu::frame, "sensor origin and axes in the body frame"),
+      at_most(frame("frame", &Imu::frame, "sensor origin and axes in the body frame"), kMaxLength_m, kLengthWhy),
       number("accelerometer_range_mps2", &Imu::accelerometer_range_mps2, kOmitted, "m/s²", Check::kNonNegative,
              "saturation per axis (0: none)"),
   };
@@ -197,7 +250,7 @@ const Fields<Imu>& imu_fields() {
 const Fields<Marker>& marker_fields() {
   static const Fields<Marker> f = {
       text("body", &Marker::body, kRequired, "the body it is fixed on"),
-      vector("position_m", &Marker::position_m, kOptional, "m", "position in the body frame"),
+      at_most(vector("position_m", &Marker::position_m, kOptional, "m", "position in the body frame"), kMaxLength_m, kLengthWhy),
   };
   return f;
 }
@@ -214,11 +267,14 @@ const Fields<CoordinateLimitForce>& limit_force_fields() {
   using F = CoordinateLimitForce;
   static const Fields<F> f = {
       text("coordinate", &F::coordinate, kRequired, "the coordinate it acts on"),
-      number("upper_stiffness", &F::upper_stiffness, kRequired, "N·m/rad or N/m", Check::kNonNegative, "beyond upper_limit"),
+      at_most(number("upper_stiffness", &F::upper_stiffness, kRequired, "N·m/rad or N/m", Check::kNonNegative, "beyond upper_limit"),
+              kMaxLimitStiffness, kLimitStiffnessWhy),
       number("upper_limit", &F::upper_limit, kRequired, "rad or m", Check::kFinite, "upper limit"),
-      number("lower_stiffness", &F::lower_stiffness, kRequired, "N·m/rad or N/m", Check::kNonNegative, "beyond lower_limit"),
+      at_most(number("lower_stiffness", &F::lower_stiffness, kRequired, "N·m/rad or N/m", Check::kNonNegative, "beyond lower_limit"),
+              kMaxLimitStiffness, kLimitStiffnessWhy),
       number("lower_limit", &F::lower_limit, kRequired, "rad or m", Check::kFinite, "lower limit, at most upper_limit"),
-      number("damping", &F::damping, kRequired, "N·m·s/rad or N·s/m", Check::kNonNegative, "damping beyond the limits"),
+      at_most(number("damping", &F::damping, kRequired, "N·m·s/rad or N·s/m", Check::kNonNegative, "damping beyond the limits"),
+              1e6, "over 1e5 times OpenSim's examples' largest (1 N·m·s/rad per degree, 57 per radian)"),
       number("transition", &F::transition, kRequired, "rad or m", Check::kPositive, "width of the quintic switch-on"),
   };
   return f;
@@ -229,12 +285,16 @@ const Fields<Bushing>& bushing_fields() {
   static const Fields<B> f = {
       text("body1", &B::body1, kRequired, "first body"),
       text("body2", &B::body2, kRequired, "second body"),
-      frame("frame1", &B::frame1, "frame on body1"),
-      frame("frame2", &B::frame2, "frame on body2"),
-      vector("rotational_stiffness_Nm_per_rad", &B::rotational_stiffness_Nm_per_rad, kOptional, "N·m/rad", "per X-Y-Z angle"),
-      vector("translational_stiffness_N_per_m", &B::translational_stiffness_N_per_m, kOptional, "N/m", "per axis"),
-      vector("rotational_damping_Nms_per_rad", &B::rotational_damping_Nms_per_rad, kOptional, "N·m·s/rad", "per X-Y-Z angle"),
-      vector("translational_damping_Ns_per_m", &B::translational_damping_Ns_per_m, kOptional, "N·s/m", "per axis"),
+      at_most(frame("frame1", &B::frame1, "frame on body1"), kMaxLength_m, kLengthWhy),
+      at_most(frame("frame2", &B::frame2, "frame on body2"), kMaxLength_m, kLengthWhy),
+      at_most(vector("rotational_stiffness_Nm_per_rad", &B::rotational_stiffness_Nm_per_rad, kOptional, "N·m/rad", "per X-Y-Z angle"),
+              1e8, kBushingWhy),
+      at_most(vector("translational_stiffness_N_per_m", &B::translational_stiffness_N_per_m, kOptional, "N/m", "per axis"),
+              1e8, kBushingWhy),
+      at_most(vector("rotational_damping_Nms_per_rad", &B::rotational_damping_Nms_per_rad, kOptional, "N·m·s/rad", "per X-Y-Z angle"),
+              1e6, kBushingWhy),
+      at_most(vector("translational_damping_Ns_per_m", &B::translational_damping_Ns_per_m, kOptional, "N·s/m", "per axis"),
+              1e6, kBushingWhy),
   };
   return f;
 }
@@ -259,6 +319,22 @@ constexpr auto kLawIndices = std::make_index_sequence<std::variant_size_v<Passiv
 
 bool set_law_type(PassiveLaw& law, const std::string& word) { return set_law_type_impl(law, word, kLawIndices); }
 std::string law_types() { return law_types_impl(kLawIndices); }
+
+std::string bound_text(double max) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", max);
+  return text;
+}
+
+std::string name_problem(const std::string& name) {
+  if (name.empty()) return "is empty";
+  for (const unsigned char ch : name) {
+    if (ch < 0x20 || ch == 0x7f) return "contains a control character (newline, tab, ...)";
+    if (ch == ',') return "contains a comma";
+    if (ch == '"') return "contains a double quote";
+  }
+  return "";
+}
 
 std::string required_message(const char* applies_doc) {
   return applies_doc ? std::string("is required for ") + applies_doc : std::string("is required");
@@ -307,6 +383,14 @@ const char* check_text(Check c) {
 }
 
 template <class T>
+std::string check_text(const Field<T>& f) {
+  std::string text = check_text(f.check);
+  const bool sign_checked = f.check == Check::kPositive || f.check == Check::kNonNegative;
+  if (f.max_why) text += ", ≤ " + bound_text(f.max) + (sign_checked ? "" : " in magnitude");
+  return text;
+}
+
+template <class T>
 void table(std::ostringstream& out, const std::string& title, const Fields<T>& fields) {
   out << "\n### " << title << "\n\n| key | unit | given | default | check | meaning |\n|---|---|---|---|---|---|\n";
   for (const auto& f : fields) {
@@ -317,8 +401,9 @@ void table(std::ostringstream& out, const std::string& title, const Fields<T>& f
     if (f.kind == Kind::kChoice) meaning = std::string(f.choices) + ": " + meaning;
     if (f.kind == Kind::kLaw) meaning = "one of " + law_types() + "; " + meaning;
     if (f.kind == Kind::kVector) meaning = "vector; " + meaning;
+    if (f.max_why) meaning += " (bound " + bound_text(f.max) + ": " + f.max_why + ")";
     out << "| `" << f.key << "` | " << f.unit << " | " << given << " | "
-        << (f.presence == Presence::kRequired ? "" : default_of(f)) << " | " << (numeric ? check_text(f.check) : "")
+        << (f.presence == Presence::kRequired ? "" : default_of(f)) << " | " << (numeric ? check_text(f) : "")
         << " | " << meaning << " |\n";
   }
 }

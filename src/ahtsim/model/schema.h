@@ -12,6 +12,7 @@
 // `.position_m[i]` / `.orientation_rad[i]` inside a frame, `.Ixx` ... inside an inertia,
 // and `.coordinates.<name>.<key>` for a joint's coordinates (fields.h).
 #include <array>
+#include <limits>
 #include <string>
 #include <utility>
 #include <variant>
@@ -92,6 +93,13 @@ struct Field {
   /// radius): it is required, written and checked only there; `applies_doc` says where.
   bool (*applies)(const T&) = nullptr;
   const char* applies_doc = nullptr;
+  /// The physical upper bound of |value| (of each element of a vector, of a frame's
+  /// position, of an inertia's moments), in the field's unit; infinite where none exists.
+  /// Each bound sits orders of magnitude above any published biological, phantom or
+  /// OpenSim-model value, so it only refuses a mistyped value (a run that would hang or
+  /// overflow) before any work; `max_why` says why that value, for messages and docs.
+  double max = std::numeric_limits<double>::infinity();
+  const char* max_why = nullptr;
 };
 
 template <class T>
@@ -167,6 +175,15 @@ std::string law_types();
 std::string required_message(const char* applies_doc);
 /// "is required for an exponential law".
 std::string required_for_law(const char* type);
+
+/// An upper bound as messages and docs print it ("1e+12", "10000").
+std::string bound_text(double max);
+
+/// Whether `name` can be carried by every file format ahtsim writes names into (CSV
+/// headers, OpenSim Storage column labels, TOML keys of field paths): non-empty, without
+/// control characters (newline, tab, ...), commas or double quotes. Returns "" when it can,
+/// else what is wrong with it.
+std::string name_problem(const std::string& name);
 
 /// The field tables of docs/model-format.md (Markdown), rendered from the schema.
 std::string format_field_tables();

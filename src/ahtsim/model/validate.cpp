@@ -12,6 +12,25 @@
 namespace ahtsim {
 namespace {
 
+std::string fmt_hex(unsigned char ch) {
+  static const char* digits = "0123456789abcdef";
+  return std::string("\\x") + digits[ch >> 4] + digits[ch & 15];
+}
+
+// A name must survive every format it is written into (schema::name_problem); a name with a
+// newline or a control character is shown escaped, so the message stays one line.
+std::string shown(const std::string& name) {
+  std::string out;
+  for (const unsigned char ch : name) {
+    if (ch == '\n') out += "\\n";
+    else if (ch == '\t') out += "\\t";
+    else if (ch == '\r') out += "\\r";
+    else if (ch < 0x20 || ch == 0x7f) out += fmt_hex(ch);
+    else out += static_cast<char>(ch);
+  }
+  return "\"" + out + "\"";
+}
+
 struct Checker {
   const std::string& origin;
   [[noreturn]] void fail(const std::string& path, const std::string& value,
@@ -29,6 +48,11 @@ struct Checker {
   }
   void non_negative(const std::string& path, double v) const {
     if (!(v >= 0) || !std::isfinite(v)) fail(path, num(v), "must be zero or positive");
+  }
+  void carriable(const std::string& path, const std::string& name) const {
+    const std::string problem = schema::name_problem(name);
+    if (!problem.empty())
+      fail(path, shown(name), "name " + problem + ": it could not be written into CSV headers and OpenSim Storage labels");
   }
   template <class T>
   void unique_names(const std::vector<T>& items, const std::string& what) const {
@@ -50,6 +74,23 @@ void check_number(const Checker& c, const std::string& path, schema::Check check
   if (check == schema::Check::kNonNegative) c.non_negative(path, v);
 }
 
+// Whether a field may be negative, so that its bound is on the magnitude.
+template <class T>
+bool signed_field(const schema::Field<T>& f) {
+  return f.check != schema::Check::kPositive && f.check != schema::Check::kNonNegative;
+}
+
+// The field's physical upper bound (schema.h, Field::max) on |v|; NaN is left to the
+// finiteness check.
+template <class T>
+void check_bound(const Checker& c, const std::string& path, const schema::Field<T>& f, double v) {
+  if (f.max_why && std::abs(v) > f.max)
+    c.fail(path, Checker::num(v),
+           std::string("must be at most ") + schema::bound_text(f.max) + (*f.unit ? " " : "") + f.unit +
+               (signed_field(f) ? " in magnitude" : "") + " (" + f.max_why + ")");
+}
+
+
 // The numeric checks of the schema (positive, non-negative) on one entry at `path`;
 // finiteness of every field is checked last, over the field walk (first_non_finite_field).
 template <class T>
@@ -57,10 +98,21 @@ void check_fields(const Checker& c, const schema::Fields<T>& fields, const T& x,
   for (const auto& f : fields) {
     if (f.applies && !f.applies(x)) continue;
     const std::string p = path + "." + f.key;
-    if (f.kind == schema::Kind::kNumber) check_number(c, p, f.check, x.*f.number);
+    if (f.kind == schema::Kind::kNumber) {
+      check_number(c, p, f.check, x.*f.number);
+      check_bound(c, p, f, x.*f.number);
+    }
     // Zero moments are allowed (point masses, as OpenSim models have them); negative are not.
     if (f.kind == schema::Kind::kInertia)
-      for (int i = 0; i < 3; ++i) check_number(c, p + "." + (i == 0 ? "Ixx" : i == 1 ? "Iyy" : "Izz"), f.check, (x.*f.inertia)[i]);
+      for (int i = 0; i < 3; ++i) {
+        const std::string pi = p + "." + (i == 0 ? "Ixx" : i == 1 ? "Iyy" : "Izz");
+        check_number(c, pi, f.check, (x.*f.inertia)[i]);
+        check_bound(c, pi, f, (x.*f.inertia)[i]);
+      }
+    if (f.kind == schema::Kind::kVector)
+      for (int i = 0; i < 3; ++i) check_bound(c, p + "[" + std::to_string(i) + "]", f, (x.*f.vector)[i]);
+    if (f.kind == schema::Kind::kFrame)
+      for (int i = 0; i < 3; ++i) check_bound(c, p + ".position_m[" + std::to_string(i) + "]", f, (x.*f.frame).position_m[i]);
     if (f.kind == schema::Kind::kLaw)
       schema::visit_law(x.*f.law, [&](const auto& law) { check_fields(c, schema::law_table(law).fields, law, path); });
   }
@@ -160,6 +212,7 @@ void resolve_joints(const Checker& c, Model& m) {
         c.fail(p + ".coordinates." + q.name + ".locked", "true", "a coordinate cannot be both locked and prescribed");
     }
     check_spatial_transform(c, j);
+    check_fields(c, schema::joint_fields(), j, p);
   }
   for (size_t i = 0; i < m.bodies.size(); ++i) {
     if (static_cast<int>(i) == m.base_index) continue;
@@ -241,6 +294,13 @@ int count_coordinates(const Model& m) {
 void validate(Model& m, const std::string& origin) {
   Checker c{origin};
   if (m.name.empty()) c.fail("name", "", "the model has no name");
+  c.carriable("name", m.name);
+  schema::for_each_section([&](const auto& s) {
+    for (const auto& x : m.*s.items) c.carriable(s.key, x.name);
+  });
+  for (const auto& j : m.joints)
+    for (const auto& q : j.coordinates) c.carriable("joints." + j.name + ".coordinates", q.name);
+  for (const auto& p : m.parameters) c.carriable("parameters", p.name);
   schema::for_each_section([&](const auto& s) { c.unique_names(m.*s.items, s.key); });
   c.unique_names(m.parameters, "parameters");
   if (m.bodies.empty()) c.fail("bodies", "", "the model has no bodies");
@@ -260,7 +320,10 @@ void validate(Model& m, const std::string& origin) {
     s.body_index = c.body(m, "imus." + s.name + ".body", s.body);
     check_fields(c, schema::imu_fields(), s, "imus." + s.name);
   }
-  for (auto& k : m.markers) k.body_index = c.body(m, "markers." + k.name + ".body", k.body);
+  for (auto& k : m.markers) {
+    k.body_index = c.body(m, "markers." + k.name + ".body", k.body);
+    check_fields(c, schema::marker_fields(), k, "markers." + k.name);
+  }
   check_fields(c, schema::initial_state_fields(), m.initial_state, "initial_state");
 
   const std::vector<std::string> paths = all_field_paths(m);

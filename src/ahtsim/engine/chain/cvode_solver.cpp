@@ -28,6 +28,21 @@ namespace {
 // which holds CVODE with its own serial vector, dense matrix and dense solver) with
 // RTLD_LOCAL | RTLD_DEEPBIND keeps each library bound to its own symbols. The headers give
 // the prototypes; this table is filled once and never changes.
+//
+// AddressSanitizer refuses RTLD_DEEPBIND (its runtime stops the process: the library would
+// bypass its malloc interceptors). Under ASan CVODE is loaded instead into a link namespace
+// of its own (dlmopen(LM_ID_NEWLM)), with its own libc and libm: there it sees only its own
+// N_Vector symbols, which is what DEEPBIND gives. Every object CVODE allocates is freed by
+// CVODE (N_VDestroy, SUNMatDestroy, CVodeFree, ...) and every buffer ahtsim hands it
+// (N_VMake_Serial) stays ahtsim's, so the two mallocs never meet; CVODE's own code is not
+// instrumented in either case (Debian's library).
+#if defined(__SANITIZE_ADDRESS__)
+#define AHTSIM_CVODE_OWN_NAMESPACE 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define AHTSIM_CVODE_OWN_NAMESPACE 1
+#endif
+#endif
 struct CvodeApi {
 #define AHTSIM_CVODE_FUNCTIONS(X)                                                              \
   X(SUNContext_Create) X(SUNContext_Free) X(N_VNew_Serial) X(N_VMake_Serial) X(N_VDestroy)      \
@@ -46,7 +61,11 @@ struct CvodeApi {
 
 CvodeApi load_cvode() {
   CvodeApi api;
+#ifdef AHTSIM_CVODE_OWN_NAMESPACE
+  void* lib = dlmopen(LM_ID_NEWLM, "libsundials_cvode.so.6", RTLD_NOW | RTLD_LOCAL);
+#else
   void* lib = dlopen("libsundials_cvode.so.6", RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
+#endif
   if (!lib) {
     api.error = std::string("cannot load SUNDIALS CVODE (Debian package libsundials-cvode6): ") + dlerror();
     return api;
