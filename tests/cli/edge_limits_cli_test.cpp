@@ -83,6 +83,8 @@ TEST_F(EdgeLimitsCli, StudyTrialsOverTheStepLimitAreStoredAsFailedWithTheirReaso
   // 50 steps do not even cover the 2-s settling of the infant: every trial stops at the limit.
   const Result r = run("study run " + file + " --threads 1 --max-steps 50 --store " + store);
   EXPECT_NE(r.output.find("ran 3 trials"), std::string::npos) << r.output;
+  // No trial to summarise: the error says how the stored trials failed, with an example.
+  expect_error(r, {store, "no trial finished ok", "3 solver failures", "trial 0: ", "50 integrator steps"});
   const ahtsim::study::Store s = ahtsim::study::Store::open_read_only(store);
   const auto trials = s.trials();
   ASSERT_EQ(trials.size(), 3u);

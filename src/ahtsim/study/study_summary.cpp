@@ -96,7 +96,11 @@ StudySummary summarise_store(const Store& store) {
     if (t.within_strength) within.push_back(&t);
     else ++s.excluded_by_filter;
   }
-  if (ok.empty()) throw Error(store.path() + ": no trial finished ok, nothing to summarise");
+  // The stored trials all failed (e.g. each reached --max-steps): say how, with an example.
+  if (ok.empty())
+    throw Error(fmt::format("{}: no trial finished ok, nothing to summarise ({} stored: {} invalid samples, {} solver failures{}{})",
+                            store.path(), s.trials_stored, s.invalid_sample, s.solver_failed,
+                            s.failure_examples.empty() ? "" : "; ", s.failure_examples.empty() ? "" : s.failure_examples.front()));
   s.all = summarise_block(ok, s.thresholds, s.inputs.size());
   if (s.kinetic_filter && !within.empty()) s.within_strength = summarise_block(within, s.thresholds, s.inputs.size());
   std::map<long, const TrialResult*> by_index;
