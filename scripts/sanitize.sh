@@ -45,18 +45,29 @@ export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 # functions), is loaded under ASan into a link namespace of its own with dlmopen, since ASan
 # refuses RTLD_DEEPBIND (google/sanitizers#611); a report of that refusal means the
 # sanitizer detection in cvode_solver.cpp failed, and fails the run like any other finding.
+# The tests of no-leak-check-tests.txt run afterwards with leak detection off (its reasons).
 exclude=$(grep -v '^#' "$supp/excluded-tests.txt" | grep -v '^$' | paste -sd'|' || true)
+noleak=$(grep -v '^#' "$supp/no-leak-check-tests.txt" | grep -v '^$' | paste -sd'|' || true)
 start=$(date +%s)
 log="$root/build-asan/ctest.log"
 set +e
-ctest --test-dir build-asan --output-on-failure -j"$(nproc)" ${exclude:+-E "$exclude"} > "$log" 2>&1
+both="$exclude${exclude:+${noleak:+|}}$noleak"
+ctest --test-dir build-asan --output-on-failure -j"$(nproc)" ${both:+-E "$both"} > "$log" 2>&1
 suite=$?
+failed_list="$root/build-asan/Testing/Temporary/LastTestsFailed.log"
+failed_all="$root/build-asan/sanitize-failed.log"
+{ [ "$suite" = 0 ] || cat "$failed_list"; } > "$failed_all" 2>/dev/null
+if [ -n "$noleak" ]; then
+  ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" \
+    ctest --test-dir build-asan --output-on-failure -R "$noleak" ${exclude:+-E "$exclude"} > "$log.noleak" 2>&1 ||
+    { suite=1; cat "$failed_list" >> "$failed_all"; }
+  cat "$log.noleak" >> "$log"
+fi
 set -e
 grep -E "tests passed|Total Test time" "$log" || true
 echo "ahtsim: sanitized suite in $(( $(date +%s) - start )) s"
 if [ "$suite" != 0 ]; then
-  failed_list="$root/build-asan/Testing/Temporary/LastTestsFailed.log"
-  [ -s "$failed_list" ] && sed 's/^[0-9]*:/  FAILED under ASan\/UBSan: /' "$failed_list"
+  [ -s "$failed_all" ] && sed 's/^[0-9]*:/  FAILED under ASan\/UBSan: /' "$failed_all"
   grep -q "RTLD_DEEPBIND flag which is incompatible" "$log" &&
     echo "  (CVODE was loaded with RTLD_DEEPBIND: cvode_solver.cpp did not detect the sanitizer build)"
   echo "ahtsim: sanitizer findings (log: $log)"
