@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "ahtsim/error.h"
 #include "ahtsim/model/schema.h"
@@ -141,6 +143,51 @@ void set_value(Model& m, const std::string& name, double value) {
               (known.empty() ? "none" : known) +
               "; a field is named by its path, e.g. bodies.<body>.mass_kg; "
               "`ahtsim model show --fields` lists them)");
+}
+
+namespace {
+// The shortest decimal text that reads back as the same double.
+std::string shortest_text(double v) {
+  char buf[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+}  // namespace
+
+std::string override_source(const Override& o) {
+  const std::string value = shortest_text(o.value);
+  const std::string given = o.origin == "--set" ? "--set " + o.field + "=" + value : o.origin + " " + value;
+  return "override " + given + " (replaced " + shortest_text(o.replaced_value) + " from " +
+         (o.replaced_source.empty() ? std::string("the model file, no source given") : o.replaced_source) + ")";
+}
+
+Override override_value(Model& m, const std::string& name, double value, const std::string& origin) {
+  Override o;
+  o.field = name;
+  o.value = value;
+  o.origin = origin;
+  if (const Parameter* p = m.find_parameter(name)) {
+    o.replaced_value = p->value;
+    o.replaced_source = p->source;
+  } else if (double* v = find_field(m, name)) {
+    o.replaced_value = *v;
+    if (auto it = m.sources.find(name); it != m.sources.end()) o.replaced_source = it->second;
+    else if (const Parameter* bound = binding_of(m, name))
+      o.replaced_source = "parameter " + bound->name + (bound->source.empty() ? "" : ": " + bound->source);
+  }
+  set_value(m, name, value);  // throws for an unknown name
+  const std::string mark = override_source(o);
+  bool parameter = false;
+  for (auto& p : m.parameters)
+    if (p.name == name) {
+      p.source = mark;
+      parameter = true;
+    }
+  if (!parameter) m.sources[name] = mark;
+  return o;
 }
 
 std::vector<int> field_indices(const Model& m, const std::string& name) {

@@ -27,6 +27,28 @@ double* find_field(Model& model, const std::string& path);
 /// the unknown name, with the parameters the model has.
 void set_value(Model& model, const std::string& name_or_path, double value);
 
+/// One value a user put in place of a file's (`--set`, or a command-line option such as
+/// `--frequency`): what it replaced and where that came from, for the outputs' provenance.
+struct Override {
+  std::string field;            ///< parameter name or field path (or e.g. `shake.frequency_hz`)
+  double value = 0.0;           ///< the value used
+  double replaced_value = 0.0;  ///< the value the file gave
+  std::string replaced_source;  ///< that value's source (the file's annotation)
+  std::string origin;           ///< how it was given, e.g. "--set"
+};
+
+/// The source annotation an overridden value carries in a written model file, so the file
+/// never attributes the new value to the old source:
+/// `override --set damping=0.3 (replaced 0.2 from thesis Table 6.6 …)`.
+std::string override_source(const Override& o);
+
+/// set_value() that also records the override: the replaced value and its source (the
+/// parameter's, the field's own annotation, or the parameter the field was bound to), and
+/// marks the new value's source in the model (parameter source or `sources[path]`) as
+/// override_source(). Throws like set_value() for an unknown name.
+Override override_value(Model& model, const std::string& name_or_path, double value,
+                        const std::string& origin = "--set");
+
 /// Copies every parameter's value into the fields bound to it.
 void apply_parameters(Model& model);
 

@@ -44,7 +44,7 @@ SimulateRun run_simulate(const SimulateOptions& st) {
   load.head_body = st.head_body;
   run.model = io::load_model(st.model, load);
   run.model_origin = st.model;
-  for (const auto& [name, value] : st.sets) set_value(run.model, name, value);
+  for (const auto& [name, value] : st.sets) run.overrides.push_back(override_value(run.model, name, value, "--set"));
   if (!st.sets.empty()) validate(run.model, "--set");
   run.solver = st.solver;
   run.solver.validate();
@@ -81,9 +81,26 @@ SimulateRun run_simulate(const SimulateOptions& st) {
   } else {
     run.arm = io::load_shaker(st.shaker);
     shaker::ShakeSinusoids s = st.shake == ShakeKind::kArc ? run.arm->arc_shake : run.arm->linear_shake;
-    if (st.frequency_hz) s.frequency_hz = *st.frequency_hz;
-    if (st.amplitudes_rad) s.amplitude_rad = *st.amplitudes_rad;
-    if (st.phase_rad) s.phase_rad = *st.phase_rad;
+    // Each option replaces a value of the shaker file's reference shake: recorded as an override.
+    const std::string shake_name = st.shake == ShakeKind::kArc ? "arc" : "linear";
+    const std::string shake_source = "shaker " + run.arm->name + " [shakes." + shake_name + "]";
+    auto record = [&](const std::string& field, double value, double replaced, const std::string& option) {
+      if (value != replaced) run.overrides.push_back({field, value, replaced, shake_source, option});
+    };
+    if (st.frequency_hz) {
+      record("shake.frequency_hz", *st.frequency_hz, s.frequency_hz, "--frequency");
+      s.frequency_hz = *st.frequency_hz;
+    }
+    if (st.amplitudes_rad) {
+      static const char* kJoint[3] = {"shoulder", "elbow", "wrist"};
+      for (int i = 0; i < 3; ++i)
+        record(std::string("shake.amplitudes_rad.") + kJoint[i], (*st.amplitudes_rad)[i], s.amplitude_rad[i], "--amplitudes");
+      s.amplitude_rad = *st.amplitudes_rad;
+    }
+    if (st.phase_rad) {
+      record("shake.phase_rad", *st.phase_rad, s.phase_rad, "--phase");
+      s.phase_rad = *st.phase_rad;
+    }
     if (!(s.frequency_hz > 0) || !std::isfinite(s.frequency_hz))
       throw Error("--frequency " + std::to_string(s.frequency_hz) + ": must be a positive number of Hz");
     for (double a : s.amplitude_rad)
@@ -190,6 +207,12 @@ std::string format_summary_json(const SimulateRun& run) {
                             {"joints", joints}, {"within_limits", k.within_limits},
                             {"limits", "isometric, thesis Table 6.7, times the strength factor"}};
   }
+  json overrides = json::array();
+  for (const Override& o : run.overrides)
+    overrides.push_back({{"field", o.field}, {"value", o.value}, {"replaced_value", o.replaced_value},
+                         {"replaced_source", o.replaced_source}, {"origin", o.origin}});
+  j["provenance"] = {{"overrides", overrides},
+                     {"note", "values given in place of the model's or shaker's; the model text marks each overridden source"}};
   // The model as run: ahtsim's TOML where it can hold the model, else OpenSim XML.
   const bool toml = !io::toml_cannot_hold(run.model);
   const std::string model_text = toml ? io::format_model(run.model) : io::format_osim(run.model);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ahtsim/engine/engine.h"
+#include "ahtsim/model/fields.h"
 #include "ahtsim/model/model.h"
 #include "ahtsim/shaker/arm.h"
 #include "ahtsim/shaker/arm_kinetics.h"
@@ -67,6 +68,9 @@ struct SimulateRun {
   /// impacts excluded), when the base is the shaker's arm.
   std::optional<shaker::KineticsSummary> kinetics;
   std::string kinetics_method;
+  /// Values given in place of the model's or shaker's (`--set`, `--frequency`,
+  /// `--amplitudes`, `--phase`), in order: summary.json's `provenance.overrides`.
+  std::vector<Override> overrides;
 };
 
 /// Loads and checks every input, then runs. Throws ahtsim::Error on bad input.
