@@ -139,8 +139,12 @@ TEST_F(StudyRunner, InvalidSamplesAreStoredWithTheirReason) {
 }
 
 TEST_F(StudyRunner, AStoreOfAnotherStudyIsRefused) {
+  // Another seed is another study (another number of trials is the same study grown:
+  // store_growth_test.cpp).
+  std::string other = small_study(4);
+  other.replace(other.find("seed = 99"), 9, "seed = 98");
   const PreparedStudy a = io::prepare_study(io::parse_study(small_study(4), path("a.toml")));
-  const PreparedStudy b = io::prepare_study(io::parse_study(small_study(5), path("a.toml")));
+  const PreparedStudy b = io::prepare_study(io::parse_study(other, path("a.toml")));
   { Store s(path("x.sqlite"), a, io::format_model(a.model)); }
   EXPECT_THROW(Store(path("x.sqlite"), b, io::format_model(b.model)), Error);
 }

@@ -41,7 +41,7 @@ void run(const RunOptionsCli& o) {
   s.solver.max_steps = o.limits.max_steps;
   s.solver.max_wall_time_s = o.limits.max_wall_time_s;
   s.solver.validate();
-  const study::PreparedStudy p = io::prepare_study(s);
+  study::PreparedStudy p = io::prepare_study(s);
   const std::string store_path = o.store.empty() ? default_store(o.file) : o.store;
   const study::MpiSession mpi;  // active only under mpirun
   if (mpi.rank() == 0) {
@@ -68,6 +68,12 @@ void run(const RunOptionsCli& o) {
     return;
   }
   study::Store store(store_path, p, io::format_model(p.model), o.busy_timeout_s);
+  // A store is never truncated: holding more trials than asked for, it keeps (and summarises) them all.
+  if (const long held = store.trials_requested(); held > p.study.trials) {
+    std::cerr << fmt::format("the store holds a study of {} trials, more than the {} asked for: nothing is removed, "
+                             "the summary covers all {}\n", held, p.study.trials, held);
+    p.study.trials = held;
+  }
   const study::RunSummary r = study::run_study(p, store, ro);
   std::cerr << "\n";
   std::cout << fmt::format("ran {} trials ({} already stored) in {:.1f} s ({:.2f} trials/s per thread); {} extreme trials re-checked\n",

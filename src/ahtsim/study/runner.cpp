@@ -67,6 +67,8 @@ long check_extremes(const PreparedStudy& study, Store& store, int threads) {
   SolverOptions tight = study.study.solver;
   tight.accuracy /= 10.0;
   const auto extremes = extreme_trials(all, study.study.extremes_fraction, study.study.extremes_min);
+  // A grown store's earlier extremes that are no longer extreme go (SPEC §8: the top of all N).
+  store.keep_only_extremes({extremes.begin(), extremes.end()}, tight.accuracy);
   std::set<std::pair<long, std::string>> stored;
   for (const auto& x : store.extremes())
     if (x.accuracy == tight.accuracy) stored.insert({x.trial, x.metric});

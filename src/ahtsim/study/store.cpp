@@ -124,6 +124,24 @@ sqlite3* open_db(const std::string& path, int flags, double busy_timeout_s) {
   return db;
 }
 
+// A study file's text without its top-level `trials = N` line (the lines before the first
+// table header): what two runs of one study, differing only in N, have in common.
+std::string without_trials_line(const std::string& text) {
+  std::istringstream in(text);
+  std::string out, line;
+  bool top_level = true;
+  while (std::getline(in, line)) {
+    const size_t first = line.find_first_not_of(" \t");
+    if (first != std::string::npos && line[first] == '[') top_level = false;
+    if (top_level && first != std::string::npos && line.compare(first, 6, "trials") == 0) {
+      const size_t eq = line.find_first_not_of(" \t", first + 6);
+      if (eq != std::string::npos && line[eq] == '=') continue;
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
 std::string claim_path(const std::string& store_path) { return store_path + ".lock"; }
 
 // The claim of a read-write store (store.h): an exclusive, non-blocking flock(2) on PATH.lock,
@@ -329,14 +347,20 @@ void Store::open_claimed(const PreparedStudy& p, const std::string& model_text) 
   };
   // A store belongs to one study: compare what is there before writing anything (an older
   // layout's format differs until it is upgraded).
+  // The number of trials is not part of a study's identity: a trial's sample depends only on
+  // (seed, index), so a store grows to a larger N (trial by trial what a fresh run of that N
+  // stores) and is never truncated to a smaller one.
   auto check_same_study = [&](bool format_too) {
     for (const auto& [key, value] : meta) {
-      if (key == "study_origin") continue;  // the same study may be run from another folder
+      if (key == "study_origin" || key == "trials") continue;  // the same study may be run from another folder
       if (key == "format" && !format_too) continue;
       Statement q(db_, "SELECT value FROM meta WHERE key = ?", path_);
       q.bind(1, key);
-      if (q.step() && q.text(0) != value)
-        throw Error(path_ + ": this store was made by a different " + key +
+      if (!q.step()) continue;
+      const bool same = key == "study_file" ? without_trials_line(q.text(0)) == without_trials_line(value) : q.text(0) == value;
+      if (!same)
+        throw Error(path_ + ": this store was made by a different " + (key == "study_file" ? std::string("study file text") : key) +
+                    (key == "study_file" ? " (only its number of trials may differ)" : "") +
                     " (delete it or choose another --store to run this study)");
     }
   };
@@ -348,8 +372,16 @@ void Store::open_claimed(const PreparedStudy& p, const std::string& model_text) 
   exec("BEGIN IMMEDIATE");
   exec(schema());
   check_same_study(true);
+  long stored_trials = 0;
+  {
+    Statement q(db_, "SELECT value FROM meta WHERE key = 'trials'", path_);
+    if (q.step()) stored_trials = std::stol(q.text(0));
+  }
+  const bool grows = stored_trials > 0 && p.study.trials > stored_trials;
   for (const auto& [key, value] : meta) {
-    Statement ins(db_, "INSERT OR IGNORE INTO meta(key, value) VALUES(?, ?)", path_);
+    // A growing store takes the larger N and the study text that asked for it.
+    const bool replace = grows && (key == "trials" || key == "study_file");
+    Statement ins(db_, std::string(replace ? "INSERT OR REPLACE" : "INSERT OR IGNORE") + " INTO meta(key, value) VALUES(?, ?)", path_);
     ins.bind(1, key).bind(2, value).step();
   }
   for (size_t i = 0; i < p.distributions.size(); ++i) {
@@ -448,6 +480,18 @@ void Store::put_extreme(long trial, const std::string& metric, double accuracy, 
   for (const PeakValue& p : peaks) ins.bind(++c, p.value);
   ins.step();
 }
+
+void Store::keep_only_extremes(const std::set<std::pair<long, std::string>>& current, double accuracy) {
+  std::set<std::pair<long, std::string>> stale;
+  for (const Extreme& x : extremes())
+    if (x.accuracy == accuracy && !current.count({x.trial, x.metric})) stale.insert({x.trial, x.metric});
+  for (const auto& [trial, metric] : stale) {
+    Statement del(db_, "DELETE FROM extremes WHERE trial = ? AND metric = ? AND accuracy = ?", path_);
+    del.bind(1, trial).bind(2, metric).bind(3, accuracy).step();
+  }
+}
+
+long Store::trials_requested() const { return std::stol(meta("trials")); }
 
 void Store::record_run(double wall_s, int threads, int ranks, long trials_run) {
   Statement ins(db_, "INSERT INTO runs(finished, wall_s, threads, ranks, trials_run) VALUES(datetime('now'), ?, ?, ?, ?)", path_);

@@ -42,8 +42,8 @@ class Store {
   /// Seconds a store waits for another process's write lock on the SQLite file.
   static constexpr double kDefaultBusyTimeout_s = 10.0;
   /// Opens or creates `path` for `study`, claiming it (see above). An existing store must
-  /// have been made by the same study text, model and ahtsim version, else ahtsim::Error says
-  /// what differs; a store claimed by another run, or write-locked by another process for
+  /// have been made by the same study text (its number of trials aside), model and ahtsim
+  /// version, else ahtsim::Error says what differs; a larger number of trials grows the store; a store claimed by another run, or write-locked by another process for
   /// longer than `busy_timeout_s`, is an ahtsim::Error saying it is in use.
   Store(const std::string& path, const PreparedStudy& study, const std::string& model_text,
         double busy_timeout_s = kDefaultBusyTimeout_s);
@@ -63,6 +63,12 @@ class Store {
   /// A re-simulation of `trial` at `accuracy`, made because of peak `metric` (a quantity's name).
   void put_extreme(long trial, const std::string& metric, double accuracy, const PerPeak<PeakValue>& peaks);
   void record_run(double wall_s, int threads, int ranks, long trials_run);
+  /// Removes the re-simulations at `accuracy` of trials no longer among the extremes (a
+  /// grown store's extremes are then those of a fresh run of its N).
+  void keep_only_extremes(const std::set<std::pair<long, std::string>>& current, double accuracy);
+  /// The number of trials the store is for: the largest N any run on it asked for (a store
+  /// grows with a larger --trials and is never truncated by a smaller one).
+  long trials_requested() const;
 
   std::string meta(const std::string& key) const;
   std::vector<std::string> variable_names() const;
