@@ -169,9 +169,9 @@ TEST_F(EdgeCli, AHeadOf1e308kgIsRefusedByTheMassBound) {
 }
 
 TEST_F(EdgeCli, TheProgressLineSaysWhatIsSimulated) {
-  expect_refused("simulate --still --duration 1e9", {"(base held still)"});
+  expect_refused("simulate --still --duration 1e9", {"(still, base held still)"});
   expect_refused("simulate --base-csv " + kSway, {"(measured base motion " + kSway + ")"});
-  expect_refused("simulate --shake linear --duration 1e9", {"(linear shake)"});
+  expect_refused("simulate --shake linear --duration 1e9", {"(prescribed shake: shaker adult-male-50th, linear reference shake)"});
   const Result r = run("simulate --still --duration 1e9 --out " + out_dir());
   EXPECT_EQ(r.output.find("arc shake"), std::string::npos) << r.output;
 }

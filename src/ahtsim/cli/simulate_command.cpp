@@ -58,10 +58,16 @@ std::array<double, 3> parse_amplitudes(const std::string& text) {
 
 // What the run moves the base with, for the progress line.
 std::string base_description(const SimulateCommandOptions& o) {
-  if (o.settings.still_base) return "base held still";
+  if (o.settings.still_base) return "still, base held still";
   if (!o.settings.base_csv.empty()) return "measured base motion " + o.settings.base_csv;
   if (!o.settings.base_motion.empty()) return "measured base motion " + o.settings.base_motion;
-  return o.shake + " shake";
+  std::string d = "prescribed shake: shaker " + o.settings.shaker + ", " + o.shake + " reference shake";
+  if (o.settings.frequency_hz) d += fmt::format(", {:g} Hz", *o.settings.frequency_hz);
+  if (o.settings.amplitudes_rad)
+    d += fmt::format(", amplitudes {:g}, {:g}, {:g} rad", (*o.settings.amplitudes_rad)[0], (*o.settings.amplitudes_rad)[1],
+                     (*o.settings.amplitudes_rad)[2]);
+  if (o.settings.phase_rad) d += fmt::format(", phase {:g} rad", *o.settings.phase_rad);
+  return d;
 }
 
 void run(SimulateCommandOptions& o) {
@@ -76,9 +82,19 @@ void run(SimulateCommandOptions& o) {
   for (const auto& s : o.sets) o.settings.sets.push_back(parse_set(s));
   std::cerr << "simulating " << o.settings.model << " (" << base_description(o) << ") ...\n";
   if (o.settings.solver.integrator == IntegratorKind::kRungeKuttaMerson && o.settings.engine != "chain")
-    std::cerr << "note: --integrator rkm runs on the Simbody engine (the chain engine integrates with CVODE BDF); "
-                 "this is slower, and no progress is printed until it ends\n";
+    std::cerr << "note: --integrator rkm runs on the Simbody engine (the chain engine integrates with CVODE BDF only); "
+                 "this takes seconds rather than milliseconds\n";
+  // A run longer than a second shows how far it has got, on either engine.
+  const double duration_s = o.settings.duration_s.value_or(5.0);
+  bool progress_shown = false;
+  o.settings.solver.progress = [&](double time_s, long steps) {
+    progress_shown = true;  // settling runs at negative times, up to t = 0 (SPEC §11.1)
+    std::cerr << fmt::format("\r  {} t = {:.3f} s of {:g} s, {} steps   ", time_s < 0 ? "settling," : "shaking,", time_s,
+                             duration_s, steps)
+              << std::flush;
+  };
   const tools::SimulateRun run = tools::run_simulate(o.settings);
+  if (progress_shown) std::cerr << "\n";
   if (!run.result.ok) {
     // A failure at the first right-hand side means the model's equations are not finite at
     // the start: an input is out of any sensible range. Name the values the user changed.

@@ -33,7 +33,8 @@ double now_s() {
 }  // namespace
 
 RunLimits::RunLimits(const SolverOptions& solver)
-    : max_steps_(solver.max_steps), max_wall_time_s_(solver.max_wall_time_s), start_s_(now_s()) {}
+    : max_steps_(solver.max_steps), max_wall_time_s_(solver.max_wall_time_s), start_s_(now_s()),
+      progress_(solver.progress), progress_interval_s_(solver.progress_interval_s), last_progress_s_(start_s_) {}
 
 void RunLimits::step(double time_s) {
   ++steps_;
@@ -42,10 +43,16 @@ void RunLimits::step(double time_s) {
                             "the model has become too stiff to integrate (check stiffnesses, masses and durations) "
                             "or the run needs a larger --max-steps",
                             max_steps_, time_s));
-  if ((steps_ & 63) == 0 && now_s() - start_s_ > max_wall_time_s_)
+  if ((steps_ & 63) != 0) return;
+  const double wall_s = now_s();
+  if (wall_s - start_s_ > max_wall_time_s_)
     throw Error(fmt::format("the run exceeded its wall-time limit of {} s (--max-wall-time) after {} integrator steps "
                             "and reached only t = {:.6g} s",
                             max_wall_time_s_, steps_, time_s));
+  if (progress_ && wall_s - last_progress_s_ >= progress_interval_s_) {
+    last_progress_s_ = wall_s;
+    progress_(time_s, steps_);
+  }
 }
 
 void Protocol::validate() const {

@@ -3,6 +3,7 @@
 // motion and a protocol, and return plain results. Simbody (engine/simbody/) is the
 // general engine and the reference; a specialised engine plugs in behind the same call
 // without touching models, the CLI or outputs.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +34,11 @@ struct SolverOptions {
   /// Wall time allowed for one run (s, `--max-wall-time`); a guard against a run that would
   /// never end, not a measurement (outputs never depend on it).
   double max_wall_time_s = 3600.0;
+  /// Called from the integrator's steps, at most about once a second of wall time, with the
+  /// time reached (s; negative while settling) and the steps so far: a long run's progress
+  /// line (`simulate`), on either engine. Outputs never depend on it.
+  std::function<void(double time_s, long steps)> progress;
+  double progress_interval_s = 1.0;  ///< least wall time between two progress calls (s)
   /// Throws ahtsim::Error naming the bad setting.
   void validate() const;
 };
@@ -50,6 +56,9 @@ class RunLimits {
   double max_wall_time_s_;
   long steps_ = 0;
   double start_s_;
+  std::function<void(double, long)> progress_;
+  double progress_interval_s_;
+  double last_progress_s_;
 };
 
 /// The largest settling or shaking duration a run accepts (s). An assumption, not a physical
