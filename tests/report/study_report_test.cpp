@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -73,8 +75,76 @@ TEST(StudyReport, SaysItsCaveatFirstAndRendersInHeadlessChromiumWithEveryChartDr
   const std::string expected = testing::dom_attribute(dom, "data-charts-expected");
   std::string cdfs, convergence;
   for (const PeakQuantity& q : peak_quantities()) cdfs += std::string(",cdf_") + q.name, convergence += std::string(",conv_") + q.name;
-  EXPECT_EQ(expected, "scatter" + cdfs + ",sensitivity,split" + convergence) << dom.substr(0, 500);
+  // 24 trials: the convergence criterion (N vs N − 500) is not checked, so no convergence charts.
+  (void)convergence;
+  EXPECT_EQ(expected, "scatter" + cdfs + ",sensitivity,split") << dom.substr(0, 500);
   EXPECT_EQ(testing::dom_attribute(dom, "data-charts-drawn"), expected) << "chart errors: " << testing::dom_attribute(dom, "data-chart-error");
+}
+
+std::string escaped(std::string t) {
+  for (size_t at = 0; (at = t.find('>', at)) != std::string::npos; at += 4) t.replace(at, 1, "&gt;");
+  return t;
+}
+
+// The report tells what the command line tells: every probability `study summary` prints
+// (concussion included, for every trial and within the shaker's strength) is in the page's
+// headline with the same estimate, interval and counts; the convergence criterion, not
+// checkable below 500 trials, says "not checked" as the command line does, never "not met";
+// and each chart says which trials it shows. Read from the CLI's output and the rendered page.
+TEST(StudyReport, HeadlineAndCaptionsSayWhatStudySummaryPrints) {
+  const fs::path dir = fs::temp_directory_path() / ("ahtsim_report_cli_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const struct Cleanup {
+    fs::path dir;
+    ~Cleanup() { fs::remove_all(dir); }
+  } cleanup{dir};
+  std::ofstream(dir / "s.toml") << testing::small_study_text("report cli test", 40, 11, 0.4,
+                                                             "[kinetic_filter]\nenabled = true\nstrength_factor = 3.0\n",
+                                                             "[[random]]\nname = \"head_mass\"\ndistribution = \"normal\"\n");
+  const std::string store = (dir / "s.sqlite").string(), page = (dir / "r.html").string();
+  ASSERT_EQ(testing::run_cli("study run " + (dir / "s.toml").string() + " --store " + store + " --threads 2").exit_code, 0);
+  const testing::CommandResult summary = testing::run_cli("study summary " + store, false);
+  ASSERT_EQ(summary.exit_code, 0) << summary.output;
+  ASSERT_EQ(testing::run_cli("study report " + store + " --out " + page).exit_code, 0);
+  std::ifstream in(page);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string html = buf.str();
+
+  // "    P(alpha > concussion)     0.1234  [0.0456, 0.2345]  (5 of 40)"
+  const std::regex line(R"(^\s+(P\(\w+ > \w+\)|inside \w+ region)\s+([0-9.]+)\s+\[([0-9.]+), ([0-9.]+)\]\s+\((\d+) of (\d+)\))");
+  std::istringstream lines(summary.output);
+  std::string l;
+  int found = 0, concussion = 0;
+  while (std::getline(lines, l)) {
+    std::smatch m;
+    if (!std::regex_search(l, m, line)) continue;
+    ++found;
+    if (m[1].str().find("concussion") != std::string::npos) ++concussion;
+    EXPECT_NE(html.find("<th>" + escaped(m[1].str()) + "</th>"), std::string::npos) << m[1];
+    const std::string cell = "<td>" + m[2].str() + " [" + m[3].str() + ", " + m[4].str() + "] (" + m[5].str() + " of " + m[6].str() + ")</td>";
+    EXPECT_NE(html.find(cell), std::string::npos) << cell << " (from: " << l << ")";
+  }
+  EXPECT_EQ(found, 12) << summary.output;  // six probabilities, every trial and within strength
+  EXPECT_EQ(concussion, 6);
+  EXPECT_NE(summary.output.find("not checked (needs more than 500 trials)"), std::string::npos);
+  EXPECT_NE(html.find("not checked (needs more than 500 trials)"), std::string::npos);
+  EXPECT_EQ(html.find("not met"), std::string::npos);
+  EXPECT_EQ(html.find("conv_"), std::string::npos) << "no empty convergence chart";
+  // Which trials each chart uses.
+  const std::regex within(R"(within strength ×3: (\d+) of (\d+) ok trials)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(html, m, within)) << html.substr(0, 3000);
+  EXPECT_NE(html.find("every ok trial (" + m[2].str() + ")"), std::string::npos);
+  EXPECT_NE(html.find("Trials: every ok trial (" + m[2].str() + "), " + m[1].str() + " within strength ×3"), std::string::npos);
+  EXPECT_NE(html.find("Sensitivity factors</b> (thesis Fig 6.11): |Pearson ρ| of each random input with each peak. Trials: within strength ×3: "),
+            std::string::npos);
+
+  AHTSIM_REQUIRE_CHROMIUM_OR_SKIP();
+  const std::string dom = testing::render_dom(page, dir / "profile");
+  EXPECT_NE(dom.find("not checked (needs more than 500 trials)"), std::string::npos);
+  EXPECT_NE(dom.find("<th>P(alpha &gt; concussion)</th>"), std::string::npos) << dom.substr(0, 2000);
 }
 
 }  // namespace

@@ -58,16 +58,18 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
               " Model geometry and the shaker's arm are partly assumed (SPEC §5.2, §11): read results as magnitudes and trends.");
   page.heading("Headline");
   std::vector<std::vector<std::string>> rows;
-  auto block_rows = [&](const std::string& name, const StudySummary::Block& b) {
-    std::vector<std::string> row = {name, std::to_string(b.trials), pct(b.alpha_over_sdh), pct(b.omega_over_sdh),
-                                    pct(b.in_concussion_region), pct(b.in_sdh_region)};
+  // The probabilities `study summary` prints, from the same list (study::headline_probabilities).
+  auto block_rows = [&](const StudySummary::Block& b) {
+    std::vector<std::string> row = {study::describe_trials(s, b), std::to_string(b.trials)};
+    for (const study::LabelledProportion& p : study::headline_probabilities(b)) row.push_back(pct(p.value));
     for (const PeakQuantity& q : peak_quantities())
       row.push_back(b.ecdf[q.id].sorted.empty() ? "not recorded" : fmt::format("{:.{}f}", b.ecdf[q.id].sorted.back(), q.decimals));
     rows.push_back(row);
   };
-  block_rows("every ok trial", s.all);
-  if (s.within_strength) block_rows(fmt::format("within strength ×{}", s.strength_factor), *s.within_strength);
-  std::vector<std::string> header = {"trials", "N", "P(α > SDH)", "P(ω > SDH)", "in concussion region", "in SDH region"};
+  block_rows(s.all);
+  if (s.within_strength) block_rows(*s.within_strength);
+  std::vector<std::string> header = {"trials", "N"};
+  for (const study::LabelledProportion& p : study::headline_probabilities(s.all)) header.push_back(p.label);
   for (const PeakQuantity& q : peak_quantities()) header.push_back(fmt::format("highest {} ({})", q.label, unit_label(q)));
   page.table(header, rows);
   page.paragraph(fmt::format("Thresholds for brain mass {} kg ({}): concussion α {:.0f} rad/s², ω {:.1f} rad/s; SDH α {:.0f} rad/s², "
@@ -102,7 +104,12 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
   scatter.push_back(line_dataset("concussion region", "#e69500", region(th.concussion_omega_rad_per_s, th.concussion_alpha_rad_per_s2, omega_max, alpha_max)));
   scatter.push_back(line_dataset("SDH region", "#d62728", region(th.sdh_omega_rad_per_s, th.sdh_alpha_rad_per_s2, omega_max, alpha_max)));
   page.heading("Peak head kinematics");
-  page.chart({"scatter", "Peak angular acceleration against peak angular velocity", "(thesis Figs 6.7, 6.9, 6.14): each point a trial; the regions lie above and right of the corners.",
+  const std::string scatter_trials =
+      s.within_strength ? fmt::format("Trials: every ok trial ({}), {} within strength ×{} and {} beyond it (grey).", s.all.trials,
+                                      s.within_strength->trials, s.strength_factor, s.all.trials - s.within_strength->trials)
+                        : fmt::format("Trials: every ok trial ({}).", s.all.trials);
+  page.chart({"scatter", "Peak angular acceleration against peak angular velocity",
+              "(thesis Figs 6.7, 6.9, 6.14): each point a trial; the regions lie above and right of the corners. " + scatter_trials,
               chart_config("scatter", scatter, axes(axis_label(peak_quantity(PeakId::kAngularVelocity)),
                                                     axis_label(peak_quantity(PeakId::kAngularAcceleration))))});
 
@@ -119,11 +126,13 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
     }
     const auto published = injury::metric_threshold_of(q.id);
     if (published) ds.push_back(line_dataset(published->what + " " + fmt::format("{:g}", published->value), "#d62728", vertical(published->value), true));
+    const std::string cdf_trials =
+        s.within_strength ? " Trials: " + study::describe_trials(s, s.all) + ", and " + study::describe_trials(s, *s.within_strength) + "."
+                          : " Trials: " + study::describe_trials(s, s.all) + ".";
     page.chart({std::string("cdf_") + q.name, "Cumulative distribution of " + std::string(q.label),
-                thr ? "(thesis Figs 6.8, 6.10) with the scaled thresholds."
-                : published ? "(every ok trial, and those within the shaker's strength) with the published " + published->what + " (" +
-                                  published->source + "); an adult value, see Injury criteria."
-                            : "(every ok trial, and those within the shaker's strength).",
+                (thr ? std::string("(thesis Figs 6.8, 6.10) with the scaled thresholds.")
+                 : published ? "With the published " + published->what + " (" + published->source + "); an adult value, see Injury criteria."
+                             : std::string()) + cdf_trials,
                 chart_config("scatter", ds, axes(axis_label(q), "probability"))});
   }
 
@@ -193,8 +202,8 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
                              {"scales", {{"x", {{"min", 0}, {"max", 1}, {"title", {{"display", true}, {"text", "|Pearson ρ|"}}}}},
                                          {"y", {{"ticks", {{"autoSkip", false}}}}}}}}}};
     page.heading("Sensitivity");
-    page.chart({"sensitivity", "Sensitivity factors", "(thesis Fig 6.11): |Pearson ρ| of each random input with each peak" +
-                                                           std::string(use_filtered ? ", trials within the shaker's strength." : ", every ok trial."),
+    page.chart({"sensitivity", "Sensitivity factors", "(thesis Fig 6.11): |Pearson ρ| of each random input with each peak. Trials: " +
+                                                           study::describe_trials(s, main) + ".",
                 cfg.dump()});
   }
 
@@ -224,13 +233,24 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
                                         scatter_dataset(fmt::format("{:.1f} – {:.1f} MPa", k1 / 1e6, k2 / 1e6), "#1f77b4", mid),
                                         scatter_dataset(fmt::format("K_cont > {:.1f} MPa", k2 / 1e6), "#d62728", hi)});
     ds.push_back(line_dataset("SDH α threshold", "#d62728", json::array({xy(0, th.sdh_alpha_rad_per_s2), xy(8, th.sdh_alpha_rad_per_s2)}), true));
-    page.chart({"split", "Peak |α| by shaking frequency and contact stiffness", "(thesis Fig 6.12): contact stiffness in terciles.",
+    page.chart({"split", "Peak |α| by shaking frequency and contact stiffness",
+                "(thesis Fig 6.12): contact stiffness in terciles. Trials: " +
+                    (s.kinetic_filter && s.within_strength ? study::describe_trials(s, *s.within_strength) : study::describe_trials(s, s.all)) + ".",
                 chart_config("scatter", ds, axes("shaking frequency (Hz)", axis_label(peak_quantity(PeakId::kAngularAcceleration))))});
   }
 
   // 6. Convergence traces.
   page.heading("Convergence");
   auto trace_chart = [&](const std::string& id, const std::string& what, const study::ConvergenceTrace& c) {
+    // The verdict as `study summary` prints it; below the criterion's 500-trial step there is
+    // nothing to compare, so no chart, only the verdict.
+    const std::string verdict = study::describe_convergence(c);
+    const std::string trials_used = "Trials: " + study::describe_trials(s, main) + ".";
+    if (!std::isfinite(c.last_change)) {
+      page.paragraph("Convergence of the CDF of " + escape_html(what) + ": thesis criterion " + escape_html(verdict) + ". " +
+                     escape_html(trials_used));
+      return;
+    }
     const char* colours[3] = {"#d62728", "#1f77b4", "#2ca02c"};
     const char* names[3] = {"3rd of 20 levels (p = 0.15)", "10th (p = 0.50)", "18th (p = 0.90)"};
     json ds = json::array();
@@ -241,8 +261,8 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
     }
     page.chart({id, "Convergence of the CDF of " + what,
                 fmt::format("(thesis Fig D.1): probability at the followed levels against the number of trials; thesis criterion "
-                            "(change < 0.002 between N and N − 500) {}.",
-                            c.converged ? "met" : "not met"),
+                            "(change < 0.002 between N and N − 500) {}. {}",
+                            verdict, trials_used),
                 chart_config("scatter", ds, axes("trials", "probability at the level"))});
   };
   for (const PeakQuantity& q : peak_quantities())

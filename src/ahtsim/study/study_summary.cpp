@@ -124,6 +124,23 @@ std::optional<std::pair<double, double>> injury_thresholds_of(PeakId id, const i
   return std::nullopt;
 }
 
+std::vector<LabelledProportion> headline_probabilities(const StudySummary::Block& b) {
+  return {{"P(alpha > concussion)", b.alpha_over_concussion}, {"P(omega > concussion)", b.omega_over_concussion},
+          {"P(alpha > SDH)", b.alpha_over_sdh},               {"P(omega > SDH)", b.omega_over_sdh},
+          {"inside concussion region", b.in_concussion_region}, {"inside SDH region", b.in_sdh_region}};
+}
+
+std::string describe_convergence(const ConvergenceTrace& c) {
+  return c.converged ? fmt::format("met (largest change {:.4f} < 0.002)", c.last_change)
+                     : std::isfinite(c.last_change) ? fmt::format("NOT met (largest change {:.4f} ≥ 0.002)", c.last_change)
+                                                    : std::string("not checked (needs more than 500 trials)");
+}
+
+std::string describe_trials(const StudySummary& s, const StudySummary::Block& b) {
+  if (&b == &s.all) return fmt::format("every ok trial ({})", b.trials);
+  return fmt::format("within strength ×{}: {} of {} ok trials", s.strength_factor, b.trials, s.all.trials);
+}
+
 namespace {
 
 void print_block(std::ostream& out, const StudySummary& s, const StudySummary::Block& b) {
@@ -145,12 +162,7 @@ void print_block(std::ostream& out, const StudySummary& s, const StudySummary::B
     out << "\n";
   }
   out << "  probabilities (estimate, 95 % Clopper–Pearson interval):\n";
-  out << "    P(alpha > concussion)    " << pct(b.alpha_over_concussion) << "\n";
-  out << "    P(omega > concussion)    " << pct(b.omega_over_concussion) << "\n";
-  out << "    P(alpha > SDH)           " << pct(b.alpha_over_sdh) << "\n";
-  out << "    P(omega > SDH)           " << pct(b.omega_over_sdh) << "\n";
-  out << "    inside concussion region " << pct(b.in_concussion_region) << "\n";
-  out << "    inside SDH region        " << pct(b.in_sdh_region) << "\n";
+  for (const LabelledProportion& p : headline_probabilities(b)) out << fmt::format("    {:<24} {}\n", p.label, pct(p.value));
   if (b.sensitivity.size() > 0) {
     std::string columns;
     for (const PeakQuantity& q : peak_quantities()) columns += (columns.empty() ? "" : ", ") + std::string(q.name);
@@ -164,14 +176,10 @@ void print_block(std::ostream& out, const StudySummary& s, const StudySummary::B
       out << "\n";
     }
   }
-  auto conv = [](const ConvergenceTrace& c) {
-    return c.converged ? fmt::format("met (largest change {:.4f} < 0.002)", c.last_change)
-                       : std::isfinite(c.last_change) ? fmt::format("NOT met (largest change {:.4f} ≥ 0.002)", c.last_change)
-                                                      : std::string("not checked (needs more than 500 trials)");
-  };
   out << "  thesis convergence criterion (Appendix D: CDF levels 3, 10, 18 of 20, N vs N − 500):\n";
   for (const PeakQuantity& q : peak_quantities())
-    if (b.unrecorded[q.id] == 0) out << "    " << q.name << ": " << conv(b.convergence[q.id]) << "\n";
+    if (b.unrecorded[q.id] == 0) out << "    " << q.name << ": " << describe_convergence(b.convergence[q.id]) << "
+";
 }
 
 }  // namespace

@@ -60,6 +60,25 @@ struct StudySummary {
 /// them), or nullopt.
 std::optional<std::pair<double, double>> injury_thresholds_of(PeakId id, const injury::InjuryThresholds& thresholds);
 
+/// One probability of a block with its label, as `study summary` prints it and the study
+/// report's headline shows it (one list for both, so the two always agree).
+struct LabelledProportion {
+  std::string label;  ///< e.g. "P(alpha > concussion)", "inside SDH region"
+  Proportion value;
+};
+/// The exceedance probabilities of the concussion and SDH thresholds and the fractions inside
+/// the two regions (SPEC §7), in the order printed.
+std::vector<LabelledProportion> headline_probabilities(const StudySummary::Block& block);
+
+/// The Appendix D criterion's verdict on one trace, as printed and as the report's captions
+/// say it: "met (…)", "NOT met (…)", or "not checked (needs more than 500 trials)" when N is
+/// not above the criterion's step.
+std::string describe_convergence(const ConvergenceTrace& trace);
+
+/// Which trials a block holds: "every ok trial (N)" or, with the kinetic filter,
+/// "within strength ×s: n of N ok trials".
+std::string describe_trials(const StudySummary& summary, const StudySummary::Block& block);
+
 /// Throws ahtsim::Error when the store has no ok trial to summarise.
 StudySummary summarise_store(const Store& store);
 void print_study_summary(std::ostream& out, const StudySummary& summary);
