@@ -17,3 +17,12 @@ add_test(NAME LayerCheck.RejectsUpwardIncludeAcceptsSources
          COMMAND ${CMAKE_COMMAND} -DCHECKER=${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake
                  -DFIXTURE=${CMAKE_CURRENT_SOURCE_DIR}/layers/fixture -DSOURCE_ROOT=${CMAKE_SOURCE_DIR}/src/ahtsim
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.cmake)
+
+# Every bash example of README.md and docs/*.md, in order, in a fresh folder laid out as a
+# clone, on shipped files; fails on a non-zero exit or a write into the repository or
+# ../shared/data (scripts/docs-examples.py).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME Docs.ExamplesRunInOrder
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/docs-examples.py --ahtsim $<TARGET_FILE:ahtsim>
+                 --repo ${CMAKE_SOURCE_DIR})
+set_tests_properties(Docs.ExamplesRunInOrder PROPERTIES LABELS docs TIMEOUT 900)

@@ -52,11 +52,14 @@ void add_id_command(CLI::App& app) {
       "  ahtsim id SETUP.xml --cutoff -1     # no low-pass filter\n"
       "A setup's <external_loads_file> (OpenSim ExternalLoads: ExternalForce elements and a .mot/.sto datafile)\n"
       "is applied as OpenSim 4 applies it (see docs/opensim-tools.md).\n"
-      "Outputs: the generalized forces (.sto, <coordinate>_moment / _force) and a JSON summary.");
+      "Outputs: the generalized forces (.sto, <coordinate>_moment / _force) and a JSON summary. Without --out they go\n"
+      "where the setup file says: its output_gen_force_file in its results_directory, relative to the setup file's\n"
+      "folder (for OpenSim's arm26 setup: FilteredResults/ beside the setup file); give --out to write elsewhere.");
   c->add_option("setup", o->settings.setup, "InverseDynamicsTool setup file (.xml)")->required()->check(CLI::ExistingFile);
   c->add_option("--coordinates", o->coordinates, "Coordinates (.mot/.sto); default: the setup's coordinates_file")
       ->check(CLI::ExistingFile);
-  c->add_option("--out", o->out, "Generalized-force file (.sto); default: the setup's output_gen_force_file");
+  c->add_option("--out", o->out, "Generalized-force file (.sto); default: the setup's output_gen_force_file in its results_directory, "
+                "both relative to the setup file's folder (so beside the setup file unless --out is given)");
   auto* cut = c->add_option("--cutoff", o->cutoff, "Low-pass cutoff for the coordinates (Hz; negative = none); default: the setup's");
   c->add_option("--report", o->report, "JSON summary; default: the .sto with .json");
   c->callback([o, cut] { run(*o, cut->count() > 0); });

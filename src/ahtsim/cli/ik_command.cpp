@@ -49,9 +49,12 @@ void add_ik_command(CLI::App& app) {
       "Example:\n"
       "  ahtsim ik ../shared/data/opensim-models/arm26_Setup_InverseKinematics.xml --out out/arm26_ik.mot\n"
       "Outputs: the .mot (OpenSim format, degrees) and a JSON report of per-frame marker errors\n"
-      "(default: the .mot's name with .json). Relative paths in the setup resolve against its folder.");
+      "(default: the .mot's name with .json). Relative paths in the setup resolve against its folder. Without --out\n"
+      "the .mot goes where the setup file says: its output_motion_file in its results_directory, relative to the\n"
+      "setup file's folder (for OpenSim's arm26 setup: beside the setup file); give --out to write elsewhere.");
   c->add_option("setup", o->settings.setup, "InverseKinematicsTool setup file (.xml)")->required()->check(CLI::ExistingFile);
-  c->add_option("--out", o->out, "Output motion file (.mot); default: the setup's output_motion_file");
+  c->add_option("--out", o->out, "Output motion file (.mot); default: the setup's output_motion_file in its results_directory, "
+                "both relative to the setup file's folder (so beside the setup file unless --out is given)");
   c->add_option("--report", o->report, "JSON report of marker errors; default: the .mot with .json");
   c->callback([o] { run(*o); });
 }

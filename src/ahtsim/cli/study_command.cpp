@@ -102,15 +102,17 @@ void add_study_command(CLI::App& app) {
   auto ro = std::make_shared<RunOptionsCli>();
   CLI::App* r = c->add_subcommand("run", "Run (or resume) a study into its SQLite store");
   r->footer("Examples:\n  ahtsim study run examples/studies/d-combined-4.5mo.toml --threads 2\n"
-            "  ahtsim study run my-study.toml --store out/my.sqlite --trials 100\n"
-            "  mpirun -n 2 ahtsim study run my-study.toml --threads 1     # split across MPI ranks\n"
+            "  ahtsim study run examples/studies/a-shaking-random-4.5mo.toml --store out/a.sqlite --trials 300\n"
+            "  mpirun -n 2 ahtsim study run examples/studies/d-combined-4.5mo.toml --threads 1   # split across MPI ranks\n"
             "An interrupted run resumes from its store: finished trials are kept, none is run twice.\n"
+            "A larger --trials grows the store (300 stored, --trials 3000 runs trials 300..2999).\n"
             "One run at a time per store: a second run on a store in use stops at once with an error\n"
             "(exit 2); another process writing the file is waited for up to --busy-timeout seconds.");
   r->add_option("file", ro->file, "Study file (.toml)")->required()->check(CLI::ExistingFile);
   r->add_option("--store", ro->store, "SQLite store (default ahtsim-out/studies/<study>.sqlite)");
   r->add_option("--threads", ro->threads, "Worker threads")->check(CLI::Range(1, 1024))->capture_default_str();
-  r->add_option("--trials", ro->trials, "Override the study's number of trials (a different study: its own store)")->check(CLI::PositiveNumber);
+  r->add_option("--trials", ro->trials, "Number of trials instead of the file's: a store of the same study grows to it (trials by (seed, index), "
+                "as a fresh run of that N); a store holding more keeps them all")->check(CLI::PositiveNumber);
   r->add_option("--max-steps", ro->limits.max_steps,
                 "Integrator steps allowed in each trial, settling included (a trial over it is stored as failed)")
       ->check(CLI::Range(1L, 1000000000000L))->capture_default_str();
