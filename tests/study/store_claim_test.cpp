@@ -43,8 +43,8 @@ class StoreClaim : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& n) const { return (dir_ / n).string(); }
   // A study of 0.3-s shakes (a few ms per trial); written to DIR/study.toml.
-  PreparedStudy study(int trials) const {
-    const std::string text = testing::small_study_text("claim test study", trials, 7, 0.3);
+  PreparedStudy study(int trials, int seed = 7) const {
+    const std::string text = testing::small_study_text("claim test study", trials, seed, 0.3);
     std::ofstream(path("study.toml")) << text;
     return io::prepare_study(io::parse_study(text, path("study.toml")));
   }
@@ -92,8 +92,8 @@ TEST_F(StoreClaim, ASecondWriterIsRefusedWhileTheFirstIsOpenAndAdmittedAfter) {
   }
   EXPECT_FALSE(fs::exists(store + ".lock"));  // released and removed
   EXPECT_NO_THROW(Store(store, p, io::format_model(p.model)));
-  // A refused open (another study) releases its claim too.
-  const PreparedStudy other = study(5);
+  // A refused open (another study: another seed; more trials would grow this one) releases its claim too.
+  const PreparedStudy other = study(4, 8);
   EXPECT_NE(error_of([&] { Store s(store, other, io::format_model(other.model)); }).find("different"), std::string::npos);
   EXPECT_FALSE(fs::exists(store + ".lock"));
   EXPECT_NO_THROW(Store(store, p, io::format_model(p.model)));
