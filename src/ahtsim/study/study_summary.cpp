@@ -178,8 +178,7 @@ void print_block(std::ostream& out, const StudySummary& s, const StudySummary::B
   }
   out << "  thesis convergence criterion (Appendix D: CDF levels 3, 10, 18 of 20, N vs N − 500):\n";
   for (const PeakQuantity& q : peak_quantities())
-    if (b.unrecorded[q.id] == 0) out << "    " << q.name << ": " << describe_convergence(b.convergence[q.id]) << "
-";
+    if (b.unrecorded[q.id] == 0) out << "    " << q.name << ": " << describe_convergence(b.convergence[q.id]) << "\n";
 }
 
 }  // namespace
