@@ -42,6 +42,16 @@ void print_run_summary(std::ostream& out, const tools::SimulateRun& run) {
     out << (k.within_limits ? "    within the shaker's isometric strength\n"
                             : "    BEYOND the shaker's isometric strength: a study's kinetic filter excludes this shake\n");
   }
+  if (r.arm_drive) {
+    const ArmDriveOutcome& a = *r.arm_drive;
+    const char* names[3] = {"shoulder", "elbow", "wrist"};
+    out << fmt::format("  torque-driven arm (one arm of {}; positive flexion/flexion/radial deviation), N·m:\n", a.arms);
+    out << "    joint     static   peak +  / limit    peak -  / limit   limit bound\n";
+    for (int i = 0; i < 3; ++i)
+      out << fmt::format("    {:<8} {:7.2f}  {:7.2f} / {:5.1f}   {:7.2f} / {:5.1f}   {}\n", names[i], a.static_torque_Nm[i],
+                         a.peak_positive_Nm[i], a.limit_positive_Nm[i], a.peak_negative_Nm[i], a.limit_negative_Nm[i],
+                         a.limit_bound[i] ? fmt::format("yes, first at t = {:.4f} s", a.first_bound_time_s[i]) : "no");
+  }
   out << fmt::format("  solver: {} steps ({} attempted), {} realizations, {:.3f} s wall (settling included)\n",
                      r.stats.steps_taken, r.stats.steps_attempted, r.stats.realizations, r.stats.wall_time_s);
 }

@@ -123,9 +123,10 @@ void add_simulate_command(CLI::App& app) {
       "  ahtsim simulate --model my-model.toml --amplitudes 0.26,0.39,0.22 --phase 1.57\n"
       "  ahtsim simulate --base-motion torso_ik.mot --base-columns torso_tx,torso_ty,torso_rz\n"
       "  ahtsim simulate --model double_pendulum.osim --still --head rod2 --duration 2\n"
+      "  ahtsim simulate --shaker examples/shakers/torque-harmonic-4.5mo.toml --out out/torque\n"
       "Outputs: DIR/timeseries.csv, DIR/timeseries.sto (OpenSim), DIR/summary.json");
   c->add_option("--model", o->settings.model, "Reference model name (see `ahtsim model list`) or model file")->capture_default_str();
-  c->add_option("--shaker", o->settings.shaker, "Shipped shaker name or shaker file")->capture_default_str();
+  c->add_option("--shaker", o->settings.shaker, "Shipped shaker name or shaker file (one with [torque_drive] drives the arm by joint torques, SPEC 14.1)")->capture_default_str();
   c->add_option("--shake", o->shake, "Reference shake of the shaker: arc (phase 0) or linear (phase pi)")
       ->check(CLI::IsMember({"arc", "linear"}))->capture_default_str();
   c->add_option("--frequency", o->settings.frequency_hz, "Shaking frequency (Hz), overrides the shake's")->check(CLI::PositiveNumber);

@@ -1,6 +1,8 @@
 #pragma once
 // Results of one run, as plain data: the time series on the output grid, peaks over the
 // analysis window, contact events, solver statistics and what produced them.
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +51,20 @@ struct SolverStats {
   double wall_time_s = 0.0;
 };
 
+/// What the torque-driven arm did (SPEC §14.1; motion/arm_drive.h), per arm, over the
+/// shaking phase: the static solve's torque, the peaks of the applied torques, and whether
+/// and when each joint's limit (isometric limit × strength) bound.
+struct ArmDriveOutcome {
+  int arms = 2;
+  std::array<double, 3> static_torque_Nm{0, 0, 0};   ///< τ^static: holds the settled system still
+  std::array<double, 3> peak_positive_Nm{0, 0, 0};   ///< max(0, max τ_j applied)
+  std::array<double, 3> peak_negative_Nm{0, 0, 0};   ///< max(0, −min τ_j applied)
+  std::array<bool, 3> limit_bound{false, false, false};
+  std::array<double, 3> first_bound_time_s{0, 0, 0}; ///< when limit_bound
+  std::array<double, 3> limit_positive_Nm{0, 0, 0};
+  std::array<double, 3> limit_negative_Nm{0, 0, 0};
+};
+
 struct RunResult {
   std::string engine;
   std::string base_motion;     ///< BaseMotion::describe()
@@ -59,6 +75,7 @@ struct RunResult {
   std::vector<ContactEvent> contact_events;
   SolverStats stats;
   double settled_head_angle_rad = 0.0;  ///< head relative to torso at t = 0 (after settling)
+  std::optional<ArmDriveOutcome> arm_drive;  ///< a torque-driven run's arm (SPEC §14.1)
 };
 
 }  // namespace ahtsim

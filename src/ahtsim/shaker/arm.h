@@ -10,7 +10,10 @@
 // the same way, so segment i points along u(Θ_i) = (sin Θ_i, −cos Θ_i) with the cumulative
 // angles Θ₁ = θ_sh, Θ₂ = θ_sh + θ_el, Θ₃ = Θ₂ + θ_wr.
 #include <array>
+#include <optional>
 #include <string>
+
+#include "ahtsim/motion/arm_drive.h"
 
 namespace ahtsim::shaker {
 
@@ -43,6 +46,12 @@ struct ShakerArm {
   std::array<TorqueLimit, 3> torque_limits;    ///< shoulder, elbow, wrist
   ShakeSinusoids arc_shake;                    ///< `--shake arc`
   ShakeSinusoids linear_shake;                 ///< `--shake linear`
+  /// Ranges of motion of shoulder, elbow, wrist as limit forces (SPEC §14.1), per arm; the
+  /// torque-driven shaker needs them.
+  std::optional<std::array<ArmRange, 3>> ranges;
+  /// The joint torques of the torque-driven shaker (SPEC §14.1), per arm; a shaker file
+  /// with them drives `simulate` by torque instead of by the sinusoids.
+  std::optional<ArmTorqueProfile> torque_drive;
 };
 
 /// Joint angles of the arm and their derivatives at time t (rad, rad/s, rad/s²).

@@ -19,7 +19,9 @@
 #include "ahtsim/io/sto_file.h"
 #include "ahtsim/model/fields.h"
 #include "ahtsim/model/validate.h"
+#include "ahtsim/engine/simbody/simbody_engine.h"
 #include "ahtsim/shaker/arm_motion.h"
+#include "ahtsim/shaker/torque_drive.h"
 #include "ahtsim/analysis/peak_explanation.h"
 #include "ahtsim/version.h"
 
@@ -33,6 +35,33 @@ std::string fingerprint(const std::string& text) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
+}
+
+// A shaker file with [torque_drive]: the coupled arm–infant system on Simbody (SPEC §14.1).
+SimulateRun run_torque_driven(const SimulateOptions& st, shaker::ShakerArm arm, SimulateRun run) {
+  const std::string shaker = "--shaker " + st.shaker;
+  if (st.engine == "chain")
+    throw Error(shaker + ": a torque-driven shaker runs on the simbody engine only (--engine simbody or auto), not --engine chain");
+  if (st.frequency_hz || st.amplitudes_rad || st.phase_rad)
+    throw Error(shaker + ": a torque-driven shaker has no sinusoids to override; --frequency, --amplitudes and --phase do not apply");
+  if (st.shake != ShakeKind::kArc)
+    throw Error(shaker + ": a torque-driven shaker is driven by its [torque_drive] torques; --shake does not apply");
+  if (st.kinetics_with_neck_load)
+    throw Error(shaker + ": a torque-driven run reports the torques it applied; --kinetics neck-load does not apply");
+  const ArmTorqueProfile& profile = *arm.torque_drive;
+  const char* names[3] = {"shoulder", "elbow", "wrist"};
+  for (int j = 0; j < 3; ++j) {
+    const auto& t = profile.joints[j].knot_time_s;
+    if (!t.empty() && t.back() < run.protocol.duration_s * (1 - 1e-12))
+      throw Error(fmt::format("{}: torque_drive.{}.knots_time_s ends at {:g} s but the run shakes to {:g} s; give --duration {:g} or less",
+                              shaker, names[j], t.back(), run.protocol.duration_s, t.back()));
+  }
+  run.arm_drive = shaker::make_arm_drive(arm, profile, st.strength_factor);
+  run.arm = std::move(arm);
+  run.engine_note = st.engine == "simbody" ? "simbody (requested)"
+                                           : "simbody: the torque-driven shaker (SPEC §14.1) is built on Simbody only";
+  run.result = SimbodyEngine().run_arm_driven(run.model, *run.arm_drive, run.protocol, run.solver);
+  return run;
 }
 
 }  // namespace
@@ -51,6 +80,11 @@ SimulateRun run_simulate(const SimulateOptions& st) {
   run.protocol = Protocol::for_model(run.model, st.duration_s.value_or(5.0));
   run.protocol.output_step_s = st.output_step_s;
   run.protocol.validate();
+  run.strength_factor = st.strength_factor;
+  if (st.base_csv.empty() && st.base_motion.empty() && !st.still_base) {
+    shaker::ShakerArm arm = io::load_shaker(st.shaker);
+    if (arm.torque_drive) return run_torque_driven(st, std::move(arm), std::move(run));
+  }
   EngineChoice engine = choose_engine(st.engine, run.model, run.solver.integrator);
   run.engine_note = engine.note;
   std::unique_ptr<BaseMotion> base;
@@ -194,6 +228,26 @@ std::string format_summary_json(const SimulateRun& run) {
   if (run.shake)
     j["shake"] = {{"shaker", run.arm->name}, {"frequency_hz", run.shake->frequency_hz},
                   {"amplitudes_rad", run.shake->amplitude_rad}, {"phase_rad", run.shake->phase_rad}};
+  if (r.arm_drive) {
+    const ArmDriveOutcome& a = *r.arm_drive;
+    json joints = json::object();
+    const char* names[3] = {"shoulder", "elbow", "wrist"};
+    bool bound = false;
+    for (int i = 0; i < 3; ++i) {
+      joints[names[i]] = {{"static_torque_Nm", a.static_torque_Nm[i]},
+                          {"peak_positive_Nm", a.peak_positive_Nm[i]}, {"peak_negative_Nm", a.peak_negative_Nm[i]},
+                          {"limit_positive_Nm", a.limit_positive_Nm[i]}, {"limit_negative_Nm", a.limit_negative_Nm[i]},
+                          {"limit_bound", a.limit_bound[i]}};
+      if (a.limit_bound[i]) joints[names[i]]["first_bound_time_s"] = a.first_bound_time_s[i];
+      bound = bound || a.limit_bound[i];
+    }
+    j["torque_drive"] = {{"shaker", run.arm->name}, {"arms_modelled_as_one", a.arms},
+                         {"strength_factor", run.strength_factor},
+                         {"profile_source", run.arm_drive->profile.source},
+                         {"torques", "per arm; applied = ramp × profile (+ static), clamped to the limits"},
+                         {"limits", "isometric, thesis Table 6.7, times the strength factor, per arm"},
+                         {"any_limit_bound", bound}, {"joints", joints}};
+  }
   if (run.kinetics) {
     const auto& k = *run.kinetics;
     const auto& lim = run.arm->torque_limits;

@@ -47,7 +47,9 @@ struct SimulateOptions {
   double output_step_s = 1e-3;
   SolverOptions solver;
   std::string engine = "auto";  ///< auto | chain | simbody
-  double strength_factor = 1.0;  ///< shaker strength for the kinetic verdict (thesis Appendix E)
+  /// Shaker strength (thesis Appendix E): scales the limits of the kinetic verdict and, for a
+  /// torque-driven shaker, the limits its torques are clamped to.
+  double strength_factor = 1.0;
   /// Shaker kinetics with the infant as one rigid load (the thesis's method), or with the
   /// torso rigid plus the actual load of the neck and head on it (impacts included),
   /// sampled on the output grid.
@@ -60,6 +62,10 @@ struct SimulateRun {
   std::string model_origin;
   std::optional<shaker::ShakerArm> arm;
   std::optional<shaker::ShakeSinusoids> shake;
+  /// The torque-driven shaker (SPEC §14.1) when the shaker file has a [torque_drive]; then
+  /// `shake` is empty and RunResult::arm_drive says what the arm did.
+  std::optional<ArmDrive> arm_drive;
+  double strength_factor = 1.0;
   Protocol protocol;
   SolverOptions solver;
   std::string engine_note;  ///< which engine ran and why

@@ -1,7 +1,9 @@
 #include "ahtsim/engine/simbody/simbody_engine.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "ahtsim/engine/contact_pair.h"
 #include "ahtsim/engine/recorder.h"
@@ -107,7 +109,12 @@ void observe(const Model& m, const SimbodySystem& sys, const State& s, Observati
   sys.system.realize(s, Stage::Acceleration);
   o.time_s = s.getTime();
   const MobilizedBody& base = sys.mobods[m.base_index];
-  o.base = {base.getOneQ(s, 1), base.getOneQ(s, 2), base.getOneQ(s, 0)};
+  if (sys.arm) {  // welded to the arm: its pose in ground
+    const Transform& X = base.getBodyTransform(s);
+    o.base = {X.p()[0], X.p()[1], std::atan2(X.R()[1][0], X.R()[0][0])};
+  } else {
+    o.base = {base.getOneQ(s, 1), base.getOneQ(s, 2), base.getOneQ(s, 0)};
+  }
   size_t k = 0;
   for (size_t ji = 0; ji < m.joints.size(); ++ji)
     for (size_t i = 0; i < m.joints[ji].coordinates.size(); ++i, ++k) {
@@ -171,22 +178,65 @@ void advance_to(Integrator& integ, double t_end, RunLimits& limits) {
 
 }  // namespace
 
-RunResult SimbodyEngine::run(const Model& m, const BaseMotion& base, const Protocol& p,
-                             const SolverOptions& o) const {
-  p.validate();
-  o.validate();
-  check_coordinates_move_mass(m);
+namespace {
+
+// The arm's per-grid-row samples and the run's arm outcome (torque-driven runs).
+struct ArmRecord {
+  std::array<std::vector<double>, 3> angle, rate, torque;
+  ArmDriveOutcome outcome;
+  void observe(const SimbodySystem& sys, const State& s, bool on_grid, double window_start, double window_end) {
+    std::array<bool, 3> bound{};
+    const std::array<double, 3> tau = sys.arm_torques->applied(*sys.arm, s.getTime(), &bound);
+    const double t = s.getTime();
+    for (int j = 0; j < 3; ++j) {
+      const double per_arm = tau[j] / sys.arm->arms;
+      if (t >= window_start && t <= window_end) {
+        outcome.peak_positive_Nm[j] = std::max(outcome.peak_positive_Nm[j], per_arm);
+        outcome.peak_negative_Nm[j] = std::max(outcome.peak_negative_Nm[j], -per_arm);
+      }
+      if (bound[j] && !outcome.limit_bound[j]) outcome.limit_bound[j] = true, outcome.first_bound_time_s[j] = t;
+      if (!on_grid) continue;
+      angle[j].push_back(sys.arm_mobods[j].getOneQ(s, 0));
+      rate[j].push_back(sys.arm_mobods[j].getOneU(s, 0));
+      torque[j].push_back(per_arm);
+    }
+  }
+  void finish(RunResult& r) {
+    const char* names[3] = {"shoulder", "elbow", "wrist"};
+    for (int j = 0; j < 3; ++j) {
+      r.series.columns.push_back({std::string("arm_") + names[j] + "_angle", "rad", std::move(angle[j])});
+      r.series.columns.push_back({std::string("arm_") + names[j] + "_rate", "rad/s", std::move(rate[j])});
+      r.series.columns.push_back({std::string("arm_") + names[j] + "_torque", "N*m", std::move(torque[j])});
+    }
+    r.arm_drive = outcome;
+  }
+};
+
+// One run of a built system: settle, shake, record (shared by prescribed and torque-driven
+// runs). A torque-driven system's arm is locked while settling; at t = 0 the static solve
+// reads the locked pins' reaction as τ^static and the pins are released.
+RunResult run_system(const Model& m, SimbodySystem& sys, const std::string& engine, const std::string& base_motion,
+                     const Protocol& p, const SolverOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   RunResult r;
-  r.engine = name();
-  r.base_motion = base.describe();
+  r.engine = engine;
+  r.base_motion = base_motion;
   r.stats.integrator = to_string(o.integrator);
   r.stats.accuracy = o.accuracy;
-  SimbodySystem sys(m, base, p.head_load.get());
   State state = sys.make_state(m, -p.settle_duration_s);
   Recorder rec(m, p);
   Observation obs(m);
   RunLimits limits(o);
+  std::optional<ArmRecord> arm;
+  if (sys.arm) {
+    arm.emplace();
+    arm->outcome.arms = sys.arm->arms;
+    for (int j = 0; j < 3; ++j) {
+      arm->outcome.limit_positive_Nm[j] = sys.arm->limit_positive_Nm[j];
+      arm->outcome.limit_negative_Nm[j] = sys.arm->limit_negative_Nm[j];
+    }
+    for (const MobilizedBody& mb : sys.arm_mobods) mb.lock(state, Motion::Position);
+  }
   try {
     if (p.settle_duration_s > 0) {
       auto integ = make_integrator(sys.system, o);
@@ -197,11 +247,27 @@ RunResult SimbodyEngine::run(const Model& m, const BaseMotion& base, const Proto
       state = integ->getState();
       state.setTime(0.0);
     }
+    if (sys.arm) {
+      // Static solve (SPEC §14.1): the torques the locked pins carry in the settled state.
+      // findMotionForces returns the negative of the actuator torque (SPEC §13).
+      sys.system.realize(state, Stage::Acceleration);
+      Vector motion;
+      sys.matter.findMotionForces(state, motion);
+      for (int j = 0; j < 3; ++j) {
+        sys.arm_torques->static_Nm[j] = -motion[sys.arm_mobods[j].getFirstUIndex(state)];
+        arm->outcome.static_torque_Nm[j] = sys.arm_torques->static_Nm[j] / sys.arm->arms;
+      }
+      for (int j = 0; j < 3; ++j) {
+        sys.arm_mobods[j].unlock(state);
+        sys.arm_mobods[j].setOneU(state, 0, sys.arm->profile.initial_rates_rad_per_s[j]);
+      }
+    }
     sys.phase->shaking = true;  // the base's velocity jumps here; joint rates stay continuous
     auto integ = make_integrator(sys.system, o);
     integ->initialize(state);
     observe(m, sys, integ->getState(), obs);
     rec.observe(obs, true);
+    if (arm) arm->observe(sys, integ->getState(), true, p.window_start_s, p.window_end_s);
     r.settled_head_angle_rad = obs.head_angle_rel_torso_rad;
     const long n = std::lround(p.duration_s / p.output_step_s);
     for (long k = 1; k <= n; ++k) {
@@ -212,6 +278,7 @@ RunResult SimbodyEngine::run(const Model& m, const BaseMotion& base, const Proto
         const bool on_grid = st == Integrator::ReachedReportTime || integ->getTime() >= t_k;
         observe(m, sys, integ->getState(), obs);
         rec.observe(obs, on_grid);
+        if (arm) arm->observe(sys, integ->getState(), on_grid, p.window_start_s, p.window_end_s);
       }
     }
     add_stats(r.stats, *integ);
@@ -220,8 +287,46 @@ RunResult SimbodyEngine::run(const Model& m, const BaseMotion& base, const Proto
     r.failure = e.what();
   }
   rec.finish(r);
+  if (arm) {
+    // A failed run may stop between grid rows: keep the columns as long as the series.
+    for (auto* v : {&arm->angle, &arm->rate, &arm->torque})
+      for (auto& c : *v) c.resize(r.series.rows(), std::nan(""));
+    arm->finish(r);
+  }
   r.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return r;
+}
+
+void check_arm_drive(const ArmDrive& d) {
+  if (d.arms < 1) throw Error("torque-driven arm: arms = " + std::to_string(d.arms) + ": must be at least 1");
+  for (int i = 0; i < 3; ++i) {
+    const ArmDriveSegment& s = d.segments[i];
+    if (!(s.length_m > 0) || !(s.mass_kg > 0) || !(s.inertia_zz_kgm2 > 0))
+      throw Error("torque-driven arm: segment " + std::to_string(i) + " needs a positive length, mass and inertia");
+    if (!(d.limit_positive_Nm[i] > 0) || !(d.limit_negative_Nm[i] > 0))
+      throw Error("torque-driven arm: joint " + std::to_string(i) + " needs positive torque limits");
+  }
+}
+
+}  // namespace
+
+RunResult SimbodyEngine::run(const Model& m, const BaseMotion& base, const Protocol& p,
+                             const SolverOptions& o) const {
+  p.validate();
+  o.validate();
+  check_coordinates_move_mass(m);
+  SimbodySystem sys(m, base, p.head_load.get());
+  return run_system(m, sys, name(), base.describe(), p, o);
+}
+
+RunResult SimbodyEngine::run_arm_driven(const Model& m, const ArmDrive& arm, const Protocol& p,
+                                        const SolverOptions& o) const {
+  p.validate();
+  o.validate();
+  check_coordinates_move_mass(m);
+  check_arm_drive(arm);
+  SimbodySystem sys(m, arm, p.head_load.get());
+  return run_system(m, sys, name(), arm.describe(), p, o);
 }
 
 }  // namespace ahtsim

@@ -10,6 +10,7 @@
 //     touch only within declared pairs (SPEC §4);
 //   - gravity is Force::Gravity.
 #include "ahtsim/engine/engine.h"
+#include "ahtsim/motion/arm_drive.h"
 
 namespace ahtsim {
 
@@ -18,6 +19,15 @@ class SimbodyEngine final : public Engine {
   std::string name() const override { return "simbody"; }
   RunResult run(const Model& model, const BaseMotion& base, const Protocol& protocol,
                 const SolverOptions& solver) const override;
+  /// The torque-driven shaker coupled to the infant (SPEC §14.1; motion/arm_drive.h). The
+  /// arm is held at its neutral pose while the infant settles (as a prescribed run holds the
+  /// base at its starting pose); the static solve then takes τ^static as the torques that
+  /// hold the settled system still (the locked pins' reaction), the pins are released with
+  /// the profile's initial rates, and the torques drive the shake. The series gains per
+  /// joint the arm's angle, rate and applied torque (per arm); RunResult::arm_drive says
+  /// what the arm did.
+  RunResult run_arm_driven(const Model& model, const ArmDrive& arm, const Protocol& protocol,
+                           const SolverOptions& solver) const;
 };
 
 }  // namespace ahtsim

@@ -124,6 +124,32 @@ class CoordinateForcesImpl : public Force::Custom::Implementation {
   std::vector<MobilizedBody> mobods_;
 };
 
+// The torque-driven arm's joint torques and range-of-motion limit forces as mobility forces
+// on its three pins (SPEC §14.1). While settling the pins are locked (the engine locks
+// them), so only the shaking phase's torques matter.
+class ArmTorquesImpl : public Force::Custom::Implementation {
+ public:
+  ArmTorquesImpl(const SimbodySystem& sys) : sys_(sys) {}
+  void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<SimTK::Vec3>&, Vector& mobility) const override {
+    const ArmDrive& d = *sys_.arm;
+    const std::array<double, 3> tau = sys_.arm_torques->applied(d, s.getTime());
+    for (int j = 0; j < 3; ++j) {
+      const MobilizedBody& mb = sys_.arm_mobods[j];
+      const ArmRange& r = d.ranges[j];
+      CoordinateLimitForce f;
+      f.upper_limit = r.upper_rad, f.lower_limit = r.lower_rad, f.transition = r.transition_rad;
+      f.upper_stiffness = f.lower_stiffness = d.arms * r.stiffness_Nm_per_rad;
+      f.damping = d.arms * r.damping_Nms_per_rad;
+      const double limit = f.upper_stiffness > 0 ? laws::coordinate_limit_force(f, mb.getOneQ(s, 0), mb.getOneU(s, 0)) : 0.0;
+      mb.applyOneMobilityForce(s, MobilizerUIndex(0), tau[j] + limit, mobility);
+    }
+  }
+  Real calcPotentialEnergy(const State&) const override { return 0; }
+
+ private:
+  const SimbodySystem& sys_;
+};
+
 // A general joint (OpenSim CustomJoint): FunctionBased with the spatial transform's axes
 // and functions, exactly as OpenSim's CustomJoint builds it.
 MobilizedBody make_general_joint(MobilizedBody& parent, const Joint& j, const Transform& X_PF, const SimTK::Body& body,
@@ -208,6 +234,18 @@ GroundLoad head_load_in_ground(const Model& m, const SimbodySystem& sys, const S
   return g;
 }
 
+std::array<double, 3> ArmTorqueState::applied(const ArmDrive& d, double t, std::array<bool, 3>* bound) const {
+  std::array<double, 3> tau = profile ? profile->at(t) : std::array<double, 3>{0, 0, 0};
+  for (int j = 0; j < 3; ++j) {
+    double v = d.arms * tau[j] + (d.profile.add_static_torque ? static_Nm[j] : 0.0);
+    const double hi = d.arms * d.limit_positive_Nm[j], lo = -d.arms * d.limit_negative_Nm[j];
+    const bool clamp = v > hi || v < lo;
+    if (bound) (*bound)[j] = clamp;
+    tau[j] = clamp ? (v > hi ? hi : lo) : v;
+  }
+  return tau;
+}
+
 SimbodySystem::SimbodySystem(const Model& m, const BaseMotion& base, const HeadLoad* load)
     : mobods(m.bodies.size()), joint_mobods(m.joints.size()), head_load(load) {
   system.setUseUniformBackground(true);
@@ -215,6 +253,45 @@ SimbodySystem::SimbodySystem(const Model& m, const BaseMotion& base, const HeadL
   MobilizedBody::Planar base_mb(matter.Ground(), Transform(), SimTK::Body::Rigid(to_mass_properties(m.bodies[m.base_index])), Transform());
   Motion::Custom(base_mb, new BaseMotionImpl(base, *phase));
   mobods[m.base_index] = base_mb;
+  build_infant(m);
+}
+
+SimbodySystem::SimbodySystem(const Model& m, const ArmDrive& drive, const HeadLoad* load)
+    : mobods(m.bodies.size()), joint_mobods(m.joints.size()), head_load(load), arm(&drive) {
+  system.setUseUniformBackground(true);
+  Force::Gravity(forces, matter, UnitVec3(v3(m.gravity_mps2)), SimTK::Vec3(v3(m.gravity_mps2)).norm());
+  arm_torques->profile = std::make_unique<ArmTorqueEvaluator>(drive.profile);
+  // The shaker frame S in ground G: half a turn about y (shaker/arm_motion.h). Each segment's
+  // body frame has its origin at its proximal joint and lies along its −y, so a Pin's angle
+  // about z_S is the joint angle of shaker/arm.h (the upper arm hangs along −y at θ_sh = 0).
+  const Rotation R_GS(Pi, YAxis);
+  MobilizedBody parent = matter.Ground();
+  Transform X_PF(R_GS, SimTK::Vec3(0));
+  for (int i = 0; i < 3; ++i) {
+    const ArmDriveSegment& seg = drive.segments[i];
+    const SimTK::Vec3 com(0, -seg.com_from_proximal_m, 0);
+    // Out-of-plane components equal I_zz, as the infant's bodies (SPEC §11.1); planar motion
+    // never uses them.
+    const Inertia central(seg.inertia_zz_kgm2, seg.inertia_zz_kgm2, seg.inertia_zz_kgm2);
+    const MassProperties mp(seg.mass_kg, com, central.shiftFromMassCenter(com, seg.mass_kg));
+    arm_mobods[i] = MobilizedBody::Pin(parent, X_PF, SimTK::Body::Rigid(mp), Transform());
+    parent = arm_mobods[i];
+    X_PF = Transform(SimTK::Vec3(0, -seg.length_m, 0));
+  }
+  // The base welded at the grip (SPEC §5.2): in the hand frame H (turned by Θ₃⁰ = β⁰ from S
+  // at neutral) the base frame B is R_HB = Rz(−β⁰) R_y(π) (upright in G, facing the
+  // shaker) with its origin at grip + Rz(−β⁰)(0, h).
+  const double beta0 = drive.neutral_pose_rad[0] + drive.neutral_pose_rad[1] + drive.neutral_pose_rad[2];
+  const Rotation R_H_S0(-beta0, ZAxis);
+  const SimTK::Vec3 grip(0, -drive.segments[2].length_m, 0);
+  const Transform X_HB(R_H_S0 * R_GS, grip + R_H_S0 * SimTK::Vec3(0, drive.base_above_grip_m, 0));
+  MobilizedBody::Weld base_mb(arm_mobods[2], X_HB, SimTK::Body::Rigid(to_mass_properties(m.bodies[m.base_index])), Transform());
+  mobods[m.base_index] = base_mb;
+  Force::Custom(forces, new ArmTorquesImpl(*this));
+  build_infant(m);
+}
+
+void SimbodySystem::build_infant(const Model& m) {
   // Joints in an order where each parent exists before its child.
   std::vector<bool> built(m.joints.size(), false);
   for (size_t done = 0; done < m.joints.size();) {
@@ -266,6 +343,8 @@ SimbodySystem::SimbodySystem(const Model& m, const BaseMotion& base, const HeadL
 State SimbodySystem::make_state(const Model& m, double t) const {
   State s = system.getDefaultState();
   s.setTime(t);
+  if (arm)
+    for (int i = 0; i < 3; ++i) arm_mobods[i].setOneQ(s, 0, arm->neutral_pose_rad[i]);
   for (size_t ji = 0; ji < m.joints.size(); ++ji)
     for (size_t i = 0; i < m.joints[ji].coordinates.size(); ++i) {
       joint_mobods[ji].setOneQ(s, static_cast<int>(i), m.joints[ji].coordinates[i].default_value);

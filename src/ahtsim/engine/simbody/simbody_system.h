@@ -8,6 +8,7 @@
 #include <Simbody.h>
 
 #include "ahtsim/model/model.h"
+#include "ahtsim/motion/arm_drive.h"
 #include "ahtsim/motion/base_motion.h"
 #include "ahtsim/motion/head_load.h"
 
@@ -17,6 +18,16 @@ namespace ahtsim {
 /// pose (settling, t < 0) or the shake itself (t ≥ 0).
 struct BasePhase {
   bool shaking = false;
+};
+
+/// The torque-driven arm's joint torques of the modelled arm (all arms, N·m): the static
+/// solve's τ^static (set when settling ends) and what the force element last applied.
+struct ArmTorqueState {
+  std::array<double, 3> static_Nm{0, 0, 0};
+  /// The torque the limits allow at state `s`: arms × r(t) P(t) (+ static), clamped to
+  /// ± arms × limit; `bound[j]` says whether joint j's clamp acted.
+  std::array<double, 3> applied(const ArmDrive& drive, double time_s, std::array<bool, 3>* bound = nullptr) const;
+  std::unique_ptr<ArmTorqueEvaluator> profile;
 };
 
 struct SimbodySystem {
@@ -30,13 +41,27 @@ struct SimbodySystem {
 
   const HeadLoad* head_load = nullptr;  ///< applied to the head body, or none
 
+  /// The torque-driven shaker (SPEC §14.1), or none: its shoulder, elbow and wrist pins
+  /// (each MobilizedBody::Pin, q = the joint angle of shaker/arm.h) and their torques.
+  const ArmDrive* arm = nullptr;
+  std::array<SimTK::MobilizedBody, 3> arm_mobods;
+  std::unique_ptr<ArmTorqueState> arm_torques = std::make_unique<ArmTorqueState>();
+
   /// Builds the system; `base` (and `head_load`, when given) must outlive it.
   SimbodySystem(const Model& model, const BaseMotion& base, const HeadLoad* head_load = nullptr);
+  /// The coupled system of SPEC §14.1: the base welded at the grip of the torque-driven arm
+  /// instead of prescribed; `arm` (and `head_load`) must outlive it.
+  SimbodySystem(const Model& model, const ArmDrive& arm, const HeadLoad* head_load = nullptr);
   SimbodySystem(const SimbodySystem&) = delete;
   SimbodySystem& operator=(const SimbodySystem&) = delete;
 
-  /// Default state with every coordinate at its default value, at time `time_s`.
+  /// Default state with every coordinate at its default value (the arm's at its neutral
+  /// pose), at time `time_s`.
   SimTK::State make_state(const Model& model, double time_s) const;
+
+ private:
+  /// The infant's joints, forces and contacts, once its base mobilizer exists.
+  void build_infant(const Model& model);
 };
 
 /// The applied head load at state `s` in ground: force (N), its point of application (m)
