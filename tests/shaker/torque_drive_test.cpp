@@ -153,13 +153,16 @@ TEST(TorqueDrive, WorkOfTheJointTorquesEqualsTheChangeOfEnergy) {
 // the prescribed shake by inverse dynamics (neck-load variant, impacts included), sampled at
 // 0.1 ms and fed back as a knot spline with the shake's initial rates, reproduce the head's
 // peak |ω| and |α| within 1 %. The attachment is rigid in both systems (the torso welded at
-// the grip), so the assumption costs nothing here; what remains is the spline's
-// interpolation of the torques and the open-loop drift of the arm (the elbow's equilibrium
-// is unstable), which grows with the shake's duration.
+// the grip), so the rigid-attachment assumption costs nothing here; what remains is the
+// spline's interpolation of the torques and the integrator's error, which the open-loop arm
+// amplifies: driven by torques alone the arm is unstable (the settled infant sits above the
+// wrist like an inverted pendulum, and the raised forearm above the elbow), so a deviation
+// grows by about e^(7 t/s). The check therefore runs over the first second, which holds the
+// 5-s shake's peaks of |ω| (0.81 s) and |α| (0.69 s).
 TEST(TorqueDrive, InverseDynamicsTorquesReproduceThePrescribedShake) {
   const Model model = io::load_model("infant-4.5mo");
   const ShakerArm arm = io::load_shaker("adult-male-50th");
-  const double duration = 5.0;
+  const double duration = 1.0;
   Protocol p = Protocol::for_model(model, duration);
   p.output_step_s = 1e-4;
   SolverOptions o;
