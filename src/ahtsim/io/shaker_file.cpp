@@ -211,7 +211,8 @@ shaker::ShakerArm parse_shaker(const std::string& text, const std::string& origi
       path = (std::filesystem::path(origin).parent_path() / *from).string();
     shaker::ShakerArm base;
     try {
-      base = load_shaker(find_embedded("shakers", *from) ? *from : path);
+      const NamedText f = read_shipped_or_file("shakers", path, "arm");
+      base = parse_shaker(f.text, f.origin);
     } catch (const Error& e) {
       root.fail("arm", std::string("= \"") + *from + "\": " + e.what());
     }

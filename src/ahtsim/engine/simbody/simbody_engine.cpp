@@ -257,6 +257,7 @@ RunResult run_system(const Model& m, SimbodySystem& sys, const std::string& engi
         sys.arm_torques->static_Nm[j] = -motion[sys.arm_mobods[j].getFirstUIndex(state)];
         arm->outcome.static_torque_Nm[j] = sys.arm_torques->static_Nm[j] / sys.arm->arms;
       }
+      sys.arm_torques->driving = true;
       for (int j = 0; j < 3; ++j) {
         sys.arm_mobods[j].unlock(state);
         sys.arm_mobods[j].setOneU(state, 0, sys.arm->profile.initial_rates_rad_per_s[j]);

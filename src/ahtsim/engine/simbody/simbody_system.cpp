@@ -235,7 +235,9 @@ GroundLoad head_load_in_ground(const Model& m, const SimbodySystem& sys, const S
 }
 
 std::array<double, 3> ArmTorqueState::applied(const ArmDrive& d, double t, std::array<bool, 3>* bound) const {
-  std::array<double, 3> tau = profile ? profile->at(t) : std::array<double, 3>{0, 0, 0};
+  std::array<double, 3> tau{0, 0, 0};
+  if (!driving) return tau;
+  if (profile) tau = profile->at(t);
   for (int j = 0; j < 3; ++j) {
     double v = d.arms * tau[j] + (d.profile.add_static_torque ? static_Nm[j] : 0.0);
     const double hi = d.arms * d.limit_positive_Nm[j], lo = -d.arms * d.limit_negative_Nm[j];

@@ -24,6 +24,9 @@ struct BasePhase {
 /// solve's τ^static (set when settling ends) and what the force element last applied.
 struct ArmTorqueState {
   std::array<double, 3> static_Nm{0, 0, 0};
+  /// False while settling and during the static solve (the held pins carry no profile
+  /// torque, so their reaction is the whole holding torque); true once the shake starts.
+  bool driving = false;
   /// The torque the limits allow at state `s`: arms × r(t) P(t) (+ static), clamped to
   /// ± arms × limit; `bound[j]` says whether joint j's clamp acted.
   std::array<double, 3> applied(const ArmDrive& drive, double time_s, std::array<bool, 3>* bound = nullptr) const;
