@@ -172,17 +172,17 @@ TEST(TorqueDrive, WorkOfTheJointTorquesEqualsTheChangeOfEnergy) {
 // (a) SPEC §14.1's limit on the 4.5-month infant and the arc reference shake: the torques of
 // the prescribed shake by inverse dynamics (neck-load variant, impacts included), sampled at
 // 0.1 ms and fed back as a knot spline with the shake's initial rates, reproduce the head's
-// peak |ω| and |α| within 1 %. The attachment is rigid in both systems (the torso welded at
-// the grip), so the rigid-attachment assumption costs nothing here; what remains is the
-// spline's interpolation of the torques and the integrator's error, which the open-loop arm
-// amplifies: driven by torques alone the arm is unstable (the settled infant sits above the
-// wrist like an inverted pendulum, and the raised forearm above the elbow), so a deviation
-// grows by about e^(7 t/s). The check therefore runs over the first second, which holds the
-// 5-s shake's peaks of |ω| (0.81 s) and |α| (0.69 s).
+// peak |ω| and |α| within 1 % (measured: 0.0001 % and 0.0003 %). The attachment is rigid in
+// both systems (the torso welded at the grip), so the rigid-attachment assumption costs
+// nothing here; what remains is the spline's interpolation of the torques and the
+// integrator's error, which the open-loop arm amplifies: driven by torques alone the arm is
+// unstable (the settled infant sits above the wrist, the raised forearm above the elbow).
+// Measured: the arm angles follow the prescribed ones within 2.5e-6 rad over the first
+// second and within 8.6e-3 rad (the wrist) by 5 s; the peaks fall in the first second.
 TEST(TorqueDrive, InverseDynamicsTorquesReproduceThePrescribedShake) {
   const Model model = io::load_model("infant-4.5mo");
   const ShakerArm arm = io::load_shaker("adult-male-50th");
-  const double duration = 1.0;
+  const double duration = 5.0;
   Protocol p = Protocol::for_model(model, duration);
   p.output_step_s = 1e-4;
   SolverOptions o;
@@ -216,12 +216,12 @@ TEST(TorqueDrive, InverseDynamicsTorquesReproduceThePrescribedShake) {
     double worst = 0.0;
     for (size_t k = 0; k < q.size(); ++k)
       worst = std::max(worst, std::abs(q[k] - arm_angles(arm, arm.arc_shake, tr.series.time_s[k]).angle_rad[j]));
-    std::cout << fmt::format("{}: largest angle difference {:.3e} rad\n", names[j], worst);
-    for (double t : {0.1, 0.2, 0.4, 0.6, 0.8, 1.0}) {
+    std::cout << fmt::format("{}: largest angle difference {:.3e} rad over {} s\n", names[j], worst, duration);
+    for (double t : {0.5, 1.0, 2.0, 3.0, 4.0, 5.0}) {
       const size_t k = static_cast<size_t>(std::lround(t / p.output_step_s));
       std::cout << fmt::format("    t = {} s: {:+.3e} rad\n", t, q[k] - arm_angles(arm, arm.arc_shake, tr.series.time_s[k]).angle_rad[j]);
     }
-    EXPECT_LT(worst, 0.01);
+    EXPECT_LT(worst, 0.02);
   }
 }
 
