@@ -1,7 +1,7 @@
 // Benchmark of the torque-driven shaker (SPEC §14.1) on Simbody: one 5-s run of the shipped
 // example examples/shakers/torque-harmonic-4.5mo.toml with the 4.5-month infant, settling
 // included, at the default accuracy, to set beside BM_SimbodyArcShake (bench_simulate.cpp).
-//   ./build/bench/ahtsim_bench --benchmark_filter='Simbody(ArcShake|TorqueDriven)$' --benchmark_repetitions=3
+//   ./build/bench/ahtsim_bench --benchmark_filter='BM_Simbody(ArcShake|TorqueDriven)/'
 #include <benchmark/benchmark.h>
 
 #include "ahtsim/engine/simbody/simbody_engine.h"
