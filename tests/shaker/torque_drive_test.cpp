@@ -169,6 +169,46 @@ TEST(TorqueDrive, WorkOfTheJointTorquesEqualsTheChangeOfEnergy) {
 }
 
 // ---------------------------------------------------------------------------------------
+// The limits clamp: a shoulder harmonic beyond the flexion limit (80 N·m per arm, thesis
+// Table 6.7) is cut at the limit, and the run says when it first bound: with τ^static + A
+// sin(2π f t) and no ramp, at t* = asin((80 − τ^static) / A) / (2π f).
+Model rigid_torso() {
+  Model m;
+  m.name = "rigid-torso";
+  m.base_body = "torso";
+  m.head_body = "torso";
+  m.bodies.push_back({"torso", 5.2, {0.02, -0.10, 0}, {0.05, 0.05, 0.05, 0, 0, 0}});
+  validate(m, "test model");
+  return m;
+}
+
+TEST(TorqueDrive, LimitsClampTheTorqueAndTheRunSaysWhenTheyFirstBound) {
+  const Model m = rigid_torso();
+  const ShakerArm arm = io::load_shaker("adult-male-50th");
+  ArmTorqueProfile prof;
+  prof.joints[0].harmonics = {{2.0, 100.0, 0.0}};
+  Protocol p = Protocol::for_model(m, 0.2);
+  p.output_step_s = 1e-4;
+  const RunResult r = SimbodyEngine().run_arm_driven(m, make_arm_drive(arm, prof, 1.0), p, SolverOptions{});
+  ASSERT_TRUE(r.ok) << r.failure;
+  const ArmDriveOutcome& a = *r.arm_drive;
+  ASSERT_TRUE(a.limit_bound[0]);
+  EXPECT_FALSE(a.limit_bound[1]);
+  EXPECT_FALSE(a.limit_bound[2]);
+  const double expected = std::asin((80.0 - a.static_torque_Nm[0]) / 100.0) / (2 * M_PI * 2.0);
+  std::cout << fmt::format("static {:.3f} N·m; first bound at {:.5f} s, closed form {:.5f} s\n", a.static_torque_Nm[0],
+                           a.first_bound_time_s[0], expected);
+  EXPECT_NEAR(a.first_bound_time_s[0], expected, 2e-4);  // the output grid bounds the steps
+  EXPECT_NEAR(a.peak_positive_Nm[0], 80.0, 1e-9);
+  const auto& tau = column(r.series, "arm_shoulder_torque");
+  EXPECT_LE(*std::max_element(tau.begin(), tau.end()), 80.0 + 1e-9);
+  // Strength 2 doubles the limit: the same profile no longer binds.
+  const RunResult r2 = SimbodyEngine().run_arm_driven(m, make_arm_drive(arm, prof, 2.0), p, SolverOptions{});
+  ASSERT_TRUE(r2.ok) << r2.failure;
+  EXPECT_FALSE(r2.arm_drive->limit_bound[0]);
+}
+
+// ---------------------------------------------------------------------------------------
 // (a) SPEC §14.1's limit on the 4.5-month infant and the arc reference shake: the torques of
 // the prescribed shake by inverse dynamics (neck-load variant, impacts included), sampled at
 // 0.1 ms and fed back as a knot spline with the shake's initial rates, reproduce the head's
