@@ -8,6 +8,7 @@
 #include "ahtsim/cli/numeric_options.h"
 #include "ahtsim/cli/print.h"
 #include "ahtsim/error.h"
+#include "ahtsim/io/shaker_file.h"
 #include "ahtsim/tools/simulate_tool.h"
 
 namespace ahtsim::cli {
@@ -61,6 +62,9 @@ std::string base_description(const SimulateCommandOptions& o) {
   if (o.settings.still_base) return "still, base held still";
   if (!o.settings.base_csv.empty()) return "measured base motion " + o.settings.base_csv;
   if (!o.settings.base_motion.empty()) return "measured base motion " + o.settings.base_motion;
+  // A shaker file with [torque_drive] moves the arm by torques (SPEC §14.1), not by a shake.
+  if (io::load_shaker(o.settings.shaker).torque_drive)
+    return "torque-driven shaker " + o.settings.shaker + ": its [torque_drive] torques, on the simbody engine";
   std::string d = "prescribed shake: shaker " + o.settings.shaker + ", " + o.shake + " reference shake";
   if (o.settings.frequency_hz) d += fmt::format(", {:g} Hz", *o.settings.frequency_hz);
   if (o.settings.amplitudes_rad)
@@ -80,7 +84,8 @@ void run(SimulateCommandOptions& o) {
     o.settings.base_columns = std::array<std::string, 3>{o.base_columns[0], o.base_columns[1], o.base_columns[2]};
   }
   for (const auto& s : o.sets) o.settings.sets.push_back(parse_set(s));
-  std::cerr << "simulating " << o.settings.model << " (" << base_description(o) << ") ...\n";
+  const std::string protocol = base_description(o);
+  std::cerr << "simulating " << o.settings.model << " (" << protocol << ") ...\n";
   if (o.settings.solver.integrator == IntegratorKind::kRungeKuttaMerson && o.settings.engine != "chain")
     std::cerr << "note: --integrator rkm runs on the Simbody engine (the chain engine integrates with CVODE BDF only); "
                  "this takes seconds rather than milliseconds\n";
