@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_command.h"
+#include "support/temp_dir_test.h"
 
 namespace {
 
@@ -17,21 +18,10 @@ namespace fs = std::filesystem;
 using Result = ahtsim::testing::CommandResult;
 Result run(const std::string& args) { return ahtsim::testing::run_cli(args); }
 
-class Cli : public ::testing::Test {
+class Cli : public ahtsim::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ahtsim_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  Cli() : TempDirTest("cli") {}
   std::string out_dir() const { return (dir_ / "out").string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
-  }
-  fs::path dir_;
 };
 
 TEST_F(Cli, SimulateWritesSummaryWithStableKeys) {

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_command.h"
+#include "support/temp_dir_test.h"
 
 namespace {
 
@@ -23,15 +24,9 @@ Result run(const std::string& args) { return ahtsim::testing::run_cli(args); }
 // x = 0 mm, y = 0 mm, pitch = 4.7943° (the file's own numbers, read by the test).
 const std::string kSway = std::string(AHTSIM_SOURCE_DIR) + "/examples/base-motion-sway.csv";
 
-class EdgeCli : public ::testing::Test {
+class EdgeCli : public ahtsim::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ahtsim_edge_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  EdgeCli() : TempDirTest("edge") {}
   std::string out_dir() const { return (dir_ / "out").string(); }
   // A refused input: exit 2, every `needles` in the message, nothing written.
   void expect_refused(const std::string& args, std::initializer_list<std::string> needles) const {
@@ -45,7 +40,6 @@ class EdgeCli : public ::testing::Test {
     EXPECT_LT((end == std::string::npos ? r.output.size() : end) - error, 600u) << args << ": the message should be short\n" << r.output;
     EXPECT_FALSE(fs::exists(out_dir())) << args << ": wrote outputs";
   }
-  fs::path dir_;
 };
 
 // The last data row of the sway file: time, x [mm], y [mm], pitch [deg].

@@ -13,6 +13,7 @@
 #include "ahtsim/study/trial.h"
 #include "support/run_command.h"
 #include "support/small_study.h"
+#include "support/temp_dir_test.h"
 
 namespace {
 
@@ -20,21 +21,9 @@ namespace fs = std::filesystem;
 using Result = ahtsim::testing::CommandResult;
 Result run(const std::string& args) { return ahtsim::testing::run_cli(args); }
 
-class EdgeLimitsCli : public ::testing::Test {
+class EdgeLimitsCli : public ahtsim::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ahtsim_edge_limits_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(path(name)) << text;
-    return path(name);
-  }
-  fs::path dir_;
+  EdgeLimitsCli() : TempDirTest("edge_limits") {}
 };
 
 // One line "ahtsim: error: …" with every needle, exit code 2.

@@ -6,23 +6,16 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_command.h"
+#include "support/temp_dir_test.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using ahtsim::testing::run_cli;
 
-class OsimCli : public ::testing::Test {
+class OsimCli : public ahtsim::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ahtsim_osimcli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  OsimCli() : TempDirTest("osimcli") {}
 };
 
 const std::string kShared = std::string(AHTSIM_SHARED_DATA_DIR) + "/opensim-models/";

@@ -13,27 +13,21 @@
 #include <toml++/toml.h>
 
 #include "support/run_command.h"
+#include "support/temp_dir_test.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-class OverrideProvenance : public ::testing::Test {
+class OverrideProvenance : public ahtsim::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ahtsim_override_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  OverrideProvenance() : TempDirTest("override") {}
   nlohmann::json summary_of(const std::string& args) const {
     const auto r = ahtsim::testing::run_cli("simulate " + args + " --duration 0.2 --out " + (dir_ / "out").string());
     EXPECT_EQ(r.exit_code, 0) << r.output;
     std::ifstream in(dir_ / "out" / "summary.json");
     return nlohmann::json::parse(in);
   }
-  fs::path dir_;
 };
 
 const nlohmann::json* find_override(const nlohmann::json& summary, const std::string& field) {

@@ -18,6 +18,7 @@
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/io/study_file.h"
 #include "support/small_study.h"
+#include "support/temp_dir_test.h"
 
 namespace ahtsim::study {
 namespace {
@@ -33,16 +34,9 @@ std::string small_study(int trials) {
                                    "[[random]]\nname = \"damping\"\ndistribution = \"normal\"\n");
 }
 
-class StudyRunner : public ::testing::Test {
+class StudyRunner : public ahtsim::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ahtsim_runner_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& n) const { return (dir_ / n).string(); }
+  StudyRunner() : TempDirTest("runner") {}
   std::string digest_of_run(const std::string& text, const std::string& store, int threads) {
     const PreparedStudy p = io::prepare_study(io::parse_study(text, path("study.toml")));
     Store s(store, p, io::format_model(p.model));
@@ -51,7 +45,6 @@ class StudyRunner : public ::testing::Test {
     run_study(p, s, o);
     return s.results_digest();
   }
-  fs::path dir_;
 };
 
 TEST_F(StudyRunner, StoresAreIdenticalForOneAndTwoThreads) {

@@ -26,29 +26,22 @@
 #include "ahtsim/study/runner.h"
 #include "support/run_command.h"
 #include "support/small_study.h"
+#include "support/temp_dir_test.h"
 
 namespace ahtsim::study {
 namespace {
 
 namespace fs = std::filesystem;
 
-class StoreClaim : public ::testing::Test {
+class StoreClaim : public ahtsim::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ahtsim_claim_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& n) const { return (dir_ / n).string(); }
+  StoreClaim() : TempDirTest("claim") {}
   // A study of 0.3-s shakes (a few ms per trial); written to DIR/study.toml.
   PreparedStudy study(int trials, int seed = 7) const {
     const std::string text = testing::small_study_text("claim test study", trials, seed, 0.3);
     std::ofstream(path("study.toml")) << text;
     return io::prepare_study(io::parse_study(text, path("study.toml")));
   }
-  fs::path dir_;
 };
 
 std::string error_of(const std::function<void()>& f) {

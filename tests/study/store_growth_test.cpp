@@ -14,6 +14,7 @@
 
 #include "support/run_command.h"
 #include "support/small_study.h"
+#include "support/temp_dir_test.h"
 
 namespace {
 
@@ -46,15 +47,9 @@ std::vector<std::string> rows(const std::string& store, const std::string& table
   return out;
 }
 
-class StoreGrowth : public ::testing::Test {
+class StoreGrowth : public ahtsim::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ahtsim_growth_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  StoreGrowth() : TempDirTest("growth") {}
   std::string write_study(const std::string& name, int seed) const {
     const std::string path = (dir_ / name).string();
     std::ofstream(path) << ahtsim::testing::small_study_text("growth test study", 30, seed, 0.3, "",
@@ -66,7 +61,6 @@ class StoreGrowth : public ::testing::Test {
                                     std::to_string(trials));
   }
   std::string store(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
 };
 
 TEST_F(StoreGrowth, GrownFrom30To60EqualsAFresh60TrialStore) {
