@@ -1,4 +1,4 @@
-// The remaining edges of issue 13's validation, as a user meets them: a study file whose age
+// Input validation at the edge, as a user meets it: a study file whose age
 // is unknown (refused before any store or trial, so the corrected file runs on the same
 // store path), an identification resampling above its data's rate, and the step and
 // wall-time limits of `reference-shakes` and `study run` (a study trial over the limit is
