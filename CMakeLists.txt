@@ -128,6 +128,9 @@ target_link_libraries(ahtsim_report PUBLIC nlohmann_json::nlohmann_json PRIVATE 
 target_link_libraries(ahtsim_io PUBLIC tomlplusplus::tomlplusplus pugixml::pugixml nlohmann_json::nlohmann_json
                       PRIVATE fmt::fmt tinyobjloader::tinyobjloader_double ZLIB::ZLIB)
 target_link_libraries(ahtsim_tools PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+# NLopt (Debian libnlopt-cxx-dev): the worst-case search's optimisers (study/worst_case_search.h).
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
+target_link_libraries(ahtsim_study PRIVATE PkgConfig::NLOPT)
 
 # Every layer in one target, for tests/, bench/ and other programs built on the library.
 add_library(ahtsim_lib INTERFACE)

@@ -26,6 +26,7 @@ AHTSIM_PACKAGES=(
   libtinyobjloader-dev    # Wavefront .obj meshes
   zlib1g-dev              # compressed .vtp data
   libfftw3-dev            # spectra of IMU recordings
+  libnlopt-cxx-dev        # NLopt optimisers of the worst-case search
 )
 
 # Callers may ask for more (scripts/test.sh: chromium, for the report test).

@@ -1,0 +1,259 @@
+#include "ahtsim/study/worst_case.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "ahtsim/engine/simbody/simbody_engine.h"
+#include "ahtsim/error.h"
+#include "ahtsim/model/fields.h"
+#include "ahtsim/model/validate.h"
+#include "ahtsim/shaker/arm_kinetics.h"
+#include "ahtsim/shaker/arm_motion.h"
+#include "ahtsim/shaker/torque_drive.h"
+#include "ahtsim/study/trial.h"
+
+namespace ahtsim::study {
+namespace {
+
+constexpr const char* kShakeVariables[] = {"shake.frequency_hz", "shake.amplitude_shoulder_rad", "shake.amplitude_elbow_rad",
+                                           "shake.amplitude_wrist_rad", "shake.phase_rad"};
+
+double* shake_field(shaker::ShakeSinusoids& s, const std::string& name) {
+  if (name == "shake.frequency_hz") return &s.frequency_hz;
+  if (name == "shake.amplitude_shoulder_rad") return &s.amplitude_rad[0];
+  if (name == "shake.amplitude_elbow_rad") return &s.amplitude_rad[1];
+  if (name == "shake.amplitude_wrist_rad") return &s.amplitude_rad[2];
+  if (name == "shake.phase_rad") return &s.phase_rad;
+  return nullptr;
+}
+
+// (b)'s profile before x: one harmonic per joint at the shared frequency, zero amplitude.
+struct TorqueHarmonics {
+  double frequency_hz = 2.0;
+  std::array<double, 3> amplitude_Nm{0, 0, 0}, phase_rad{0, 0, 0};
+};
+
+double* torque_field(TorqueHarmonics& t, const std::string& name) {
+  if (name == "torque.frequency_hz") return &t.frequency_hz;
+  for (int j = 0; j < 3; ++j) {
+    if (name == fmt::format("torque.amplitude_{}_Nm", kShakerJoints[j])) return &t.amplitude_Nm[j];
+    if (name == fmt::format("torque.phase_{}_rad", kShakerJoints[j])) return &t.phase_rad[j];
+  }
+  return nullptr;
+}
+
+TorqueHarmonics torque_harmonics_of(const PreparedWorstCase& p, const std::vector<double>& x) {
+  TorqueHarmonics t;
+  for (size_t i = 0; i < p.space.names.size(); ++i)
+    if (double* f = torque_field(t, p.space.names[i])) *f = x[i];
+  return t;
+}
+
+}  // namespace
+
+std::string to_string(WorstCaseObjective o) {
+  switch (o) {
+    case WorstCaseObjective::kPeakAngularVelocity: return "peak_angular_velocity_rad_per_s";
+    case WorstCaseObjective::kPeakAngularAcceleration: return "peak_angular_acceleration_rad_per_s2";
+    case WorstCaseObjective::kConcussionMargin: return "concussion_margin";
+    case WorstCaseObjective::kSdhMargin: return "sdh_margin";
+  }
+  return "?";
+}
+
+std::optional<WorstCaseObjective> objective_from_string(const std::string& name) {
+  for (auto o : {WorstCaseObjective::kPeakAngularVelocity, WorstCaseObjective::kPeakAngularAcceleration,
+                 WorstCaseObjective::kConcussionMargin, WorstCaseObjective::kSdhMargin})
+    if (to_string(o) == name) return o;
+  return std::nullopt;
+}
+
+bool is_worst_case_shake_variable(const std::string& name) {
+  return std::find(std::begin(kShakeVariables), std::end(kShakeVariables), name) != std::end(kShakeVariables);
+}
+
+bool is_worst_case_torque_variable(const std::string& name) {
+  TorqueHarmonics t;
+  return torque_field(t, name) != nullptr;
+}
+
+double worst_case_objective(WorstCaseObjective o, double omega, double alpha, const injury::InjuryThresholds& thr) {
+  switch (o) {
+    case WorstCaseObjective::kPeakAngularVelocity: return omega;
+    case WorstCaseObjective::kPeakAngularAcceleration: return alpha;
+    case WorstCaseObjective::kConcussionMargin:
+      return std::min(alpha / thr.concussion_alpha_rad_per_s2, omega / thr.concussion_omega_rad_per_s) - 1.0;
+    case WorstCaseObjective::kSdhMargin:
+      return std::min(alpha / thr.sdh_alpha_rad_per_s2, omega / thr.sdh_omega_rad_per_s) - 1.0;
+  }
+  return 0.0;
+}
+
+PreparedWorstCase prepare_worst_case(const WorstCase& wc, Model model, shaker::ShakerArm arm) {
+  PreparedWorstCase p;
+  p.worst_case = wc;
+  p.model = std::move(model);
+  p.arm = std::move(arm);
+  const bool torque = wc.kind == WorstCaseKind::kTorqueDriven;
+  for (const WorstCaseVariable& v : wc.variables) {
+    const std::string what = wc.origin + ": variable '" + v.name + "'";
+    double lower = v.lower, upper = v.upper;
+    std::vector<int> positions;
+    int pi = -1;
+    if (is_worst_case_shake_variable(v.name)) {
+      if (torque) throw Error(what + " is a prescribed-shake variable; a torque-driven search takes torque.* variables");
+      if (v.sigmas) throw Error(what + ": sigmas applies to model parameters only; give lower and upper");
+    } else if (is_worst_case_torque_variable(v.name)) {
+      if (!torque) throw Error(what + " is a torque-driven variable; a prescribed search takes shake.* variables");
+      if (v.sigmas) throw Error(what + ": sigmas applies to model parameters only; give lower and upper");
+    } else {
+      const Parameter* param = p.model.find_parameter(v.name);
+      if (!param)
+        throw Error(what + " is not a shake." + std::string(torque ? "/torque." : "") + " variable or a parameter of model '" +
+                    p.model.name + "'");
+      if (!v.sigmas) throw Error(what + ": a model parameter's bounds are value ± sigmas × sd; give sigmas");
+      if (!param->standard_deviation)
+        throw Error(what + ": model '" + p.model.name + "' gives no sd for this parameter, so ±kσ has no meaning");
+      lower = param->value - *v.sigmas * *param->standard_deviation;
+      upper = param->value + *v.sigmas * *param->standard_deviation;
+      positions = field_indices(p.model, v.name);
+      for (size_t k = 0; k < p.model.parameters.size(); ++k)
+        if (p.model.parameters[k].name == v.name) pi = static_cast<int>(k);
+    }
+    p.space.names.push_back(v.name);
+    p.space.lower.push_back(lower);
+    p.space.upper.push_back(upper);
+    p.field_positions.push_back(positions);
+    p.parameter_index.push_back(pi);
+  }
+  p.space.validate(wc.origin);
+  wc.optimiser.validate(wc.origin + ": [optimiser]");
+  if (torque) {
+    bool has_frequency = false;
+    for (const auto& n : p.space.names) has_frequency = has_frequency || n == "torque.frequency_hz";
+    if (!has_frequency) throw Error(wc.origin + ": a torque-driven search needs the variable torque.frequency_hz");
+    for (size_t i = 0; i < p.space.names.size(); ++i)
+      if (p.space.names[i] == "torque.frequency_hz" && !(p.space.lower[i] > 0))
+        throw Error(wc.origin + ": variable 'torque.frequency_hz': lower must be positive");
+    shaker::make_arm_drive(p.arm, {}, wc.strength_factor);  // checks the arm has what (b) needs
+    p.engine_note = "simbody: the torque-driven shaker (SPEC §14.1) is built on Simbody only";
+  } else {
+    for (size_t i = 0; i < p.space.names.size(); ++i)
+      if (p.space.names[i] == "shake.frequency_hz" && !(p.space.lower[i] > 0))
+        throw Error(wc.origin + ": variable 'shake.frequency_hz': lower must be positive");
+    EngineChoice e = choose_engine(wc.engine, p.model, wc.solver.integrator);
+    p.engine = std::move(e.engine);
+    p.engine_note = e.note;
+  }
+  p.protocol = Protocol::for_model(p.model, wc.duration_s);
+  // Peaks only, unless the neck-load kinetics need the 1-kHz grid (as a study's trials).
+  p.protocol.output_step_s = (!torque && wc.neck_load) ? 1e-3 : wc.duration_s;
+  const std::optional<double> brain = wc.brain_mass_kg ? wc.brain_mass_kg : injury::brain_mass_for_age(wc.age);
+  if (!brain) throw Error(wc.origin + ": age \"" + wc.age + "\" is not newborn, 4.5mo or 12mo; give one, or brain_mass_kg");
+  p.thresholds = injury::scale_thresholds(*brain);
+  return p;
+}
+
+shaker::ShakeSinusoids shake_of(const PreparedWorstCase& p, const std::vector<double>& x) {
+  shaker::ShakeSinusoids s = p.arm.arc_shake;
+  for (size_t i = 0; i < p.space.names.size(); ++i)
+    if (double* f = shake_field(s, p.space.names[i])) *f = x[i];
+  return s;
+}
+
+ArmTorqueProfile torque_profile_of(const PreparedWorstCase& p, const std::vector<double>& x) {
+  const TorqueHarmonics t = torque_harmonics_of(p, x);
+  ArmTorqueProfile profile;
+  profile.ramp_s = p.worst_case.torque_ramp_s;
+  profile.add_static_torque = true;
+  profile.source = "worst-case search " + p.worst_case.origin + " (one harmonic per joint, SPEC §14.1)";
+  for (int j = 0; j < 3; ++j) profile.joints[j].harmonics = {{t.frequency_hz, t.amplitude_Nm[j], t.phase_rad[j]}};
+  return profile;
+}
+
+std::vector<std::pair<std::string, double>> parameter_values_of(const PreparedWorstCase& p, const std::vector<double>& x) {
+  std::vector<std::pair<std::string, double>> out;
+  for (size_t i = 0; i < p.space.names.size(); ++i)
+    if (p.parameter_index[i] >= 0) out.emplace_back(p.space.names[i], x[i]);
+  return out;
+}
+
+WorstCaseEvaluation evaluate_worst_case(const PreparedWorstCase& p, const std::vector<double>& x) {
+  WorstCaseEvaluation r;
+  const WorstCase& wc = p.worst_case;
+  Model model = p.model;
+  try {
+    if (x.size() != p.space.names.size())
+      throw Error(fmt::format("worst case: {} values for {} variables", x.size(), p.space.names.size()));
+    std::vector<std::pair<int, double>> assignments;
+    for (size_t i = 0; i < x.size(); ++i) {
+      for (int pos : p.field_positions[i]) assignments.emplace_back(pos, x[i]);
+      if (p.parameter_index[i] >= 0) model.parameters[p.parameter_index[i]].value = x[i];
+    }
+    set_fields(model, assignments);
+    validate(model, "worst-case evaluation");
+  } catch (const Error& e) {
+    r.ok = false;
+    r.reason = e.what();
+    return r;
+  }
+  RunResult run;
+  const bool torque = wc.kind == WorstCaseKind::kTorqueDriven;
+  const shaker::ShakeSinusoids shake = shake_of(p, x);
+  std::optional<ArmDrive> drive;
+  try {
+    if (torque) {
+      drive = shaker::make_arm_drive(p.arm, torque_profile_of(p, x), wc.strength_factor);
+      run = SimbodyEngine().run_arm_driven(model, *drive, p.protocol, wc.solver);
+    } else {
+      run = p.engine->run(model, shaker::ShakerArmMotion(p.arm, shake), p.protocol, wc.solver);
+    }
+  } catch (const std::exception& e) {
+    run.ok = false;
+    run.failure = e.what();
+  }
+  if (!run.ok) {
+    r.ok = false;
+    r.reason = run.failure;
+    return r;
+  }
+  r.peak_angular_velocity_rad_per_s = run.peaks[PeakId::kAngularVelocity].value;
+  r.peak_angular_acceleration_rad_per_s2 = run.peaks[PeakId::kAngularAcceleration].value;
+  r.steps = run.stats.steps_taken;
+  r.objective = worst_case_objective(wc.objective, r.peak_angular_velocity_rad_per_s, r.peak_angular_acceleration_rad_per_s2,
+                                     p.thresholds);
+  if (torque) {
+    // The demanded torque τ^static + r(t) A sin(…) with 0 ≤ r ≤ 1 spans τ^static ± |A| (SPEC
+    // §14.1); the engine clamps the applied torque to the limits, the constraint keeps the
+    // demand itself within them (so no clamp acts on the worst case).
+    const ArmDriveOutcome& a = *run.arm_drive;
+    const TorqueHarmonics t = torque_harmonics_of(p, x);
+    for (int j = 0; j < 3; ++j) {
+      const double s = a.static_torque_Nm[j], amp = std::abs(t.amplitude_Nm[j]);
+      r.peak_positive_torque_Nm[j] = std::max(0.0, s + amp);
+      r.peak_negative_torque_Nm[j] = std::max(0.0, amp - s);
+      r.positive_ratio[j] = r.peak_positive_torque_Nm[j] / a.limit_positive_Nm[j];
+      r.negative_ratio[j] = r.peak_negative_torque_Nm[j] / a.limit_negative_Nm[j];
+    }
+  } else {
+    // SPEC §5.3 at strength 1; the ratios below apply the strength factor.
+    const shaker::KineticsSummary k =
+        wc.neck_load ? shaker::summarise_kinetics_with_base_load(p.arm, shake, shaker::base_rigid_load(model),
+                                                                 shaker::base_load_samples(run.series), 1.0)
+                     : shaker::summarise_kinetics(p.arm, shake, shaker::infant_rigid_load(model), wc.duration_s, 1e-3, 1.0);
+    for (int j = 0; j < 3; ++j) {
+      r.peak_positive_torque_Nm[j] = k.peak_positive_Nm[j];
+      r.peak_negative_torque_Nm[j] = k.peak_negative_Nm[j];
+      r.positive_ratio[j] = k.peak_positive_Nm[j] / (p.arm.torque_limits[j].positive_Nm * wc.strength_factor);
+      r.negative_ratio[j] = k.peak_negative_Nm[j] / (p.arm.torque_limits[j].negative_Nm * wc.strength_factor);
+    }
+  }
+  double worst = 0.0;
+  for (int j = 0; j < 3; ++j) worst = std::max({worst, r.positive_ratio[j], r.negative_ratio[j]});
+  r.constraint = worst - 1.0;
+  return r;
+}
+
+}  // namespace ahtsim::study
