@@ -22,6 +22,9 @@ void add_worst_case_command(CLI::App& app) {
                                      "running again resumes from it");
   c->add_option("--out", o->out, "Output directory (default ahtsim-out/worst-case/<file stem>)");
   c->add_option("--threads", o->threads, "Starts searched concurrently (never changes the result)")->check(CLI::Range(1, 1024))->capture_default_str();
+  c->add_option("--starts", o->starts, "Replace the file's [optimiser] starts")->check(CLI::Range(1, 10000));
+  c->add_option("--evaluations-per-start", o->evaluations_per_start, "Replace the file's [optimiser] evaluations_per_start")
+      ->check(CLI::Range(2L, 10000000L));
   c->callback([o] {
     o->progress = [](long done, long budget, long computed, double best) {
       static auto last = std::chrono::steady_clock::now() - std::chrono::seconds(10);

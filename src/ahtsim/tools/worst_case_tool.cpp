@@ -84,7 +84,10 @@ std::vector<TorqueRow> torque_rows(const study::PreparedWorstCase& p, const stud
 
 WorstCaseToolResult run_worst_case_tool(const WorstCaseToolOptions& o) {
   WorstCaseToolResult r;
-  const study::WorstCase w = io::read_worst_case_file(o.file);
+  study::WorstCase w = io::read_worst_case_file(o.file);
+  if (o.starts < 0 || o.evaluations_per_start < 0) throw Error("--starts and --evaluations-per-start must be positive");
+  if (o.starts > 0) w.optimiser.starts = o.starts;
+  if (o.evaluations_per_start > 0) w.optimiser.evaluations_per_start = o.evaluations_per_start;
   r.prepared = io::prepare_worst_case(w);
   study::PreparedWorstCase& p = r.prepared;
   // Every evaluation is recorded on the 1-kHz grid the reproduced run writes, so that run

@@ -25,6 +25,10 @@ struct WorstCaseToolOptions {
   std::string store;   ///< default ahtsim-out/worst-case/<file stem>.sqlite
   std::string out;     ///< default ahtsim-out/worst-case/<file stem>
   int threads = 1;     ///< concurrent starts; never changes the result
+  /// Replace the file's [optimiser] starts / evaluations_per_start (a quick look; the store,
+  /// whose values do not depend on them, is shared with the file's own budget).
+  int starts = 0;                  ///< 0: the file's
+  long evaluations_per_start = 0;  ///< 0: the file's
   /// Stop after this many evaluations computed now (not from the store); 0: no limit. A
   /// test's way to interrupt a run; the store keeps what was done.
   long stop_after_evaluations = 0;
