@@ -95,6 +95,9 @@ TEST(WorstCaseSearch, SeedsReproduceAndDiffer) {
   expect_same(a, b);
   EXPECT_NE(a.starts[0].initial_x, c.starts[0].initial_x);
   EXPECT_NE(a.starts[0].initial_x, a.starts[1].initial_x);
+  // Starts of different seeds are unrelated (no (seed, start) shifts onto another seed's).
+  for (int s = 0; s < 4; ++s)
+    for (int t = 0; t < 4; ++t) EXPECT_NE(start_point(box(), 1, s), start_point(box(), 2, t)) << s << " " << t;
   for (size_t i = 0; i < 2; ++i) {  // a start point lies in the box
     EXPECT_GE(a.starts[0].initial_x[i], -2.0);
     EXPECT_LE(a.starts[0].initial_x[i], 2.0);

@@ -6,6 +6,7 @@
 #include <exception>
 #include <limits>
 #include <mutex>
+#include <random>
 #include <thread>
 
 #include <fmt/format.h>
@@ -98,6 +99,14 @@ nlopt::algorithm outer_algorithm(const std::string& name) {
 
 // Better: feasible over infeasible; among feasible the larger objective; among infeasible the
 // smaller violation. Ties keep the earlier one (the caller scans in (start, evaluation) order).
+// The 64-bit seed of start `start`. trial_seed(seed, index) alone would not do: it is
+// symmetric in (seed, index + 1), so (seed 1, start 1) would repeat (seed 2, start 0); the
+// extra mixing makes the starts of different seeds unrelated.
+uint64_t start_seed(uint64_t seed, int start) {
+  constexpr uint64_t kStartStream = 0x776f7273742d6361ull;  // an arbitrary constant: the starts' stream
+  return trial_seed(trial_seed(seed, kStartStream), static_cast<uint64_t>(start));
+}
+
 bool better(const SearchEvaluation& a, const SearchEvaluation& b) {
   if (a.value.feasible() != b.value.feasible()) return a.value.feasible();
   if (a.value.feasible()) return a.value.objective > b.value.objective;
@@ -136,9 +145,12 @@ void SearchOptions::validate(const std::string& what) const {
 }
 
 std::vector<double> start_point(const SearchSpace& space, uint64_t seed, int start) {
-  const std::vector<double> u = trial_uniforms(seed, static_cast<uint64_t>(start), static_cast<int>(space.names.size()));
-  std::vector<double> x(u.size());
-  for (size_t i = 0; i < u.size(); ++i) x[i] = space.lower[i] + u[i] * (space.upper[i] - space.lower[i]);
+  std::mt19937_64 engine(start_seed(seed, start));
+  std::vector<double> x(space.names.size());
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double u = (static_cast<double>(engine() >> 11) + 0.5) * 0x1.0p-53;  // in (0, 1), as study/sampling.cpp
+    x[i] = space.lower[i] + u * (space.upper[i] - space.lower[i]);
+  }
   return x;
 }
 
@@ -178,7 +190,7 @@ SearchResult maximise(const SearchSpace& space, const SearchOptions& o, const Se
     }
     // NLopt's generator is thread-local: seeding it here, on the start's own thread, makes
     // a stochastic algorithm's sequence a function of (seed, start) only.
-    nlopt::srand(static_cast<unsigned long>(trial_seed(o.seed, static_cast<uint64_t>(s))));
+    nlopt::srand(static_cast<unsigned long>(start_seed(o.seed, s) ^ 0x1u));
     opt.set_lower_bounds(space.lower);
     opt.set_upper_bounds(space.upper);
     std::vector<double> step(n);

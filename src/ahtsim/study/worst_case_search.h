@@ -4,9 +4,9 @@
 // libnlopt-cxx), from several starts that run concurrently on threads.
 //
 // Each start s is a deterministic optimisation of its own: its initial point is drawn from
-// uniforms of (seed, s) (study/sampling.h's splitmix64 + mt19937_64), and a stochastic
-// algorithm (GN_ISRES) is seeded with trial_seed(seed, s) on the thread that runs it (NLopt's
-// generator is thread-local). So a start's sequence of evaluated points depends only on
+// a std::mt19937_64 seeded from (seed, s) (study/sampling.h's splitmix64, mixed once more so
+// that the starts of different seeds are unrelated), and a stochastic algorithm (GN_ISRES) is
+// seeded from (seed, s) on the thread that runs it (NLopt's generator is thread-local). So a start's sequence of evaluated points depends only on
 // (options, s) and on the values the evaluator returns — never on the thread count — and a
 // run whose evaluations come back from a store (an interrupted run resumed) replays the
 // same sequence and ends at the same result. The result is the best feasible evaluation of
