@@ -37,6 +37,7 @@ find_package(Ceres REQUIRED)            # bounded least squares (parameter ident
 find_package(nanoflann REQUIRED)        # k-d tree nearest neighbours (ICP)
 find_package(tinyobjloader REQUIRED)    # Wavefront .obj meshes
 find_package(ZLIB REQUIRED)             # compressed appended data of .vtp meshes
+find_package(OpenTURNS REQUIRED CONFIG) # rare-event probabilities and Sobol' indices of studies
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)  # amplitude spectra of IMU channels
 # SUNDIALS CVODE for the chain engine: headers at build time; the library is loaded at run
@@ -121,7 +122,7 @@ target_link_libraries(ahtsim_shaker PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
 target_link_libraries(ahtsim_injury PRIVATE fmt::fmt)
 target_link_libraries(ahtsim_anatomy PUBLIC Eigen3::Eigen PRIVATE fmt::fmt nanoflann::nanoflann)
 target_link_libraries(ahtsim_study PUBLIC Eigen3::Eigen
-                      PRIVATE fmt::fmt Boost::headers SQLite::SQLite3 MPI::MPI_C Threads::Threads)
+                      PRIVATE fmt::fmt Boost::headers SQLite::SQLite3 MPI::MPI_C Threads::Threads OT nlohmann_json::nlohmann_json)
 target_link_libraries(ahtsim_identify PUBLIC Eigen3::Eigen Threads::Threads
                       PRIVATE Ceres::ceres fmt::fmt nlohmann_json::nlohmann_json)
 target_link_libraries(ahtsim_report PUBLIC nlohmann_json::nlohmann_json PRIVATE fmt::fmt)

@@ -27,6 +27,7 @@ AHTSIM_PACKAGES=(
   zlib1g-dev              # compressed .vtp data
   libfftw3-dev            # spectra of IMU recordings
   libnlopt-cxx-dev        # NLopt optimisers of the worst-case search
+  libopenturns-dev        # rare-event probabilities and Sobol' indices of studies
 )
 
 # Callers may ask for more (scripts/test.sh: chromium, for the report test).

@@ -13,7 +13,9 @@
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/io/study_file.h"
 #include "ahtsim/report/study_report.h"
+#include "ahtsim/injury/thresholds.h"
 #include "ahtsim/study/mpi_runner.h"
+#include "ahtsim/study/rare_event_study.h"
 #include "ahtsim/study/runner.h"
 #include "ahtsim/study/study_summary.h"
 
@@ -33,6 +35,30 @@ std::string default_store(const std::string& file) {
   return "ahtsim-out/studies/" + std::filesystem::path(file).stem().string() + ".sqlite";
 }
 
+// A rare-event study (`method` with [event]): OpenTURNS asks for the trials, run on this
+// process's threads (study/rare_event_study.h).
+void run_rare_event(const RunOptionsCli& o, const study::PreparedStudy& p, const std::string& store_path) {
+  const study::Study& s = p.study;
+  const double brain = s.brain_mass_kg ? *s.brain_mass_kg : *injury::brain_mass_for_age(s.age);
+  const injury::InjuryThresholds th = injury::scale_thresholds(brain);
+  std::filesystem::create_directories(std::filesystem::absolute(store_path).parent_path());
+  std::cerr << fmt::format("study '{}': method {}, {} simulations, seed {}, {} threads, engine {}\nstore {}\n", s.name,
+                           study::to_string(s.rare_event->options.method), s.trials, s.seed, o.threads, p.engine_note, store_path);
+  study::Store store(store_path, p, io::format_model(p.model), o.busy_timeout_s);
+  const study::RareEventStudyResult r = study::run_rare_event_study(p, th, store, o.threads, [](long n) {
+    std::cerr << fmt::format("\r  evaluations {}   ", n) << std::flush;
+  });
+  std::cerr << "\n";
+  study::print_rare_event_result(std::cout, study::rare_event_result_json(r));
+}
+
+void print_summary(const std::string& store_path) {
+  const study::Store store = study::Store::open_read_only(store_path);
+  if (const std::string rare = store.meta("rare_event_result"); !rare.empty()) return study::print_rare_event_result(std::cout, rare);
+  if (const std::string sobol = store.meta("sobol_result"); !sobol.empty()) return study::print_sobol_result(std::cout, sobol);
+  study::print_study_summary(std::cout, study::summarise_store(store));
+}
+
 void run(const RunOptionsCli& o) {
   study::Study s = io::read_study_file(o.file);
   if (o.trials > 0) s.trials = o.trials;
@@ -44,6 +70,20 @@ void run(const RunOptionsCli& o) {
   study::PreparedStudy p = io::prepare_study(s);
   const std::string store_path = o.store.empty() ? default_store(o.file) : o.store;
   const study::MpiSession mpi;  // active only under mpirun
+  if (p.study.rare_event) {
+    if (mpi.size() > 1) throw Error(o.file + ": method = \"" + study::to_string(p.study.rare_event->options.method) +
+                                    "\" runs on one process's threads, not across MPI ranks (run it without mpirun)");
+    return run_rare_event(o, p, store_path);
+  }
+  if (p.study.sobol) {
+    if (mpi.size() > 1) throw Error(o.file + ": a [sobol] study runs on one process's threads, not across MPI ranks (run it without mpirun)");
+    std::filesystem::create_directories(std::filesystem::absolute(store_path).parent_path());
+    std::cerr << fmt::format("study '{}': Sobol' indices ({}), N = {}, seed {}, {} threads\nstore {}\n", s.name,
+                             study::to_string(p.study.sobol->estimator), p.study.sobol->base_size, s.seed, o.threads, store_path);
+    study::Store store(store_path, p, io::format_model(p.model), o.busy_timeout_s);
+    study::print_sobol_result(std::cout, study::run_sobol_study(p, store, o.threads));
+    return;
+  }
   if (mpi.rank() == 0) {
     std::filesystem::create_directories(std::filesystem::absolute(store_path).parent_path());
     std::cerr << fmt::format("study '{}': {} trials, seed {}, {} ranks × {} threads, engine {}\nstore {}\n", s.name, s.trials,
@@ -127,7 +167,7 @@ void add_study_command(CLI::App& app) {
   auto store = std::make_shared<std::string>();
   CLI::App* s = c->add_subcommand("summary", "Print a study store's statistics");
   s->add_option("store", *store, "SQLite store")->required()->check(CLI::ExistingFile);
-  s->callback([store] { study::print_study_summary(std::cout, study::summarise_store(study::Store::open_read_only(*store))); });
+  s->callback([store] { print_summary(*store); });
   auto ex = std::make_shared<std::pair<std::string, std::string>>();
   CLI::App* e = c->add_subcommand("export", "Write every trial (inputs, peaks, torques, status) as CSV");
   e->add_option("store", ex->first, "SQLite store")->required()->check(CLI::ExistingFile);

@@ -50,6 +50,53 @@ study::RandomVariable random_variable(TomlTable& t) {
   return v;
 }
 
+// `method` with `[event]` and optional `[method_options]` (study/rare_event_study.h).
+study::RareEventSetup rare_event_setup(TomlTable& root, const std::string& method) {
+  study::RareEventSetup r;
+  r.options.method = study::rare_event_method_from_string(method, root.where("method"));
+  auto ev = root.table("event");
+  if (!ev) root.fail("method", "\"" + method + "\" needs an [event] table (output with threshold, or region)");
+  study::EventDefinition& e = r.event;
+  e.output = ev->string("output").value_or("");
+  e.region = ev->string("region").value_or("");
+  if (e.region.empty() == e.output.empty()) ev->fail(e.region.empty() ? "output" : "region", "give exactly one of output (with threshold) and region");
+  if (!e.region.empty()) {
+    if (e.region != "sdh" && e.region != "concussion") ev->fail("region", "\"" + e.region + "\" is not sdh or concussion");
+    if (ev->has("threshold")) ev->fail("threshold", "is not used with region");
+  } else {
+    const toml::node* t = ev->node("threshold");
+    if (!t) ev->fail("threshold", "is required with output (sdh, concussion or a number in the output's unit)");
+    if (t->is_string()) {
+      e.threshold_name = ev->required_string("threshold");
+      if (e.threshold_name != "sdh" && e.threshold_name != "concussion")
+        ev->fail("threshold", "\"" + e.threshold_name + "\" is not sdh, concussion or a number");
+    } else {
+      const double v = ev->required_number("threshold");
+      if (!(v > 0) || !std::isfinite(v)) ev->fail("threshold", "must be a positive number, not " + toml_number(v));
+      e.threshold_value = v;
+    }
+  }
+  e.filter = ev->boolean("filter").value_or(false);
+  ev->reject_unknown_keys();
+  if (auto mo = root.table("method_options")) {
+    study::RareEventOptions& o = r.options;
+    if (auto b = mo->number("batch_size")) {
+      if (!(*b >= 1) || *b != std::floor(*b) || *b > 1e6) mo->fail("batch_size", "must be a whole number in [1, 1e6], not " + toml_number(*b));
+      o.batch_size = static_cast<long>(*b);
+    }
+    o.gradient_step_sd = mo->number("gradient_step_sd").value_or(o.gradient_step_sd);
+    if (!(o.gradient_step_sd > 0 && o.gradient_step_sd <= 1)) mo->fail("gradient_step_sd", "must lie in (0, 1], not " + toml_number(o.gradient_step_sd));
+    o.level_probability = mo->number("level_probability").value_or(o.level_probability);
+    if (!(o.level_probability > 0 && o.level_probability < 1)) mo->fail("level_probability", "must lie in (0, 1), not " + toml_number(o.level_probability));
+    if (auto n = mo->number("max_design_point_evaluations")) {
+      if (!(*n >= 1) || *n != std::floor(*n) || *n > 1e7) mo->fail("max_design_point_evaluations", "must be a whole number in [1, 1e7], not " + toml_number(*n));
+      o.max_design_point_evaluations = static_cast<long>(*n);
+    }
+    mo->reject_unknown_keys();
+  }
+  return r;
+}
+
 }  // namespace
 
 study::Study parse_study(const std::string& text, const std::string& origin) {
@@ -117,6 +164,25 @@ study::Study parse_study(const std::string& text, const std::string& origin) {
     s.extremes_min = static_cast<int>(min);
     if (!(s.extremes_fraction >= 0 && s.extremes_fraction <= 1)) ex->fail("fraction", "must lie in [0, 1]");
     ex->reject_unknown_keys();
+  }
+  if (auto m = root.string("method")) s.rare_event = rare_event_setup(root, *m);
+  else if (root.has("event")) root.fail("event", "needs method (crude, lhs, sobol-sequence, subset, form, sorm, importance, nais)");
+  else if (root.has("method_options")) root.fail("method_options", "needs method");
+  if (auto so = root.table("sobol")) {
+    if (s.rare_event) so->fail("estimator", "[sobol] and method are two kinds of study: give one of them");
+    study::SobolOptions o;
+    o.estimator = study::sobol_estimator_from_string(so->string("estimator").value_or("saltelli"), so->where("estimator"));
+    auto whole = [&](const char* key, long& value, double max) {
+      if (auto v = so->number(key)) {
+        if (!(*v >= 2) || *v != std::floor(*v) || *v > max) so->fail(key, fmt::format("must be a whole number in [2, {:g}], not {}", max, toml_number(*v)));
+        value = static_cast<long>(*v);
+      }
+    };
+    whole("base_size", o.base_size, 1e7);
+    whole("bootstrap_size", o.bootstrap_size, 1e5);
+    whole("batch_size", o.batch_size, 1e6);
+    so->reject_unknown_keys();
+    s.sobol = o;
   }
   for (auto& t : root.tables("random")) s.random.push_back(random_variable(t));
   for (size_t i = 0; i < s.random.size(); ++i)

@@ -29,21 +29,29 @@ std::vector<std::pair<long, std::string>> extreme_trials(const std::vector<Trial
   return out;
 }
 
-void run_trials(const PreparedStudy& study, const std::vector<long>& indices, int threads,
-                const std::function<void(const TrialResult&)>& sink, const SolverOptions* solver) {
-  std::atomic<size_t> next{0};
+void run_parallel(long count, int threads, const std::function<TrialResult(long)>& compute,
+                  const std::function<void(const TrialResult&)>& sink) {
+  std::atomic<long> next{0};
   std::mutex sink_mutex;
   std::exception_ptr error;
   auto worker = [&] {
-    for (size_t k; (k = next.fetch_add(1)) < indices.size();) {
-      const TrialResult r = solver ? run_trial(study, indices[k], *solver) : run_trial(study, indices[k]);
+    for (long k; (k = next.fetch_add(1)) < count;) {
+      TrialResult r;
+      try {
+        r = compute(k);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(sink_mutex);
+        if (!error) error = std::current_exception();
+        next = count;
+        return;
+      }
       std::lock_guard<std::mutex> lock(sink_mutex);
       if (error) return;
       try {
         sink(r);
       } catch (...) {
         error = std::current_exception();  // e.g. the store's disk is full: stop every worker
-        next = indices.size();
+        next = count;
       }
     }
   };
@@ -52,6 +60,13 @@ void run_trials(const PreparedStudy& study, const std::vector<long>& indices, in
   worker();
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
+}
+
+void run_trials(const PreparedStudy& study, const std::vector<long>& indices, int threads,
+                const std::function<void(const TrialResult&)>& sink, const SolverOptions* solver) {
+  run_parallel(static_cast<long>(indices.size()), threads, [&](long k) {
+    return solver ? run_trial(study, indices[k], *solver) : run_trial(study, indices[k]);
+  }, sink);
 }
 
 std::vector<long> remaining_trials(const PreparedStudy& study, const std::set<long>& finished) {

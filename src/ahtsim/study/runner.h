@@ -40,6 +40,12 @@ RunSummary run_study(const PreparedStudy& study, Store& store, const RunOptions&
 void run_trials(const PreparedStudy& study, const std::vector<long>& indices, int threads,
                 const std::function<void(const TrialResult&)>& sink, const SolverOptions* solver = nullptr);
 
+/// Computes `count` results, compute(k) for k = 0 … count − 1, on `threads` threads, handing
+/// each to `sink` (calls to `sink` never overlap; an exception from either stops every
+/// worker and is rethrown). run_trials() is this on trial indices.
+void run_parallel(long count, int threads, const std::function<TrialResult(long)>& compute,
+                  const std::function<void(const TrialResult&)>& sink);
+
 /// The trials of the study not yet in `finished`, in index order.
 std::vector<long> remaining_trials(const PreparedStudy& study, const std::set<long>& finished);
 

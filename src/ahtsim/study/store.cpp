@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "ahtsim/error.h"
+#include "ahtsim/study/trial_codec.h"
 #include "ahtsim/version.h"
 
 namespace ahtsim::study {
@@ -427,6 +428,42 @@ Store::Store(Store&& o) noexcept
     : path_(std::move(o.path_)), db_(o.db_), busy_timeout_s_(o.busy_timeout_s_), claim_fd_(o.claim_fd_) {
   o.db_ = nullptr;
   o.claim_fd_ = -1;
+}
+
+namespace {
+constexpr const char* kEvaluationsTable =
+    "CREATE TABLE IF NOT EXISTS evaluations(point TEXT PRIMARY KEY, trial TEXT NOT NULL)";
+std::string to_hex(const std::string& bytes) {
+  static const char* digits = "0123456789abcdef";
+  std::string out;
+  for (unsigned char c : bytes) out += digits[c >> 4], out += digits[c & 15];
+  return out;
+}
+std::string from_hex(const std::string& text, const std::string& where) {
+  if (text.size() % 2) throw Error(where + ": a stored evaluation is not hexadecimal");
+  std::string out;
+  for (size_t i = 0; i < text.size(); i += 2) out += static_cast<char>(std::stoi(text.substr(i, 2), nullptr, 16));
+  return out;
+}
+}  // namespace
+
+void Store::put_evaluation(const std::string& point_key, const TrialResult& trial) {
+  exec(kEvaluationsTable);
+  Statement ins(db_, "INSERT INTO evaluations(point, trial) VALUES(?, ?)", path_);
+  ins.bind(1, point_key).bind(2, to_hex(encode_trial(trial))).step();
+}
+
+std::vector<std::pair<std::string, TrialResult>> Store::evaluations() const {
+  std::vector<std::pair<std::string, TrialResult>> out;
+  if (table_columns(db_, path_, "evaluations").empty()) return out;
+  Statement q(db_, "SELECT point, trial FROM evaluations ORDER BY rowid", path_);
+  while (q.step()) out.emplace_back(q.text(0), decode_trial(from_hex(q.text(1), path_)));
+  return out;
+}
+
+void Store::put_meta(const std::string& key, const std::string& value) {
+  Statement ins(db_, "INSERT OR REPLACE INTO meta(key, value) VALUES(?, ?)", path_);
+  ins.bind(1, key).bind(2, value).step();
 }
 
 std::set<long> Store::finished_trials() const {

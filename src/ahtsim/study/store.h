@@ -70,6 +70,14 @@ class Store {
   /// grows with a larger --trials and is never truncated by a smaller one).
   long trials_requested() const;
 
+  /// Rare-event evaluations (study/rare_event_study.h): trials at input points an OpenTURNS
+  /// method chose, in table evaluations(point, trial), keyed by the point (the exact bits of
+  /// its values), each in its own transaction, so that a resumed estimate re-simulates none.
+  void put_evaluation(const std::string& point_key, const TrialResult& trial);
+  std::vector<std::pair<std::string, TrialResult>> evaluations() const;
+  /// Sets (or replaces) one meta value, e.g. a rare-event study's result.
+  void put_meta(const std::string& key, const std::string& value);
+
   std::string meta(const std::string& key) const;
   std::vector<std::string> variable_names() const;
   std::vector<TrialResult> trials() const;  ///< in index order

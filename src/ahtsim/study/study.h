@@ -11,6 +11,8 @@
 #include "ahtsim/engine/engine.h"
 #include "ahtsim/shaker/arm.h"
 #include "ahtsim/study/distribution.h"
+#include "ahtsim/study/rare_event.h"
+#include "ahtsim/study/sobol_indices.h"
 
 namespace ahtsim::study {
 
@@ -30,6 +32,22 @@ struct KineticFilter {
   /// false: the infant as one rigid load (the thesis's method); true: the torso rigid plus
   /// the actual load of the neck and head on it, impacts included (SPEC §5.3's option).
   bool neck_load = false;
+};
+
+/// The event of a rare-event study (study file `method` with `[event]`; study/rare_event_study.h):
+/// a peak quantity over a threshold, or inside an injury region (SPEC §7), optionally within
+/// the shaker's strength (SPEC §5.3) as a conjunct.
+struct EventDefinition {
+  std::string output;                    ///< a peak quantity's name (engine/outputs.h); empty for a region
+  std::string threshold_name;            ///< "sdh" or "concussion" (the age's SPEC §7 threshold of α or ω)
+  std::optional<double> threshold_value; ///< or a number, in the output's unit
+  std::string region;                    ///< "sdh" or "concussion": inside that region
+  bool filter = false;                   ///< and within strength × kinetic_filter.strength_factor
+};
+
+struct RareEventSetup {
+  RareEventOptions options;  ///< simulations = the study's trials; seed = the study's seed
+  EventDefinition event;
 };
 
 struct Study {
@@ -55,6 +73,12 @@ struct Study {
   /// changes the peaks by less than 1 %).
   double extremes_fraction = 0.01;
   int extremes_min = 5;
+  /// `method` and `[event]`: an OpenTURNS estimate of the event's probability instead of the
+  /// Monte Carlo trials of SPEC §8 (study/rare_event_study.h).
+  std::optional<RareEventSetup> rare_event;
+  /// `[sobol]`: Sobol' indices of peak α and ω, unfiltered and within strength, instead of the
+  /// Monte Carlo trials (study/rare_event_study.h, run_sobol_study); seed = the study's seed.
+  std::optional<SobolOptions> sobol;
 };
 
 /// Names a shake variable may have (without the "shake." prefix).

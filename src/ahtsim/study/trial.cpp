@@ -81,9 +81,15 @@ PreparedStudy prepare_study(const Study& st, Model model, shaker::ShakerArm arm)
 }
 
 TrialResult run_trial(const PreparedStudy& p, long index, const SolverOptions& solver) {
+  return run_trial_at(p, index, sample_trial(p.distributions, p.study.seed, static_cast<uint64_t>(index)), solver);
+}
+
+TrialResult run_trial_at(const PreparedStudy& p, long index, std::vector<double> inputs, const SolverOptions& solver) {
   TrialResult r;
   r.index = index;
-  r.inputs = sample_trial(p.distributions, p.study.seed, static_cast<uint64_t>(index));
+  if (inputs.size() != p.study.random.size())
+    throw Error(fmt::format("trial {}: {} inputs for {} random variables", index, inputs.size(), p.study.random.size()));
+  r.inputs = std::move(inputs);
   Model model = p.model;
   shaker::ShakeSinusoids shake = p.base_shake;
   try {

@@ -61,4 +61,9 @@ struct TrialResult {
 TrialResult run_trial(const PreparedStudy& study, long index, const SolverOptions& solver);
 inline TrialResult run_trial(const PreparedStudy& s, long index) { return run_trial(s, index, s.study.solver); }
 
+/// The same trial at given inputs (one value per random variable, in declaration order)
+/// instead of those sampled for `index`: what a rare-event method asks for
+/// (study/rare_event_study.h). `index` only labels the result.
+TrialResult run_trial_at(const PreparedStudy& study, long index, std::vector<double> inputs, const SolverOptions& solver);
+
 }  // namespace ahtsim::study

@@ -1,0 +1,305 @@
+#include "ahtsim/study/rare_event.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <memory>
+
+#include <fmt/format.h>
+#include <openturns/CenteredFiniteDifferenceGradient.hxx>
+#include <openturns/CenteredFiniteDifferenceHessian.hxx>
+#include <openturns/Cobyla.hxx>
+#include <openturns/ComposedDistribution.hxx>
+#include <openturns/CompositeRandomVector.hxx>
+#include <openturns/EvaluationImplementation.hxx>
+#include <openturns/FORM.hxx>
+#include <openturns/Function.hxx>
+#include <openturns/Greater.hxx>
+#include <openturns/LHSExperiment.hxx>
+#include <openturns/Log.hxx>
+#include <openturns/LogNormalMuSigma.hxx>
+#include <openturns/LowDiscrepancyExperiment.hxx>
+#include <openturns/MonteCarloExperiment.hxx>
+#include <openturns/NAIS.hxx>
+#include <openturns/Normal.hxx>
+#include <openturns/PostAnalyticalImportanceSampling.hxx>
+#include <openturns/ProbabilitySimulationAlgorithm.hxx>
+#include <openturns/RandomGenerator.hxx>
+#include <openturns/SORM.hxx>
+#include <openturns/SobolSequence.hxx>
+#include <openturns/SubsetSampling.hxx>
+#include <openturns/ThresholdEvent.hxx>
+#include <openturns/Uniform.hxx>
+
+#include "ahtsim/error.h"
+#include "ahtsim/study/statistics.h"
+
+namespace ahtsim::study {
+namespace {
+
+constexpr RareEventMethod kMethods[] = {RareEventMethod::kCrude,  RareEventMethod::kLhs,  RareEventMethod::kSobolSequence,
+                                        RareEventMethod::kSubset, RareEventMethod::kForm, RareEventMethod::kSorm,
+                                        RareEventMethod::kImportance, RareEventMethod::kNais};
+
+/// A variable OpenTURNS samples: a spread distribution (not deterministic, not zero-width).
+bool is_random(const Distribution& d) {
+  switch (d.kind) {
+    case DistributionKind::kNormal:
+    case DistributionKind::kLogNormal: return d.sd > 0;
+    case DistributionKind::kUniform: return d.upper > d.lower;
+    case DistributionKind::kDeterministic: return false;
+  }
+  return false;
+}
+
+/// The value a non-random variable is held at.
+double fixed_value(const Distribution& d) { return d.kind == DistributionKind::kUniform ? d.lower : d.mean; }
+
+OT::Distribution marginal(const Distribution& d) {
+  switch (d.kind) {
+    case DistributionKind::kNormal: return OT::Normal(d.mean, d.sd);
+    case DistributionKind::kLogNormal: return OT::LogNormalMuSigma(d.mean, d.sd).getDistribution();  // SPEC §8 convention
+    case DistributionKind::kUniform: return OT::Uniform(d.lower, d.upper);
+    case DistributionKind::kDeterministic: break;
+  }
+  throw Error("rare-event estimate: a deterministic variable has no marginal distribution");
+}
+
+/// Standard deviation of a marginal (the scale of its finite-difference step).
+double spread(const Distribution& d) {
+  return d.kind == DistributionKind::kUniform ? (d.upper - d.lower) / std::sqrt(12.0) : d.sd;
+}
+
+/// g restricted to the random variables: OpenTURNS's point (random variables only) is
+/// completed with the fixed values, a Sample is one call of the batch limit state.
+class BatchEvaluation : public OT::EvaluationImplementation {
+ public:
+  BatchEvaluation(std::vector<double> full_point, std::vector<size_t> random_positions, const BatchLimitState* g,
+                  std::shared_ptr<std::atomic<long>> evaluations)
+      : full_point_(std::move(full_point)),
+        random_positions_(std::move(random_positions)),
+        g_(g),
+        evaluations_(std::move(evaluations)) {
+    setInputDescription(OT::Description::BuildDefault(random_positions_.size(), "x"));
+    setOutputDescription(OT::Description(1, "g"));
+  }
+  BatchEvaluation* clone() const override { return new BatchEvaluation(*this); }
+  OT::UnsignedInteger getInputDimension() const override { return random_positions_.size(); }
+  OT::UnsignedInteger getOutputDimension() const override { return 1; }
+  OT::Point operator()(const OT::Point& x) const override { return (*this)(OT::Sample(1, x))[0]; }
+  OT::Sample operator()(const OT::Sample& xs) const override {
+    std::vector<std::vector<double>> points(xs.getSize(), full_point_);
+    for (OT::UnsignedInteger i = 0; i < xs.getSize(); ++i)
+      for (size_t k = 0; k < random_positions_.size(); ++k) points[i][random_positions_[k]] = xs(i, k);
+    const std::vector<double> values = (*g_)(points);
+    if (values.size() != points.size())
+      throw Error(fmt::format("rare-event estimate: the limit state returned {} values for {} points", values.size(), points.size()));
+    *evaluations_ += static_cast<long>(points.size());
+    callsNumber_.fetchAndAdd(xs.getSize());
+    OT::Sample out(xs.getSize(), 1);
+    for (size_t i = 0; i < values.size(); ++i) {
+      if (!std::isfinite(values[i])) throw Error(fmt::format("rare-event estimate: the limit state is {} at a point", values[i]));
+      out(i, 0) = values[i];
+    }
+    out.setDescription(getOutputDescription());
+    return out;
+  }
+
+ private:
+  std::vector<double> full_point_;
+  std::vector<size_t> random_positions_;
+  const BatchLimitState* g_;
+  std::shared_ptr<std::atomic<long>> evaluations_;
+};
+
+void set_interval(RareEventResult& r, const OT::ProbabilitySimulationResult& s, double confidence) {
+  const double half = 0.5 * s.getConfidenceLength(confidence);
+  r.lower = std::max(0.0, r.probability - half);
+  r.upper = std::min(1.0, r.probability + half);
+}
+
+}  // namespace
+
+std::string to_string(RareEventMethod m) {
+  switch (m) {
+    case RareEventMethod::kCrude: return "crude";
+    case RareEventMethod::kLhs: return "lhs";
+    case RareEventMethod::kSobolSequence: return "sobol-sequence";
+    case RareEventMethod::kSubset: return "subset";
+    case RareEventMethod::kForm: return "form";
+    case RareEventMethod::kSorm: return "sorm";
+    case RareEventMethod::kImportance: return "importance";
+    case RareEventMethod::kNais: return "nais";
+  }
+  return "?";
+}
+
+RareEventMethod rare_event_method_from_string(const std::string& text, const std::string& what) {
+  std::string known;
+  for (RareEventMethod m : kMethods) {
+    if (to_string(m) == text) return m;
+    known += (known.empty() ? "" : ", ") + to_string(m);
+  }
+  throw Error(what + ": method \"" + text + "\" is not one of " + known);
+}
+
+RareEventResult estimate_probability(const std::vector<Distribution>& variables, const BatchLimitState& g,
+                                     const RareEventOptions& o) {
+  if (o.simulations < 1) throw Error(fmt::format("rare-event estimate: simulations = {} must be at least 1", o.simulations));
+  if (o.batch_size < 1) throw Error(fmt::format("rare-event estimate: batch size = {} must be at least 1", o.batch_size));
+  if (!(o.gradient_step_sd > 0)) throw Error(fmt::format("rare-event estimate: gradient_step_sd = {} must be positive", o.gradient_step_sd));
+  if (!(o.level_probability > 0 && o.level_probability < 1))
+    throw Error(fmt::format("rare-event estimate: level_probability = {} must lie in (0, 1)", o.level_probability));
+  std::vector<double> full(variables.size());
+  std::vector<size_t> random;
+  OT::ComposedDistribution::DistributionCollection marginals;
+  OT::Point step;
+  for (size_t i = 0; i < variables.size(); ++i) {
+    full[i] = fixed_value(variables[i]);
+    if (!is_random(variables[i])) continue;
+    random.push_back(i);
+    marginals.add(marginal(variables[i]));
+    step.add(o.gradient_step_sd * spread(variables[i]));
+  }
+  if (random.empty()) throw Error("rare-event estimate: no variable is random");
+  const OT::ComposedDistribution distribution(marginals);
+
+  auto evaluations = std::make_shared<std::atomic<long>>(0);
+  const BatchEvaluation evaluation(full, random, &g, evaluations);
+  OT::Function f(evaluation);
+  f.setGradient(OT::CenteredFiniteDifferenceGradient(step, f.getEvaluation()));
+  f.setHessian(OT::CenteredFiniteDifferenceHessian(step, f.getEvaluation()));
+  const OT::CompositeRandomVector y(f, OT::RandomVector(distribution));
+  const OT::ThresholdEvent event(y, OT::Greater(), 0.0);
+
+  RareEventResult r;
+  r.method = o.method;
+  OT::RandomGenerator::SetSeed(o.seed);
+  const OT::UnsignedInteger block = static_cast<OT::UnsignedInteger>(std::min(o.batch_size, o.simulations));
+  const OT::UnsignedInteger outer = static_cast<OT::UnsignedInteger>((o.simulations + block - 1) / block);
+  auto configure = [&](OT::EventSimulation& algorithm) {
+    algorithm.setBlockSize(block);
+    algorithm.setMaximumOuterSampling(outer);
+    algorithm.setMaximumCoefficientOfVariation(0.0);  // run the whole budget: no early stop
+    algorithm.setMaximumStandardDeviation(0.0);
+  };
+  auto design_point_search = [&] {
+    OT::Cobyla cobyla;
+    cobyla.setMaximumEvaluationNumber(static_cast<OT::UnsignedInteger>(o.max_design_point_evaluations));
+    cobyla.setMaximumAbsoluteError(1e-6);
+    cobyla.setMaximumRelativeError(1e-6);
+    cobyla.setMaximumResidualError(1e-6);
+    cobyla.setMaximumConstraintError(1e-6);
+    return cobyla;
+  };
+  auto keep_design_point = [&](const OT::AnalyticalResult& a) {
+    const OT::Point x = a.getPhysicalSpaceDesignPoint();
+    const OT::PointWithDescription factors = a.getImportanceFactors();
+    r.design_point = full;
+    r.importance_factors.assign(variables.size(), 0.0);
+    for (size_t k = 0; k < random.size(); ++k) {
+      r.design_point[random[k]] = x[k];
+      r.importance_factors[random[k]] = factors[k];
+    }
+  };
+  try {
+    switch (o.method) {
+      case RareEventMethod::kCrude:
+      case RareEventMethod::kLhs:
+      case RareEventMethod::kSobolSequence: {
+        OT::ProbabilitySimulationAlgorithm algorithm(event, OT::MonteCarloExperiment(), false);
+        if (o.method == RareEventMethod::kLhs) {
+          OT::LHSExperiment lhs;
+          lhs.setAlwaysShuffle(true);  // an independent Latin hypercube per block
+          algorithm = OT::ProbabilitySimulationAlgorithm(event, lhs, false);
+        } else if (o.method == RareEventMethod::kSobolSequence) {
+          algorithm = OT::ProbabilitySimulationAlgorithm(event, OT::LowDiscrepancyExperiment(OT::SobolSequence(), block), false);
+        }
+        configure(algorithm);
+        algorithm.run();
+        const OT::ProbabilitySimulationResult s = algorithm.getResult();
+        r.probability = s.getProbabilityEstimate();
+        if (o.method == RareEventMethod::kCrude) {
+          const long n = static_cast<long>(s.getOuterSampling() * s.getBlockSize());
+          r.events = std::lround(r.probability * n);
+          const Proportion p = clopper_pearson_interval(r.events, n, o.confidence);
+          r.lower = p.lower;
+          r.upper = p.upper;
+          r.error_measure = fmt::format("Clopper-Pearson {:g} % interval", 100 * o.confidence);
+        } else {
+          set_interval(r, s, o.confidence);
+          r.error_measure = fmt::format("{:g} % interval (OpenTURNS, Monte Carlo variance formula)", 100 * o.confidence);
+        }
+        break;
+      }
+      case RareEventMethod::kSubset: {
+        OT::SubsetSampling algorithm(event);
+        algorithm.setConditionalProbability(o.level_probability);
+        configure(algorithm);
+        algorithm.run();
+        r.probability = algorithm.getResult().getProbabilityEstimate();
+        r.coefficient_of_variation = algorithm.getResult().getCoefficientOfVariation();
+        r.error_measure = "coefficient of variation (OpenTURNS SubsetSampling)";
+        break;
+      }
+      case RareEventMethod::kNais: {
+        OT::NAIS algorithm(event, o.level_probability);
+        configure(algorithm);
+        // NAIS's kernel mixture drops its zero-weight kernels with one warning each (thousands
+        // per level): noise, not news, so warnings are off while it runs.
+        const OT::Log::Severity shown = OT::Log::Flags();
+        OT::Log::Show(shown & ~OT::Log::WARN);
+        try {
+          algorithm.run();
+        } catch (...) {
+          OT::Log::Show(shown);
+          throw;
+        }
+        OT::Log::Show(shown);
+        r.probability = algorithm.getResult().getProbabilityEstimate();
+        r.coefficient_of_variation = algorithm.getResult().getCoefficientOfVariation();
+        r.error_measure = "coefficient of variation (OpenTURNS NAIS)";
+        break;
+      }
+      case RareEventMethod::kForm:
+      case RareEventMethod::kImportance: {
+        OT::FORM form(design_point_search(), event, distribution.getMean());
+        form.run();
+        const OT::FORMResult a = form.getResult();
+        keep_design_point(a);
+        r.reliability_index = a.getHasoferReliabilityIndex();
+        if (o.method == RareEventMethod::kForm) {
+          r.probability = a.getEventProbability();
+          r.error_measure = "none (FORM: first-order approximation at the design point)";
+          break;
+        }
+        OT::PostAnalyticalImportanceSampling algorithm(a);
+        configure(algorithm);
+        algorithm.run();
+        const OT::ProbabilitySimulationResult s = algorithm.getResult();
+        r.probability = s.getProbabilityEstimate();
+        set_interval(r, s, o.confidence);
+        r.error_measure = fmt::format("{:g} % interval (OpenTURNS, importance sampling around the FORM design point)", 100 * o.confidence);
+        break;
+      }
+      case RareEventMethod::kSorm: {
+        OT::SORM sorm(design_point_search(), event, distribution.getMean());
+        sorm.run();
+        const OT::SORMResult a = sorm.getResult();
+        keep_design_point(a);
+        r.probability = a.getEventProbabilityBreitung();
+        r.reliability_index = a.getGeneralisedReliabilityIndexBreitung();
+        r.error_measure = "none (SORM: Breitung's second-order approximation at the design point)";
+        break;
+      }
+    }
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error(fmt::format("rare-event estimate by {}: OpenTURNS: {}", to_string(o.method), e.what()));
+  }
+  r.simulations = *evaluations;
+  return r;
+}
+
+}  // namespace ahtsim::study

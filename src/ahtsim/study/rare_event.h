@@ -1,0 +1,85 @@
+#pragma once
+// Probability of a rare event {g(X) > 0} of a study's random variables X (SPEC §8, beyond the
+// thesis's crude Monte Carlo), by the algorithms of OpenTURNS (Debian libopenturns-dev 1.20;
+// nothing here re-implements them): crude Monte Carlo, Latin hypercube and Sobol'-sequence
+// (quasi-Monte Carlo) sampling, subset simulation (Au & Beck 2001), FORM and SORM (Hasofer &
+// Lind 1974; Breitung 1984), importance sampling around the FORM design point
+// (PostAnalyticalImportanceSampling) and non-parametric adaptive importance sampling
+// (NAIS, Morio 2011).
+//
+// The variables are the study's marginals (study/distribution.h), independent, as an
+// OpenTURNS ComposedDistribution: Normal(μ, σ), LogNormal by the variable's own mean and sd
+// (LogNormalMuSigma, the NESSUS convention of SPEC §8), Uniform(lower, upper). Deterministic
+// variables (and zero-sd or zero-width ones) are held at their value and are not random for
+// OpenTURNS. The limit state g is evaluated in batches (each batch one call, run by the caller
+// on its threads); points are in the physical space, one value per study variable.
+//
+// Each method's error measure, as OpenTURNS gives it:
+//   crude          Clopper–Pearson 95 % interval of k events in N (study/statistics.h)
+//   lhs, sobol-sequence, importance
+//                  OpenTURNS's 95 % interval p̂ ± z·σ̂ (ProbabilitySimulationResult; for
+//                  LHS and the Sobol' sequence the Monte Carlo variance formula, an upper
+//                  bound on their actual variance), clipped to [0, 1]
+//   subset, nais   the coefficient of variation of the estimate (SubsetSamplingResult,
+//                  NAISResult), no interval
+//   form, sorm     none: an approximation (β from the design point; SORM by Breitung's
+//                  formula), exact for a linear g of Gaussian variables (FORM)
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ahtsim/study/distribution.h"
+
+namespace ahtsim::study {
+
+enum class RareEventMethod { kCrude, kLhs, kSobolSequence, kSubset, kForm, kSorm, kImportance, kNais };
+/// "crude", "lhs", "sobol-sequence", "subset", "form", "sorm", "importance", "nais".
+std::string to_string(RareEventMethod method);
+/// Throws ahtsim::Error "what: method "x" is not one of ..." for anything else.
+RareEventMethod rare_event_method_from_string(const std::string& text, const std::string& what);
+
+/// g at a batch of points (physical space, one value per variable of the study); the event is
+/// g > 0. Must return one finite value per point.
+using BatchLimitState = std::function<std::vector<double>(const std::vector<std::vector<double>>& points)>;
+
+struct RareEventOptions {
+  RareEventMethod method = RareEventMethod::kCrude;
+  /// Sampling methods: the number of evaluations (crude, lhs, sobol-sequence, importance);
+  /// subset and nais: the sample size of each level. Unused by form and sorm.
+  long simulations = 3000;
+  /// Points handed to the limit state in one call (its threads share a batch).
+  long batch_size = 64;
+  uint64_t seed = 0;  ///< seeds OpenTURNS's RandomGenerator (one run = one seed)
+  /// FORM, SORM, importance: the finite-difference step of each variable's gradient and
+  /// Hessian, as a fraction of the variable's standard deviation.
+  double gradient_step_sd = 0.1;
+  /// FORM, SORM, importance: Cobyla's limit on evaluations of the design-point search.
+  long max_design_point_evaluations = 400;
+  /// subset: conditional probability of each level (OpenTURNS's default 0.1); nais: the
+  /// quantile level ρ of its adaptive levels (OpenTURNS's default 0.1).
+  double level_probability = 0.1;
+  double confidence = 0.95;
+};
+
+struct RareEventResult {
+  RareEventMethod method = RareEventMethod::kCrude;
+  double probability = 0.0;
+  std::optional<double> lower, upper;                ///< the interval, where the method has one
+  std::optional<double> coefficient_of_variation;    ///< subset, nais
+  std::string error_measure;                         ///< what lower/upper or the CoV are (see above)
+  long simulations = 0;                              ///< evaluations of g the method asked for
+  long events = -1;                                  ///< crude: points in the event (else −1)
+  std::optional<double> reliability_index;           ///< β: FORM's Hasofer–Lind, SORM's generalised (Breitung)
+  std::vector<double> design_point;                  ///< physical space, per study variable (FORM-based methods)
+  /// FORM's importance factors α_i² (sum 1), per study variable (0 for non-random ones).
+  std::vector<double> importance_factors;
+};
+
+/// Estimates P(g(X) > 0) by `options.method`. Throws ahtsim::Error for an option out of
+/// range or when OpenTURNS fails (its message kept).
+RareEventResult estimate_probability(const std::vector<Distribution>& variables, const BatchLimitState& g,
+                                     const RareEventOptions& options);
+
+}  // namespace ahtsim::study

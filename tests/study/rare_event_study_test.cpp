@@ -1,0 +1,169 @@
+// ahtsim's model as an OpenTURNS limit state (study/rare_event_study.h): the study file's
+// method and [event] (errors name file, field and value), the event's margins against the
+// thresholds of SPEC §7 and the torque limits of SPEC §5.3, and an estimate interrupted and
+// run again re-simulates nothing (its evaluations are in the store, keyed by input point).
+#include "ahtsim/study/rare_event_study.h"
+
+#include <gtest/gtest.h>
+
+#include "ahtsim/error.h"
+#include "ahtsim/io/model_file.h"
+#include "ahtsim/io/study_file.h"
+#include "support/temp_dir_test.h"
+
+namespace ahtsim::study {
+namespace {
+
+// A short study (0.3-s shakes: a trial takes milliseconds) with a rare-event method.
+std::string rare_study(const std::string& method, const std::string& event, int trials = 16) {
+  return "format = \"ahtsim-study/1\"\nname = \"rare test\"\nmodel = \"infant-4.5mo\"\ntrials = " + std::to_string(trials) +
+         "\nseed = 7\nage = \"4.5mo\"\nmethod = \"" + method + "\"\n[solver]\nengine = \"chain\"\naccuracy = 1e-5\n"
+         "duration_s = 0.3\n[event]\n" + event +
+         "\n[[random]]\nname = \"shake.frequency_hz\"\ndistribution = \"lognormal\"\nmean = 2.0\nsd = 0.5\n"
+         "[[random]]\nname = \"head_mass\"\ndistribution = \"normal\"\n";
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    io::parse_study(text, "s.toml");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+injury::InjuryThresholds thresholds_4_5mo() { return injury::scale_thresholds(*injury::brain_mass_for_age("4.5mo")); }
+
+TEST(RareEventStudyFile, ParsesMethodEventAndOptions) {
+  const Study s = io::parse_study(rare_study("subset", "output = \"peak_angular_velocity_rad_per_s\"\nthreshold = \"sdh\"\nfilter = true\n"
+                                                       "[method_options]\nbatch_size = 8\nlevel_probability = 0.2"), "s.toml");
+  ASSERT_TRUE(s.rare_event);
+  EXPECT_EQ(s.rare_event->options.method, RareEventMethod::kSubset);
+  EXPECT_EQ(s.rare_event->options.batch_size, 8);
+  EXPECT_EQ(s.rare_event->options.level_probability, 0.2);
+  EXPECT_EQ(s.rare_event->event.threshold_name, "sdh");
+  EXPECT_TRUE(s.rare_event->event.filter);
+  const Study n = io::parse_study(rare_study("form", "output = \"peak_linear_acceleration_mps2\"\nthreshold = 400.0"), "s.toml");
+  EXPECT_EQ(*n.rare_event->event.threshold_value, 400.0);
+}
+
+TEST(RareEventStudyFile, ErrorsNameTheFileFieldAndValue) {
+  EXPECT_NE(error_of(rare_study("montecarlo", "region = \"sdh\"")).find("s.toml"), std::string::npos);
+  EXPECT_NE(error_of(rare_study("montecarlo", "region = \"sdh\"")).find("method \"montecarlo\" is not one of crude, lhs, sobol-sequence, subset, form, sorm, importance, nais"),
+            std::string::npos);
+  EXPECT_NE(error_of(rare_study("crude", "region = \"dai\"")).find("region"), std::string::npos);
+  EXPECT_NE(error_of(rare_study("crude", "region = \"dai\"")).find("\"dai\" is not sdh or concussion"), std::string::npos);
+  EXPECT_NE(error_of(rare_study("crude", "output = \"peak_angular_velocity_rad_per_s\"\nthreshold = -3.0")).find("threshold"),
+            std::string::npos);
+  EXPECT_NE(error_of(rare_study("crude", "output = \"peak_angular_velocity_rad_per_s\"")).find("threshold"), std::string::npos);
+  EXPECT_NE(error_of(rare_study("crude", "region = \"sdh\"\noutput = \"peak_angular_velocity_rad_per_s\"")).find("exactly one"),
+            std::string::npos);
+  EXPECT_NE(error_of(rare_study("crude", "region = \"sdh\"\n[method_options]\ngradient_step_sd = 0")).find("gradient_step_sd"),
+            std::string::npos);
+  // [event] without a method.
+  std::string no_method = rare_study("crude", "region = \"sdh\"");
+  no_method.replace(no_method.find("method = \"crude\"\n"), 17, "");
+  EXPECT_NE(error_of(no_method).find("event"), std::string::npos);
+  EXPECT_NE(error_of(no_method).find("needs method"), std::string::npos);
+}
+
+TEST(RareEventStudy, MarginsFollowTheThresholdsAndTheTorqueLimits) {
+  const injury::InjuryThresholds th = thresholds_4_5mo();
+  const PreparedStudy p = io::prepare_study(io::parse_study(rare_study("crude", "region = \"sdh\"\nfilter = true"), "s.toml"));
+  const ResolvedEvent region = resolve_event(p, th);
+  TrialResult t;
+  t.peaks[PeakId::kAngularAcceleration].value = 2.0 * th.sdh_alpha_rad_per_s2;
+  t.peaks[PeakId::kAngularVelocity].value = 1.5 * th.sdh_omega_rad_per_s;
+  // Half of every limit: ratio 0.5, strength margin 0.5; region margin min(1, 0.5) = 0.5.
+  for (size_t j = 0; j < 3; ++j) {
+    t.peak_positive_torque_Nm[j] = 0.5 * p.arm.torque_limits[j].positive_Nm;
+    t.peak_negative_torque_Nm[j] = 0.25 * p.arm.torque_limits[j].negative_Nm;
+  }
+  EXPECT_DOUBLE_EQ(torque_ratio(p, t), 0.5);
+  EXPECT_DOUBLE_EQ(event_margin(region, p, t), 0.5);
+  t.peak_negative_torque_Nm[2] = 1.2 * p.arm.torque_limits[2].negative_Nm;  // the wrist beyond its ulnar limit
+  EXPECT_NEAR(event_margin(region, p, t), -0.2, 1e-12);
+  t.peak_negative_torque_Nm[2] = 0;
+  t.peaks[PeakId::kAngularVelocity].value = 0.9 * th.sdh_omega_rad_per_s;  // α over, ω under: outside (SPEC §7)
+  EXPECT_NEAR(event_margin(region, p, t), -0.1, 1e-12);
+  t.status = TrialStatus::kSolverFailed;
+  EXPECT_EQ(event_margin(region, p, t), -1.0);
+
+  const PreparedStudy q = io::prepare_study(io::parse_study(rare_study("crude", "output = \"peak_angular_velocity_rad_per_s\"\nthreshold = \"concussion\""), "s.toml"));
+  const ResolvedEvent omega = resolve_event(q, th);
+  EXPECT_EQ(omega.threshold, th.concussion_omega_rad_per_s);
+  TrialResult u;
+  u.peaks[PeakId::kAngularVelocity].value = 1.25 * th.concussion_omega_rad_per_s;
+  u.peak_positive_torque_Nm = {1e6, 1e6, 1e6};  // no filter: the torques do not count
+  EXPECT_NEAR(event_margin(omega, q, u), 0.25, 1e-12);
+
+  const PreparedStudy c = io::prepare_study(io::parse_study(rare_study("crude", "output = \"max_contact_force_N\"\nthreshold = \"sdh\""), "s.toml"));
+  try {
+    resolve_event(c, th);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("has no named threshold"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RareEventStudyFile, ShippedExamplesParseAndPrepare) {
+  for (const char* name : {"r-subset-omega-sdh-4.5mo.toml", "r-form-alpha-sdh-filtered-4.5mo.toml"}) {
+    const PreparedStudy p = io::prepare_study(io::read_study_file(std::string(AHTSIM_SOURCE_DIR) + "/examples/rare-event/" + name));
+    ASSERT_TRUE(p.study.rare_event) << name;
+    EXPECT_NO_THROW(resolve_event(p, thresholds_4_5mo())) << name;
+  }
+}
+
+class RareEventStudyStore : public ahtsim::testing::TempDirTest {
+ protected:
+  RareEventStudyStore() : TempDirTest("rare") {}
+};
+
+TEST_F(RareEventStudyStore, ARunAgainReusesEveryStoredEvaluation) {
+  const PreparedStudy p = io::prepare_study(io::parse_study(rare_study("crude", "output = \"peak_angular_velocity_rad_per_s\"\nthreshold = 5.0\n[method_options]\nbatch_size = 4"), path("s.toml")));
+  RareEventStudyResult first, second;
+  {
+    Store s(path("r.sqlite"), p, io::format_model(p.model));
+    first = run_rare_event_study(p, thresholds_4_5mo(), s, 2);
+  }
+  EXPECT_EQ(first.model_runs, 16);
+  EXPECT_EQ(first.estimate.simulations, 16);
+  {
+    Store s(path("r.sqlite"), p, io::format_model(p.model));
+    EXPECT_EQ(s.evaluations().size(), 16u);
+    second = run_rare_event_study(p, thresholds_4_5mo(), s, 1);
+  }
+  EXPECT_EQ(second.model_runs, 0);
+  EXPECT_EQ(second.reused, 16);
+  EXPECT_EQ(second.estimate.probability, first.estimate.probability);
+  // The events are the stored trials' own verdicts.
+  long events = 0;
+  for (const auto& [key, t] : Store::open_read_only(path("r.sqlite")).evaluations())
+    events += t.status == TrialStatus::kOk && t.peaks[PeakId::kAngularVelocity].value > 5.0;
+  EXPECT_EQ(first.estimate.events, events);
+  EXPECT_NE(Store::open_read_only(path("r.sqlite")).meta("rare_event_result").find("\"method\": \"crude\""), std::string::npos);
+}
+
+TEST_F(RareEventStudyStore, SobolStudyStoresItsIndicesAndReusesItsTrials) {
+  std::string text = rare_study("crude", "region = \"sdh\"");
+  text.replace(text.find("method = \"crude\"\n"), 17, "");
+  const std::string event = "[event]\nregion = \"sdh\"\n";
+  text.replace(text.find(event), event.size(), "[sobol]\nestimator = \"jansen\"\nbase_size = 4\nbootstrap_size = 10\n");
+  const PreparedStudy p = io::prepare_study(io::parse_study(text, path("s.toml")));
+  ASSERT_TRUE(p.study.sobol);
+  std::string json;
+  {
+    Store s(path("r.sqlite"), p, io::format_model(p.model));
+    json = run_sobol_study(p, s, 2);
+    EXPECT_EQ(s.evaluations().size(), 16u);  // N (d + 2) = 4 × 4 pick-freeze points
+  }
+  EXPECT_NE(json.find("\"estimator\": \"jansen\""), std::string::npos) << json;
+  EXPECT_NE(json.find("peak_angular_velocity_rad_per_s within strength"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"model_runs\": 16"), std::string::npos) << json;
+  Store s(path("r.sqlite"), p, io::format_model(p.model));
+  const std::string again = run_sobol_study(p, s, 1);
+  EXPECT_NE(again.find("\"model_runs\": 0"), std::string::npos) << again;
+}
+
+}  // namespace
+}  // namespace ahtsim::study

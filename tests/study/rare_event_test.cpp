@@ -1,0 +1,167 @@
+// Rare-event estimates through OpenTURNS (study/rare_event.h) against closed forms: a linear
+// limit state of independent Gaussians, g = c + Σ a_i X_i, has P(g > 0) = Φ(−β) with
+// β = −(c + Σ a_i μ_i) / sqrt(Σ a_i² σ_i²) exactly, FORM's design point is exact there, and a
+// lognormal threshold P(X > t) = Φ(−(ln t − μ_ln)/σ_ln) checks the SPEC §8 lognormal convention.
+#include <algorithm>
+#include <cmath>
+
+#include <boost/math/distributions/normal.hpp>
+#include <gtest/gtest.h>
+
+#include "ahtsim/error.h"
+#include "ahtsim/study/rare_event.h"
+
+namespace ahtsim::study {
+namespace {
+
+double normal_tail(double beta) { return boost::math::cdf(boost::math::complement(boost::math::normal_distribution<double>(), beta)); }
+
+Distribution normal(double mean, double sd) {
+  Distribution d;
+  d.kind = DistributionKind::kNormal;
+  d.mean = mean;
+  d.sd = sd;
+  return d;
+}
+
+// g = 6 + 1.5 X0 − 2 X2 with X0 ~ N(1, 2), X1 = 7 (deterministic, ignored), X2 ~ N(−0.5, 0.5)
+//   mean 6 + 1.5 + 1 = 8.5 ... shifted below by the constant so β = 3.
+struct Linear {
+  std::vector<Distribution> variables;
+  double c = 0;
+  long largest_batch = 0;
+  Linear() {
+    Distribution fixed;
+    fixed.kind = DistributionKind::kDeterministic;
+    fixed.mean = 7.0;
+    variables = {normal(1.0, 2.0), fixed, normal(-0.5, 0.5)};
+    c = -(1.5 * 1.0 - 2.0 * -0.5) - 3.0 * sd();  // mean of g = −3 sd: β = 3
+  }
+  double sd() const { return std::hypot(1.5 * 2.0, 2.0 * 0.5); }
+  double beta() const { return 3.0; }
+  BatchLimitState g() {
+    return [this](const std::vector<std::vector<double>>& points) {
+      largest_batch = std::max<long>(largest_batch, static_cast<long>(points.size()));
+      std::vector<double> out;
+      for (const auto& x : points) {
+        EXPECT_EQ(x[1], 7.0);  // the deterministic variable is held at its value
+        out.push_back(c + 1.5 * x[0] - 2.0 * x[2]);
+      }
+      return out;
+    };
+  }
+};
+
+RareEventOptions options(RareEventMethod method, long simulations) {
+  RareEventOptions o;
+  o.method = method;
+  o.simulations = simulations;
+  o.seed = 20130613;
+  return o;
+}
+
+TEST(RareEvent, SamplingMethodsCoverTheClosedFormWithinTheirInterval) {
+  const double exact = normal_tail(3.0);  // 1.35e-3
+  for (RareEventMethod m : {RareEventMethod::kCrude, RareEventMethod::kLhs, RareEventMethod::kSobolSequence}) {
+    Linear lin;
+    // At 99.9 % (not the default 95 %) so that the test fails by chance once in a thousand runs.
+    RareEventOptions o = options(m, 40000);
+    o.confidence = 0.999;
+    const RareEventResult r = estimate_probability(lin.variables, lin.g(), o);
+    SCOPED_TRACE(to_string(m));
+    ASSERT_TRUE(r.lower && r.upper);
+    EXPECT_LE(*r.lower, exact);
+    EXPECT_GE(*r.upper, exact);
+    EXPECT_GT(r.probability, 0.0);
+    EXPECT_EQ(r.simulations, 40000);
+    EXPECT_EQ(lin.largest_batch, 64);  // OpenTURNS hands over whole blocks
+  }
+}
+
+TEST(RareEvent, CrudeIsReproducibleBySeed) {
+  Linear a, b;
+  const RareEventResult ra = estimate_probability(a.variables, a.g(), options(RareEventMethod::kCrude, 5000));
+  const RareEventResult rb = estimate_probability(b.variables, b.g(), options(RareEventMethod::kCrude, 5000));
+  EXPECT_EQ(ra.events, rb.events);
+  EXPECT_EQ(ra.probability, rb.probability);
+  RareEventOptions other = options(RareEventMethod::kCrude, 5000);
+  other.seed = 1;
+  Linear c;
+  EXPECT_NE(estimate_probability(c.variables, c.g(), other).probability, ra.probability);
+}
+
+TEST(RareEvent, FormAndSormGiveTheExactReliabilityIndexAndDesignPoint) {
+  for (RareEventMethod m : {RareEventMethod::kForm, RareEventMethod::kSorm}) {
+    Linear lin;
+    const RareEventResult r = estimate_probability(lin.variables, lin.g(), options(m, 1));
+    SCOPED_TRACE(to_string(m));
+    ASSERT_TRUE(r.reliability_index);
+    EXPECT_NEAR(*r.reliability_index, 3.0, 1e-4);
+    EXPECT_NEAR(r.probability, normal_tail(3.0), 1e-3 * normal_tail(3.0));
+    EXPECT_FALSE(r.lower);
+    // The design point u* = β α, α = ∇g/|∇g| in standard space: x_i = μ_i + σ_i β a_i σ_i / sd.
+    ASSERT_EQ(r.design_point.size(), 3u);
+    EXPECT_NEAR(r.design_point[0], 1.0 + 2.0 * 3.0 * (1.5 * 2.0) / lin.sd(), 1e-3);
+    EXPECT_EQ(r.design_point[1], 7.0);
+    EXPECT_NEAR(r.design_point[2], -0.5 + 0.5 * 3.0 * (-2.0 * 0.5) / lin.sd(), 1e-3);
+    // Importance factors α_i²: 9/10 and 1/10, none for the deterministic variable.
+    EXPECT_NEAR(r.importance_factors[0], 9.0 / 10.0, 1e-3);
+    EXPECT_EQ(r.importance_factors[1], 0.0);
+    EXPECT_NEAR(r.importance_factors[2], 1.0 / 10.0, 1e-3);
+  }
+}
+
+TEST(RareEvent, ImportanceSamplingAndAdaptiveMethodsReachTheClosedForm) {
+  const double exact = normal_tail(4.5);  // 3.4e-6: beyond crude Monte Carlo of this budget
+  Linear shifted;
+  shifted.c -= 1.5 * shifted.sd();  // β = 4.5
+  {
+    const RareEventResult r = estimate_probability(shifted.variables, shifted.g(), options(RareEventMethod::kImportance, 4000));
+    ASSERT_TRUE(r.lower && r.upper);
+    EXPECT_LE(*r.lower, exact);
+    EXPECT_GE(*r.upper, exact);
+    EXPECT_NEAR(*r.reliability_index, 4.5, 1e-4);
+  }
+  for (RareEventMethod m : {RareEventMethod::kSubset, RareEventMethod::kNais}) {
+    SCOPED_TRACE(to_string(m));
+    const RareEventResult r = estimate_probability(shifted.variables, shifted.g(), options(m, 4000));
+    ASSERT_TRUE(r.coefficient_of_variation);
+    EXPECT_GT(*r.coefficient_of_variation, 0.0);
+    EXPECT_LT(*r.coefficient_of_variation, 0.5);
+    // Within three coefficients of variation of the estimate.
+    EXPECT_NEAR(r.probability, exact, 3.0 * *r.coefficient_of_variation * r.probability);
+  }
+}
+
+TEST(RareEvent, LognormalByItsOwnMeanAndSdFollowsSpecSection8) {
+  Distribution d;
+  d.kind = DistributionKind::kLogNormal;
+  d.mean = 2.0;
+  d.sd = 0.5;
+  const LogNormalParameters p = lognormal_parameters(2.0, 0.5);
+  const double t = 4.0;
+  BatchLimitState g = [t](const std::vector<std::vector<double>>& points) {
+    std::vector<double> out;
+    for (const auto& x : points) out.push_back(x[0] - t);
+    return out;
+  };
+  const RareEventResult r = estimate_probability({d}, g, options(RareEventMethod::kForm, 1));
+  EXPECT_NEAR(*r.reliability_index, (std::log(t) - p.mu_ln) / p.sigma_ln, 1e-4);
+  EXPECT_NEAR(r.design_point[0], t, 1e-4);
+}
+
+TEST(RareEvent, BadOptionsAndNamesAreRefused) {
+  Linear lin;
+  RareEventOptions o = options(RareEventMethod::kCrude, 0);
+  EXPECT_THROW(estimate_probability(lin.variables, lin.g(), o), Error);
+  try {
+    rare_event_method_from_string("montecarlo", "s.toml: method");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("s.toml: method: method \"montecarlo\" is not one of crude, lhs"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(rare_event_method_from_string("sobol-sequence", "x"), RareEventMethod::kSobolSequence);
+}
+
+}  // namespace
+}  // namespace ahtsim::study
