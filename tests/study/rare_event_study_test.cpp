@@ -9,6 +9,7 @@
 #include "ahtsim/error.h"
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/io/study_file.h"
+#include "ahtsim/report/rare_event_report.h"
 #include "support/temp_dir_test.h"
 
 namespace ahtsim::study {
@@ -142,6 +143,12 @@ TEST_F(RareEventStudyStore, ARunAgainReusesEveryStoredEvaluation) {
     events += t.status == TrialStatus::kOk && t.peaks[PeakId::kAngularVelocity].value > 5.0;
   EXPECT_EQ(first.estimate.events, events);
   EXPECT_NE(Store::open_read_only(path("r.sqlite")).meta("rare_event_result").find("\"method\": \"crude\""), std::string::npos);
+  // The report page shows the probability and the study's provenance.
+  const Store read = Store::open_read_only(path("r.sqlite"));
+  ASSERT_TRUE(report::has_rare_event_result(read));
+  const std::string html = report::format_rare_event_report(read);
+  EXPECT_NE(html.find("Clopper-Pearson 95 % interval"), std::string::npos);
+  EXPECT_NE(html.find("rare test"), std::string::npos);
 }
 
 TEST_F(RareEventStudyStore, SobolStudyStoresItsIndicesAndReusesItsTrials) {

@@ -12,6 +12,7 @@
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/io/study_file.h"
+#include "ahtsim/report/rare_event_report.h"
 #include "ahtsim/report/study_report.h"
 #include "ahtsim/injury/thresholds.h"
 #include "ahtsim/study/mpi_runner.h"
@@ -124,6 +125,11 @@ void run(const RunOptionsCli& o) {
 
 void write_report(const std::string& store_path, const std::string& out) {
   const study::Store store = study::Store::open_read_only(store_path);
+  if (report::has_rare_event_result(store)) {
+    io::write_file_atomically(out, report::format_rare_event_report(store));
+    std::cout << "wrote " << out << "\n";
+    return;
+  }
   io::write_file_atomically(out, report::format_study_report(store, study::summarise_store(store)));
   std::cout << "wrote " << out << "\n";
 }
