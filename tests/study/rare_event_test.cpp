@@ -91,10 +91,13 @@ TEST(RareEvent, CrudeIsReproducibleBySeed) {
 }
 
 TEST(RareEvent, FormAndSormGiveTheExactReliabilityIndexAndDesignPoint) {
+  for (const bool cobyla : {false, true})
   for (RareEventMethod m : {RareEventMethod::kForm, RareEventMethod::kSorm}) {
     Linear lin;
-    const RareEventResult r = estimate_probability(lin.variables, lin.g(), options(m, 1));
-    SCOPED_TRACE(to_string(m));
+    RareEventOptions o = options(m, 1);
+    o.design_point_search_cobyla = cobyla;
+    const RareEventResult r = estimate_probability(lin.variables, lin.g(), o);
+    SCOPED_TRACE(to_string(m) + (cobyla ? " cobyla" : " abdo-rackwitz"));
     ASSERT_TRUE(r.reliability_index);
     EXPECT_NEAR(*r.reliability_index, 3.0, 1e-4);
     EXPECT_NEAR(r.probability, normal_tail(3.0), 1e-3 * normal_tail(3.0));

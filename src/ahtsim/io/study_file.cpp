@@ -92,6 +92,10 @@ study::RareEventSetup rare_event_setup(TomlTable& root, const std::string& metho
       if (!(*n >= 1) || *n != std::floor(*n) || *n > 1e7) mo->fail("max_design_point_evaluations", "must be a whole number in [1, 1e7], not " + toml_number(*n));
       o.max_design_point_evaluations = static_cast<long>(*n);
     }
+    if (auto d = mo->string("design_point_search")) {
+      if (*d != "abdo-rackwitz" && *d != "cobyla") mo->fail("design_point_search", "\"" + *d + "\" is not abdo-rackwitz or cobyla");
+      o.design_point_search_cobyla = *d == "cobyla";
+    }
     mo->reject_unknown_keys();
   }
   return r;

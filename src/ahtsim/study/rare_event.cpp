@@ -6,6 +6,7 @@
 #include <memory>
 
 #include <fmt/format.h>
+#include <openturns/AbdoRackwitz.hxx>
 #include <openturns/CenteredFiniteDifferenceGradient.hxx>
 #include <openturns/CenteredFiniteDifferenceHessian.hxx>
 #include <openturns/Cobyla.hxx>
@@ -183,7 +184,17 @@ RareEventResult estimate_probability(const std::vector<Distribution>& variables,
     algorithm.setMaximumCoefficientOfVariation(0.0);  // run the whole budget: no early stop
     algorithm.setMaximumStandardDeviation(0.0);
   };
-  auto design_point_search = [&] {
+  auto design_point_search = [&]() -> OT::OptimizationAlgorithm {
+    if (!o.design_point_search_cobyla) {
+      OT::AbdoRackwitz search;
+      search.setMaximumEvaluationNumber(static_cast<OT::UnsignedInteger>(o.max_design_point_evaluations));
+      search.setMaximumIterationNumber(static_cast<OT::UnsignedInteger>(o.max_design_point_evaluations));
+      search.setMaximumAbsoluteError(1e-5);
+      search.setMaximumRelativeError(1e-5);
+      search.setMaximumResidualError(1e-5);
+      search.setMaximumConstraintError(1e-5);
+      return search;
+    }
     OT::Cobyla cobyla;
     cobyla.setMaximumEvaluationNumber(static_cast<OT::UnsignedInteger>(o.max_design_point_evaluations));
     cobyla.setMaximumAbsoluteError(1e-6);

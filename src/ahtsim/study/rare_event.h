@@ -55,8 +55,11 @@ struct RareEventOptions {
   /// FORM, SORM, importance: the finite-difference step of each variable's gradient and
   /// Hessian, as a fraction of the variable's standard deviation.
   double gradient_step_sd = 0.1;
-  /// FORM, SORM, importance: Cobyla's limit on evaluations of the design-point search.
-  long max_design_point_evaluations = 400;
+  /// FORM, SORM, importance: the design-point search, OpenTURNS's AbdoRackwitz (gradient-based;
+  /// each gradient one batch of 2d evaluations, so it runs on the threads) or Cobyla
+  /// (derivative-free, one evaluation at a time), and its limit on evaluations.
+  bool design_point_search_cobyla = false;
+  long max_design_point_evaluations = 2000;
   /// subset: conditional probability of each level (OpenTURNS's default 0.1); nais: the
   /// quantile level ρ of its adaptive levels (OpenTURNS's default 0.1).
   double level_probability = 0.1;
