@@ -28,6 +28,7 @@ AHTSIM_PACKAGES=(
   libfftw3-dev            # spectra of IMU recordings
   libnlopt-cxx-dev        # NLopt optimisers of the worst-case search
   libopenturns-dev        # rare-event probabilities and Sobol' indices of studies
+  libpng-dev              # the animation page test reads its headless-Chromium screenshots
 )
 
 # Callers may ask for more (scripts/test.sh: chromium, for the report test).

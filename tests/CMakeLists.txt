@@ -4,6 +4,10 @@ include(GoogleTest)
 file(GLOB_RECURSE AHTSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(ahtsim_tests ${AHTSIM_TEST_SOURCES})
 target_link_libraries(ahtsim_tests PRIVATE ahtsim_lib GTest::gtest GTest::gtest_main)
+# The animation page test reads its screenshots with libpng (png.h in the default include
+# path; linked by name so the other tests' compile lines stay as they are).
+find_library(AHTSIM_PNG_LIBRARY png REQUIRED)
+target_link_libraries(ahtsim_tests PRIVATE ${AHTSIM_PNG_LIBRARY})
 target_include_directories(ahtsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ahtsim_tests PRIVATE
   AHTSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -8,7 +8,9 @@
 #include "ahtsim/cli/numeric_options.h"
 #include "ahtsim/cli/print.h"
 #include "ahtsim/error.h"
+#include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/shaker_file.h"
+#include "ahtsim/tools/simulate_animation.h"
 #include "ahtsim/tools/simulate_tool.h"
 
 namespace ahtsim::cli {
@@ -23,6 +25,7 @@ struct SimulateCommandOptions {
   std::vector<std::string> base_columns;
   std::vector<std::string> sets;
   std::string out = "ahtsim-out";
+  bool html = false;  ///< also DIR/animation.html (tools/simulate_animation.h)
 };
 
 std::pair<std::string, double> parse_set(const std::string& text) {
@@ -111,7 +114,13 @@ void run(SimulateCommandOptions& o) {
     }
     throw Error("the integrator failed: " + run.result.failure + hint + " (no outputs written)");
   }
-  const auto files = tools::write_simulate_outputs(run, o.out);
+  // The page is made before anything is written, so a failure leaves no half set of outputs.
+  const std::string page = o.html ? tools::format_simulate_animation(run) : std::string();
+  auto files = tools::write_simulate_outputs(run, o.out);
+  if (o.html) {
+    files.push_back(o.out + "/animation.html");
+    io::write_file_atomically(files.back(), page);
+  }
   print_run_summary(std::cout, run);
   for (const auto& f : files) std::cout << "wrote " << f << "\n";
 }
@@ -174,6 +183,7 @@ void add_simulate_command(CLI::App& app) {
   c->add_flag("--neck-load-kinetics", o->settings.kinetics_with_neck_load,
               "Shaker torques with the torso rigid plus the actual neck and head load (impacts included)");
   c->add_option("--out", o->out, "Output directory")->capture_default_str();
+  c->add_flag("--html", o->html, "Also write DIR/animation.html: the run's sagittal skeleton animated beside its omega and alpha traces (offline page)");
   c->callback([o] { run(*o); });
 }
 

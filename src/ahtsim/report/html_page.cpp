@@ -44,6 +44,8 @@ void HtmlPage::details(const std::string& summary, const std::string& text) {
   body_ += "<details><summary>" + escape_html(summary) + "</summary><pre>" + escape_html(text) + "</pre></details>\n";
 }
 
+void HtmlPage::embed(const std::string& html) { body_ += html; }
+
 std::string HtmlPage::render() const {
   std::string script = "const charts = [\n";
   for (const auto& c : charts_) script += "  [\"" + c.id + "\", " + c.config_json + "],\n";

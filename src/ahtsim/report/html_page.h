@@ -29,6 +29,8 @@ class HtmlPage {
   void chart(const Chart& chart);
   /// Preformatted text in a collapsible block (provenance: files as run).
   void details(const std::string& summary, const std::string& text);
+  /// HTML placed as given (a component with its own script, e.g. report/animation_page.h).
+  void embed(const std::string& html);
   std::string render() const;
 
  private:
