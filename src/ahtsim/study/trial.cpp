@@ -80,6 +80,20 @@ PreparedStudy prepare_study(const Study& st, Model model, shaker::ShakerArm arm)
   return p;
 }
 
+void apply_trial_sample(const PreparedStudy& p, long index, const std::vector<double>& inputs, Model& model,
+                        shaker::ShakeSinusoids& shake) {
+  std::vector<std::pair<int, double>> assignments;
+  for (size_t i = 0; i < p.study.random.size(); ++i) {
+    if (double* f = shake_field(shake, p.study.random[i].name)) *f = inputs[i];
+    for (int pos : p.field_positions[i]) assignments.emplace_back(pos, inputs[i]);
+    if (p.parameter_index[i] >= 0) model.parameters[p.parameter_index[i]].value = inputs[i];
+  }
+  set_fields(model, assignments);
+  validate(model, "trial " + std::to_string(index));
+  if (!(shake.frequency_hz > 0))
+    throw Error(fmt::format("trial {}: shake.frequency_hz = {} must be positive", index, shake.frequency_hz));
+}
+
 TrialResult run_trial(const PreparedStudy& p, long index, const SolverOptions& solver) {
   return run_trial_at(p, index, sample_trial(p.distributions, p.study.seed, static_cast<uint64_t>(index)), solver);
 }
@@ -93,16 +107,7 @@ TrialResult run_trial_at(const PreparedStudy& p, long index, std::vector<double>
   Model model = p.model;
   shaker::ShakeSinusoids shake = p.base_shake;
   try {
-    std::vector<std::pair<int, double>> assignments;
-    for (size_t i = 0; i < p.study.random.size(); ++i) {
-      if (double* f = shake_field(shake, p.study.random[i].name)) *f = r.inputs[i];
-      for (int pos : p.field_positions[i]) assignments.emplace_back(pos, r.inputs[i]);
-      if (p.parameter_index[i] >= 0) model.parameters[p.parameter_index[i]].value = r.inputs[i];
-    }
-    set_fields(model, assignments);
-    validate(model, "trial " + std::to_string(index));
-    if (!(shake.frequency_hz > 0))
-      throw Error(fmt::format("trial {}: shake.frequency_hz = {} must be positive", index, shake.frequency_hz));
+    apply_trial_sample(p, index, r.inputs, model, shake);
   } catch (const Error& e) {
     r.status = TrialStatus::kInvalidSample;
     r.reason = e.what();

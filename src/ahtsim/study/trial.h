@@ -56,6 +56,11 @@ struct TrialResult {
   bool within_strength = true;  ///< every peak within the limits × strength factor
 };
 
+/// Applies trial `index`'s sampled `inputs` to `model` and `shake` (copies of the study's);
+/// throws ahtsim::Error naming the trial for a sample the model rejects.
+void apply_trial_sample(const PreparedStudy& study, long index, const std::vector<double>& inputs, Model& model,
+                        shaker::ShakeSinusoids& shake);
+
 /// Runs trial `index` (0-based); never throws for a bad sample or a solver failure: those
 /// come back as a status with a reason.
 TrialResult run_trial(const PreparedStudy& study, long index, const SolverOptions& solver);
