@@ -15,6 +15,7 @@
 #include "ahtsim/report/rare_event_report.h"
 #include "ahtsim/report/study_report.h"
 #include "ahtsim/injury/thresholds.h"
+#include "ahtsim/tools/study_report_tool.h"
 #include "ahtsim/study/mpi_runner.h"
 #include "ahtsim/study/rare_event_study.h"
 #include "ahtsim/study/runner.h"
@@ -123,14 +124,14 @@ void run(const RunOptionsCli& o) {
   study::print_study_summary(std::cout, study::summarise_store(study::Store::open_read_only(store_path)));
 }
 
-void write_report(const std::string& store_path, const std::string& out) {
-  const study::Store store = study::Store::open_read_only(store_path);
-  if (report::has_rare_event_result(store)) {
+void write_report(const std::string& store_path, const std::string& out, int animated_trials) {
+  // A rare-event or Sobol' study has its own page; a sampled study's page may animate trials.
+  if (const study::Store store = study::Store::open_read_only(store_path); report::has_rare_event_result(store)) {
     io::write_file_atomically(out, report::format_rare_event_report(store));
     std::cout << "wrote " << out << "\n";
     return;
   }
-  io::write_file_atomically(out, report::format_study_report(store, study::summarise_store(store)));
+  io::write_file_atomically(out, tools::format_study_report_page(store_path, animated_trials));
   std::cout << "wrote " << out << "\n";
 }
 
@@ -183,7 +184,10 @@ void add_study_command(CLI::App& app) {
   CLI::App* h = c->add_subcommand("report", "Write the study's self-contained HTML report (opens offline)");
   h->add_option("store", rep->first, "SQLite store")->required()->check(CLI::ExistingFile);
   h->add_option("--out", rep->second, "HTML file")->required();
-  h->callback([rep] { write_report(rep->first, rep->second); });
+  auto animate = std::make_shared<int>(3);
+  h->add_option("--animate", *animate, "Animate this many of the worst trials (highest peak alpha), simulated again; 0 for none")
+      ->capture_default_str();
+  h->callback([rep, animate] { write_report(rep->first, rep->second, *animate); });
 }
 
 }  // namespace ahtsim::cli

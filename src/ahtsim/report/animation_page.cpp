@@ -141,6 +141,17 @@ std::string animation_data_json(const AnimationInput& in) {
 
 }  // namespace
 
+std::vector<std::pair<std::string, double>> animation_events(const RunResult& r) {
+  std::vector<std::pair<std::string, double>> events;
+  const ContactEvent* first = nullptr;
+  for (const auto& e : r.contact_events)
+    if (e.start_s > 0 && (!first || e.start_s < first->start_s)) first = &e;
+  if (first) events.push_back({"first impact (" + first->pair + ")", first->start_s});
+  events.push_back({"peak |α|", r.peaks[PeakId::kAngularAcceleration].time_s});
+  events.push_back({"peak |ω|", r.peaks[PeakId::kAngularVelocity].time_s});
+  return events;
+}
+
 std::string animation_script() {
   return R"js(
 function ahtsimAnimation(id, d) {

@@ -25,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include "ahtsim/engine/run_result.h"
 #include "ahtsim/model/model.h"
 #include "ahtsim/numerics/time_series.h"
 #include "ahtsim/shaker/arm_pose.h"
@@ -43,6 +44,10 @@ struct AnimationInput {
   /// fits); the traces keep every row up to 4× this.
   size_t max_frames = 2500;
 };
+
+/// A run's instants worth jumping to: its first impact (the first contact that begins after
+/// t = 0; a settled head may rest on the chest), its peak |α| and its peak |ω|.
+std::vector<std::pair<std::string, double>> animation_events(const RunResult& run);
 
 /// The script that draws animations (once per page, before the first animation_html).
 std::string animation_script();

@@ -51,7 +51,7 @@ std::string pct(const study::Proportion& p) {
 
 }  // namespace
 
-std::string format_study_report(const study::Store& store, const StudySummary& s) {
+std::string format_study_report(const study::Store& store, const StudySummary& s, const std::string& after_scatter_html) {
   HtmlPage page("ahtsim study report: " + s.name);
   const auto& th = s.thresholds;
   page.caveat(std::string(injury::threshold_caveat()) +
@@ -112,6 +112,7 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
               "(thesis Figs 6.7, 6.9, 6.14): each point a trial; the regions lie above and right of the corners. " + scatter_trials,
               chart_config("scatter", scatter, axes(axis_label(peak_quantity(PeakId::kAngularVelocity)),
                                                     axis_label(peak_quantity(PeakId::kAngularAcceleration))))});
+  if (!after_scatter_html.empty()) page.embed(after_scatter_html);
 
   // 2. CDFs of every peak quantity, with the scaled thresholds where it has them.
   for (const PeakQuantity& q : peak_quantities()) {

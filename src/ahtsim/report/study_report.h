@@ -11,6 +11,9 @@
 
 namespace ahtsim::report {
 
-std::string format_study_report(const study::Store& store, const study::StudySummary& summary);
+/// `after_scatter_html`: a section placed after the α–ω scatter (the worst trials' animations,
+/// report/study_animations.h), or nothing.
+std::string format_study_report(const study::Store& store, const study::StudySummary& summary,
+                                const std::string& after_scatter_html = "");
 
 }  // namespace ahtsim::report

@@ -24,14 +24,7 @@ report::AnimationInput simulate_animation_input(const SimulateRun& run) {
     g.base_above_grip_m = run.arm->base_above_grip_m;
     in.arm = g;
   }
-  // The first impact: the first contact that begins after the shake starts (a settled head
-  // may rest on the chest at t = 0).
-  const ContactEvent* first = nullptr;
-  for (const auto& e : r.contact_events)
-    if (e.start_s > 0 && (!first || e.start_s < first->start_s)) first = &e;
-  if (first) in.events.push_back({"first impact (" + first->pair + ")", first->start_s});
-  in.events.push_back({"peak |α|", r.peaks[PeakId::kAngularAcceleration].time_s});
-  in.events.push_back({"peak |ω|", r.peaks[PeakId::kAngularVelocity].time_s});
+  in.events = report::animation_events(r);
   in.caption = fmt::format("{} — {}", run.model.name, r.base_motion);
   return in;
 }
