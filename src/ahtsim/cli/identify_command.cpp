@@ -7,6 +7,7 @@
 
 #include "ahtsim/cli/commands.h"
 #include "ahtsim/cli/identification_options.h"
+#include "ahtsim/tools/fit_animation.h"
 #include "ahtsim/tools/identify_tool.h"
 #include "ahtsim/io/identification_result_file.h"
 #include "ahtsim/tools/synthetic.h"
@@ -34,9 +35,10 @@ void run(const IdentifyOptions& o) {
       o.threads);
   std::cerr << "\n";
   io::print_result_table(std::cout, r);
+  const std::string motion = tools::fit_animations_html(id, r);  // before anything is written
   const std::string dir = make_output_directory(o, "identify");
   io::write_file_atomically(dir + "/result.json", io::format_result_json(r));
-  io::write_file_atomically(dir + "/fit.html", report::format_fit_report(r));
+  io::write_file_atomically(dir + "/fit.html", report::format_fit_report(r, motion));
   io::write_file_atomically(dir + "/channels.csv", io::format_channels_csv(r));
   std::cout << "\nwrote " << dir << "/result.json, " << dir << "/fit.html, " << dir << "/channels.csv\n";
 }

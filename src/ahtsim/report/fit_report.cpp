@@ -26,7 +26,7 @@ const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
 
 }  // namespace
 
-std::string format_fit_report(const identify::IdentificationResult& r) {
+std::string format_fit_report(const identify::IdentificationResult& r, const std::string& motion_html) {
   HtmlPage page("ahtsim fit report: " + r.name);
   page.paragraph(fmt::format("Model <b>{}</b>, objective: {}. {} residuals; {} starts on {} threads in {:.2f} s. {}",
                              escape_html(r.model), escape_html(r.objective), r.residual_count, r.fit.starts.size(), r.fit.threads,
@@ -104,6 +104,7 @@ std::string format_fit_report(const identify::IdentificationResult& r) {
     page.chart({fmt::format("channel{}", c), name + " (" + unit + ")", caption,
                 chart_config("scatter", ds, axes("time (s)", name + " (" + unit + ")"))});
   }
+  if (!motion_html.empty()) page.embed(motion_html);
   return page.render();
 }
 

@@ -11,7 +11,8 @@
 
 namespace ahtsim::report {
 
-std::string format_fit_report(const identify::IdentificationResult& result);
+/// `motion_html`: a section placed after the channels (the animations of tools/fit_animation.h), or nothing.
+std::string format_fit_report(const identify::IdentificationResult& result, const std::string& motion_html = "");
 std::string format_sensitivity_report(const identify::SensitivityResult& result);
 
 }  // namespace ahtsim::report
