@@ -1,9 +1,11 @@
-// Benchmark of the torque-driven shaker (SPEC §14.1) on Simbody: one 5-s run of the shipped
-// example examples/shakers/torque-harmonic-4.5mo.toml with the 4.5-month infant, settling
-// included, at the default accuracy, to set beside BM_SimbodyArcShake (bench_simulate.cpp).
-//   ./build/bench/ahtsim_bench --benchmark_filter='BM_Simbody(ArcShake|TorqueDriven)/'
+// Benchmark of the torque-driven shaker (SPEC §14.1) on both engines: one 5-s run of the
+// shipped example examples/shakers/torque-harmonic-4.5mo.toml with the 4.5-month infant,
+// settling included, at the default accuracy, to set beside BM_SimbodyArcShake and the chain
+// engine's prescribed shakes (bench_simulate.cpp).
+//   ./build/bench/ahtsim_bench --benchmark_filter='BM_(Simbody|Chain)TorqueDriven'
 #include <benchmark/benchmark.h>
 
+#include "ahtsim/engine/chain/chain_engine.h"
 #include "ahtsim/engine/simbody/simbody_engine.h"
 #include "ahtsim/io/model_file.h"
 #include "ahtsim/io/shaker_file.h"
@@ -13,7 +15,8 @@ namespace {
 
 using namespace ahtsim;
 
-void BM_SimbodyTorqueDriven(benchmark::State& state) {
+template <class EngineType>
+void BM_TorqueDriven(benchmark::State& state) {
   const Model model = io::load_model("infant-4.5mo");
   const shaker::ShakerArm arm = io::load_shaker(std::string(AHTSIM_SOURCE_DIR) + "/examples/shakers/torque-harmonic-4.5mo.toml");
   const ArmDrive drive = shaker::make_arm_drive(arm, *arm.torque_drive, 1.0);
@@ -21,7 +24,7 @@ void BM_SimbodyTorqueDriven(benchmark::State& state) {
   const SolverOptions solver;
   RunResult r;
   for (auto _ : state) {
-    r = SimbodyEngine().run_arm_driven(model, drive, protocol, solver);
+    r = EngineType().run_arm_driven(model, drive, protocol, solver);
     benchmark::ClobberMemory();
   }
   if (!r.ok) state.SkipWithError(r.failure.c_str());
@@ -33,4 +36,8 @@ void BM_SimbodyTorqueDriven(benchmark::State& state) {
 
 }  // namespace
 
+void BM_SimbodyTorqueDriven(benchmark::State& state) { BM_TorqueDriven<SimbodyEngine>(state); }
+void BM_ChainTorqueDriven(benchmark::State& state) { BM_TorqueDriven<ChainEngine>(state); }
+
 BENCHMARK(BM_SimbodyTorqueDriven)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_ChainTorqueDriven)->Unit(benchmark::kMillisecond)->Iterations(10);

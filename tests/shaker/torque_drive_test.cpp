@@ -341,9 +341,10 @@ TEST(TorqueDrive, RangesOfMotionAreRefusedWhenIllFormed) {
   }
 }
 
-// The simulate tool: a spline shorter than the run, or the chain engine, is refused before
-// any work; the shipped example runs and says whether a limit bound.
-TEST(TorqueDrive, SimulateRefusesASplineShorterThanTheRunAndTheChainEngine) {
+// The simulate tool: a spline shorter than the run is refused before any work; --engine
+// picks the engine of the coupled system (auto: chain); the shipped example runs and says
+// whether a limit bound.
+TEST(TorqueDrive, SimulateRefusesASplineShorterThanTheRunAndRunsOnEitherEngine) {
   ahtsim_test::TempFile f("short.toml", shaker_text("[torque_drive.wrist]\nknots_time_s = [0.0, 1.0]\nknots_Nm = [0.0, 1.0]\n"));
   tools::SimulateOptions st;
   st.shaker = f.path();
@@ -356,13 +357,16 @@ TEST(TorqueDrive, SimulateRefusesASplineShorterThanTheRunAndTheChainEngine) {
     EXPECT_NE(what.find("--duration 1"), std::string::npos) << what;
   }
   st.duration_s = 1.0;
-  st.engine = "chain";
-  try {
-    tools::run_simulate(st);
-    ADD_FAILURE();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("simbody"), std::string::npos) << e.what();
+  for (const char* engine : {"auto", "chain", "simbody"}) {
+    st.engine = engine;
+    const tools::SimulateRun run = tools::run_simulate(st);
+    ASSERT_TRUE(run.result.ok) << run.result.failure;
+    EXPECT_EQ(run.result.engine, std::string(engine) == "simbody" ? "simbody" : "chain") << engine;
+    ASSERT_TRUE(run.result.arm_drive) << engine;
   }
+  st.engine = "chain";
+  st.solver.integrator = IntegratorKind::kRungeKuttaMerson;
+  EXPECT_THROW(tools::run_simulate(st), Error);  // the chain engine's integrator is CVODE's BDF
 }
 
 TEST(TorqueDrive, ShippedExampleRunsAndReportsTheArm) {

@@ -67,7 +67,7 @@ std::string base_description(const SimulateCommandOptions& o) {
   if (!o.settings.base_motion.empty()) return "measured base motion " + o.settings.base_motion;
   // A shaker file with [torque_drive] moves the arm by torques (SPEC §14.1), not by a shake.
   if (io::load_shaker(o.settings.shaker).torque_drive)
-    return "torque-driven shaker " + o.settings.shaker + ": its [torque_drive] torques, on the simbody engine";
+    return "torque-driven shaker " + o.settings.shaker + ": its [torque_drive] torques";
   std::string d = "prescribed shake: shaker " + o.settings.shaker + ", " + o.shake + " reference shake";
   if (o.settings.frequency_hz) d += fmt::format(", {:g} Hz", *o.settings.frequency_hz);
   if (o.settings.amplitudes_rad)

@@ -159,6 +159,12 @@ study::Study parse_study(const std::string& text, const std::string& origin) {
     s.kinetic_filter.neck_load = load == "neck";
     kf->reject_unknown_keys();
   }
+  if (auto td = root.table("torque_drive")) {  // a torque-driven shaker's strength (SPEC §14.1)
+    const double f = td->number("strength_factor").value_or(1.0);
+    if (!(f > 0) || !std::isfinite(f)) td->fail("strength_factor", "must be a positive factor, not " + toml_number(f));
+    s.torque_strength_factor = f;
+    td->reject_unknown_keys();
+  }
   if (auto ex = root.table("extremes")) {
     s.extremes_fraction = ex->number("fraction").value_or(s.extremes_fraction);
     const double min = ex->number("min").value_or(s.extremes_min);

@@ -15,6 +15,14 @@
 //   [[random]]  name = "head_mass"  distribution = "normal"  mean = 2.29  sd = 0.18
 //   [[random]]  name = "shake.phase_rad"  distribution = "uniform"  lower = -3.14159  upper = 3.14159
 //
+// A torque-driven shaker (a shaker file with [torque_drive], SPEC §14.1) is a design of its
+// own: its trials run the coupled arm–infant system and vary torque-profile variables
+// (`torque.frequency_hz`, `torque.amplitude_<joint>_Nm`, `torque.phase_<joint>_rad`; study/
+// study.h) instead of shake variables; its torques are clamped to the limits × strength, so
+// [kinetic_filter] and [shake] do not apply and the strength is
+//   [torque_drive]  strength_factor = 1.0
+// (examples/studies/g-torque-driven-4.5mo.toml).
+//
 // A model-parameter variable may omit mean and sd: they default to the model parameter's
 // value and its sd. Errors name the file, line and key; unknown keys are errors; variable
 // names are checked against the model when the study is prepared (study/trial.h).

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "ahtsim/error.h"
+#include "ahtsim/laws/coordinate_limit.h"
 
 namespace ahtsim {
 
@@ -44,6 +45,39 @@ std::array<double, 3> ArmTorqueEvaluator::at(double t) const {
     out[j] = r * p;
   }
   return out;
+}
+
+std::array<double, 3> arm_applied_torques(const ArmDrive& d, const ArmTorqueEvaluator& profile,
+                                          const std::array<double, 3>& static_Nm, double t, std::array<bool, 3>* bound) {
+  std::array<double, 3> tau = profile.at(t);
+  for (int j = 0; j < 3; ++j) {
+    const double v = d.arms * tau[j] + (d.profile.add_static_torque ? static_Nm[j] : 0.0);
+    const double hi = d.arms * d.limit_positive_Nm[j], lo = -d.arms * d.limit_negative_Nm[j];
+    const bool clamp = v > hi || v < lo;
+    if (bound) (*bound)[j] = clamp;
+    tau[j] = clamp ? (v > hi ? hi : lo) : v;
+  }
+  return tau;
+}
+
+double arm_range_torque(const ArmDrive& d, int j, double q, double qd) {
+  const ArmRange& r = d.ranges[j];
+  CoordinateLimitForce f;
+  f.upper_limit = r.upper_rad, f.lower_limit = r.lower_rad, f.transition = r.transition_rad;
+  f.upper_stiffness = f.lower_stiffness = d.arms * r.stiffness_Nm_per_rad;
+  f.damping = d.arms * r.damping_Nms_per_rad;
+  return f.upper_stiffness > 0 ? laws::coordinate_limit_force(f, q, qd) : 0.0;
+}
+
+void check_arm_drive(const ArmDrive& d) {
+  if (d.arms < 1) throw Error("torque-driven arm: arms = " + std::to_string(d.arms) + ": must be at least 1");
+  for (int i = 0; i < 3; ++i) {
+    const ArmDriveSegment& s = d.segments[i];
+    if (!(s.length_m > 0) || !(s.mass_kg > 0) || !(s.inertia_zz_kgm2 > 0))
+      throw Error("torque-driven arm: segment " + std::to_string(i) + " needs a positive length, mass and inertia");
+    if (!(d.limit_positive_Nm[i] > 0) || !(d.limit_negative_Nm[i] > 0))
+      throw Error("torque-driven arm: joint " + std::to_string(i) + " needs positive torque limits");
+  }
 }
 
 std::string ArmDrive::describe() const {

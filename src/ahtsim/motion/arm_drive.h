@@ -105,4 +105,22 @@ struct ArmDrive {
   std::string describe() const;
 };
 
+/// Throws ahtsim::Error when the drive cannot run: fewer than one arm, a segment without
+/// positive length, mass and inertia, or a joint without positive torque limits.
+void check_arm_drive(const ArmDrive& drive);
+
+/// The modelled arm's applied joint torques at shaking time `time_s` (N·m, all arms, on the
+/// joint angles of shaker/arm.h): arms × r(t) P_j(t), plus `static_Nm` (τ^static of all
+/// arms) when the profile adds it, each clamped to [−arms × limit_negative, arms ×
+/// limit_positive] (SPEC §14.1); `bound[j]` says whether joint j's clamp acted. One function
+/// for both engines, so the same profile binds at the same instants on each.
+std::array<double, 3> arm_applied_torques(const ArmDrive& drive, const ArmTorqueEvaluator& profile,
+                                          const std::array<double, 3>& static_Nm, double time_s,
+                                          std::array<bool, 3>* bound = nullptr);
+
+/// Joint j's range-of-motion limit torque (N·m, all arms: stiffness and damping × arms) at
+/// joint angle `angle_rad` and rate `rate_rad_per_s` (laws/coordinate_limit.h); zero when the
+/// range has no stiffness.
+double arm_range_torque(const ArmDrive& drive, int joint, double angle_rad, double rate_rad_per_s);
+
 }  // namespace ahtsim

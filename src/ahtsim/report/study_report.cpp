@@ -83,6 +83,13 @@ std::string format_study_report(const study::Store& store, const StudySummary& s
                                                             s.excluded_by_filter, s.strength_factor)
                                               : std::string()));
 
+  if (!s.torque_drive.empty())
+    page.paragraph(fmt::format("Design: the torque-driven shaker (SPEC §14.1) coupled to the infant; each trial draws the torque "
+                               "profile's parameters instead of the arm's kinematics. The applied torques are clamped to the "
+                               "isometric limits × {} (thesis Table 6.7), so no trial is rejected; the torque columns are the "
+                               "applied torques, per arm. Base drive: {}.",
+                               s.strength_factor, escape_html(s.torque_drive)));
+
   const std::vector<study::TrialResult> trials = store.trials();
   double omega_max = 0, alpha_max = 0;
   for (const auto& t : trials)

@@ -343,7 +343,9 @@ void Store::open_claimed(const PreparedStudy& p, const std::string& model_text) 
       {"age", p.study.age},
       {"brain_mass_kg", p.study.brain_mass_kg ? fmt::format("{}", *p.study.brain_mass_kg) : ""},
       {"kinetic_filter", p.study.kinetic_filter.enabled ? "on" : "off"},
-      {"strength_factor", fmt::format("{}", p.study.kinetic_filter.strength_factor)},
+      {"strength_factor", fmt::format("{}", p.arm_drive ? p.study.torque_strength_factor.value_or(1.0) : p.study.kinetic_filter.strength_factor)},
+      // How the shaker moves the torso: a prescribed shake, or the torque-driven arm (SPEC §14.1).
+      {"shaker_drive", p.arm_drive ? p.arm_drive->describe() : "prescribed"},
       {"duration_s", fmt::format("{}", p.study.duration_s)},
   };
   // A store belongs to one study: compare what is there before writing anything (an older

@@ -9,4 +9,11 @@ bool is_shake_variable(const std::string& name) {
   return false;
 }
 
+bool is_torque_variable(const std::string& name) {
+  if (name == "torque.frequency_hz") return true;
+  for (const char* j : {"shoulder", "elbow", "wrist"})
+    if (name == std::string("torque.amplitude_") + j + "_Nm" || name == std::string("torque.phase_") + j + "_rad") return true;
+  return false;
+}
+
 }  // namespace ahtsim::study

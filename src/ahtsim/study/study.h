@@ -19,7 +19,10 @@ namespace ahtsim::study {
 /// A random variable: a model parameter or field path (e.g. `head_mass`,
 /// `laws.C2C0_passive.damping_Nms_per_rad`) or a shake variable: `shake.frequency_hz`,
 /// `shake.amplitude_shoulder_rad`, `shake.amplitude_elbow_rad`, `shake.amplitude_wrist_rad`,
-/// `shake.phase_rad`.
+/// `shake.phase_rad`; or, with a torque-driven shaker (SPEC §14.1), a torque-profile
+/// variable: `torque.frequency_hz` (every joint's first harmonic), `torque.amplitude_<joint>_Nm`
+/// and `torque.phase_<joint>_rad` (that joint's first harmonic, per arm), joint = shoulder,
+/// elbow or wrist.
 struct RandomVariable {
   std::string name;
   Distribution distribution;
@@ -67,6 +70,10 @@ struct Study {
   std::string age;                      ///< "newborn", "4.5mo", "12mo" for the thresholds
   std::optional<double> brain_mass_kg;  ///< overrides the age's brain mass
   KineticFilter kinetic_filter;
+  /// A torque-driven shaker's strength: its torques are clamped to the isometric limits × this
+  /// factor (SPEC §14.1, thesis Table 6.7), so its trials need no kinetic filter (the study
+  /// file's [torque_drive] strength_factor; 1 when absent).
+  std::optional<double> torque_strength_factor;
   std::vector<RandomVariable> random;
   /// Re-simulate the most extreme trials (top fraction by α and by ω, at least `min`) at
   /// accuracy / 10 and report the change (SPEC §2: converged if a tenfold tighter tolerance
@@ -83,5 +90,7 @@ struct Study {
 
 /// Names a shake variable may have (without the "shake." prefix).
 bool is_shake_variable(const std::string& name);
+/// Whether `name` is a torque-profile variable (see RandomVariable).
+bool is_torque_variable(const std::string& name);
 
 }  // namespace ahtsim::study

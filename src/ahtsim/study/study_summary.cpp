@@ -73,6 +73,7 @@ StudySummary summarise_store(const Store& store) {
   s.trials_planned = static_cast<long>(meta_number(store, "trials", 0));
   s.kinetic_filter = store.meta("kinetic_filter") == "on";
   s.strength_factor = meta_number(store, "strength_factor", 1.0);
+  if (const std::string d = store.meta("shaker_drive"); !d.empty() && d != "prescribed") s.torque_drive = d;
   double brain = meta_number(store, "brain_mass_kg", std::nan(""));
   if (std::isnan(brain)) {
     const auto m = injury::brain_mass_for_age(s.age);
@@ -201,6 +202,10 @@ void print_study_summary(std::ostream& out, const StudySummary& s) {
       if (const auto thr = injury::metric_threshold_of(q.id)) out << fmt::format("; {} {:g} ({})", thr->what, thr->value, thr->source);
     }
   out << "\n  " << injury::metric_caveat() << "\n";
+  if (!s.torque_drive.empty())
+    out << fmt::format("torque-driven shaker (SPEC §14.1), random torque profiles; applied torques clamped to the limits × {}, "
+                       "so no trial is rejected: {}\n",
+                       s.strength_factor, s.torque_drive);
   out << fmt::format("every ok trial ({}):\n", s.all.trials);
   print_block(out, s, s.all);
   if (s.kinetic_filter) {

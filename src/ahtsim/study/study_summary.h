@@ -24,6 +24,9 @@ struct StudySummary {
   long trials_planned = 0, trials_stored = 0, ok = 0, invalid_sample = 0, solver_failed = 0;
   bool kinetic_filter = false;
   double strength_factor = 1.0;
+  /// The torque-driven shaker's description (SPEC §14.1) when the trials drove the arm by
+  /// random torque profiles; empty for prescribed shakes.
+  std::string torque_drive;
   long excluded_by_filter = 0;  ///< ok trials beyond the shaker's strength
   injury::InjuryThresholds thresholds{};
   std::vector<std::string> inputs;  ///< random variable names

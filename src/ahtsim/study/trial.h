@@ -4,11 +4,13 @@
 // the peaks. Threads and MPI ranks only decide which indices they compute.
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "ahtsim/engine/engine.h"
 #include "ahtsim/model/model.h"
+#include "ahtsim/motion/arm_drive.h"
 #include "ahtsim/shaker/arm.h"
 #include "ahtsim/study/study.h"
 
@@ -26,6 +28,10 @@ struct PreparedStudy {
   /// model parameter it is (−1 for a field path or a shake variable).
   std::vector<std::vector<int>> field_positions;
   std::vector<int> parameter_index;
+  /// The torque-driven shaker (SPEC §14.1) when the shaker has a [torque_drive]: the drive
+  /// at the study's strength, every joint a variable names given a first harmonic. Its trials
+  /// vary the torque profile instead of the shake.
+  std::optional<ArmDrive> arm_drive;
   std::shared_ptr<const Engine> engine;
   std::string engine_note;
   Protocol protocol;
@@ -50,16 +56,24 @@ struct TrialResult {
   PerPeak<PeakValue> peaks;        ///< every peak quantity of the run (engine/outputs.h)
   long steps = 0;
   /// Shaker kinetics (SPEC §5.3): peak torque magnitudes per direction, per joint of
-  /// kShakerJoints.
+  /// kShakerJoints; for a torque-driven shaker the applied torques (SPEC §14.1, per arm).
   std::array<double, 3> peak_positive_torque_Nm{};
   std::array<double, 3> peak_negative_torque_Nm{};
-  bool within_strength = true;  ///< every peak within the limits × strength factor
+  /// Every peak within the limits × strength factor; a torque-driven trial's applied torques
+  /// are clamped to them, so it always is.
+  bool within_strength = true;
 };
 
-/// Applies trial `index`'s sampled `inputs` to `model` and `shake` (copies of the study's);
-/// throws ahtsim::Error naming the trial for a sample the model rejects.
+/// Applies trial `index`'s sampled `inputs` to `model`, `shake` and, for a torque-driven
+/// shaker, `drive` (copies of the study's); throws ahtsim::Error naming the trial for a sample
+/// the model rejects.
 void apply_trial_sample(const PreparedStudy& study, long index, const std::vector<double>& inputs, Model& model,
-                        shaker::ShakeSinusoids& shake);
+                        shaker::ShakeSinusoids& shake, std::optional<ArmDrive>& drive);
+
+/// Simulates one sampled trial on the study's engine: the prescribed shake, or the coupled
+/// arm and infant when the study's shaker is torque-driven (SPEC §14.1).
+RunResult simulate_trial(const PreparedStudy& study, const Model& model, const shaker::ShakeSinusoids& shake,
+                         const std::optional<ArmDrive>& drive, const Protocol& protocol, const SolverOptions& solver);
 
 /// Runs trial `index` (0-based); never throws for a bad sample or a solver failure: those
 /// come back as a status with a reason.

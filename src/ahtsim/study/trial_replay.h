@@ -16,6 +16,7 @@ struct ReplayedTrial {
   std::vector<double> inputs;  ///< sampled value per random variable
   Model model;                 ///< with the sample applied
   shaker::ShakeSinusoids shake;
+  std::optional<ArmDrive> drive;  ///< with the sample applied, for a torque-driven shaker
   RunResult run;
 };
 

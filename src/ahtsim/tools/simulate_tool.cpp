@@ -19,6 +19,7 @@
 #include "ahtsim/io/sto_file.h"
 #include "ahtsim/model/fields.h"
 #include "ahtsim/model/validate.h"
+#include "ahtsim/engine/chain/chain_engine.h"
 #include "ahtsim/engine/simbody/simbody_engine.h"
 #include "ahtsim/shaker/arm_motion.h"
 #include "ahtsim/shaker/torque_drive.h"
@@ -37,11 +38,11 @@ std::string fingerprint(const std::string& text) {
   return buf;
 }
 
-// A shaker file with [torque_drive]: the coupled arm–infant system on Simbody (SPEC §14.1).
+// A shaker file with [torque_drive]: the coupled arm–infant system (SPEC §14.1), on the chain
+// engine where the model qualifies and the integrator is its BDF (as choose_engine picks for
+// a prescribed base), else on Simbody.
 SimulateRun run_torque_driven(const SimulateOptions& st, shaker::ShakerArm arm, SimulateRun run) {
   const std::string shaker = "--shaker " + st.shaker;
-  if (st.engine == "chain")
-    throw Error(shaker + ": a torque-driven shaker runs on the simbody engine only (--engine simbody or auto), not --engine chain");
   if (st.frequency_hz || st.amplitudes_rad || st.phase_rad)
     throw Error(shaker + ": a torque-driven shaker has no sinusoids to override; --frequency, --amplitudes and --phase do not apply");
   if (st.shake != ShakeKind::kArc)
@@ -58,9 +59,14 @@ SimulateRun run_torque_driven(const SimulateOptions& st, shaker::ShakerArm arm, 
   }
   run.arm_drive = shaker::make_arm_drive(arm, profile, st.strength_factor);
   run.arm = std::move(arm);
-  run.engine_note = st.engine == "simbody" ? "simbody (requested)"
-                                           : "simbody: the torque-driven shaker (SPEC §14.1) is built on Simbody only";
-  run.result = SimbodyEngine().run_arm_driven(run.model, *run.arm_drive, run.protocol, run.solver);
+  const EngineChoice engine = choose_engine(st.engine, run.model, run.solver.integrator);
+  run.engine_note = engine.note;
+  if (st.engine == "auto" && engine.engine->name() == "chain")
+    run.engine_note = "auto: chain (the arm's three pins on ground and the model's planar chain welded at the grip)";
+  if (engine.engine->name() == "chain")
+    run.result = ChainEngine().run_arm_driven(run.model, *run.arm_drive, run.protocol, run.solver);
+  else
+    run.result = SimbodyEngine().run_arm_driven(run.model, *run.arm_drive, run.protocol, run.solver);
   return run;
 }
 

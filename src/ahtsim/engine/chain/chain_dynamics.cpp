@@ -71,6 +71,7 @@ void sweep_up(const ChainModel& c, std::array<T, kMaxDof>& x) {
 }  // namespace
 
 ChainWorkspace::ChainWorkspace(int dof) : mass_matrix(dof, dof), generalized_force(dof), qdd(dof) {
+  applied_joint_torque.fill(0.0);
   contact_force_N.fill(0.0);
   contact_depth_m.fill(0.0);
 }
@@ -187,7 +188,7 @@ void compute_body_forces(const ChainModel& c, const double* q, const double* qd,
     add_point_force(pr.surface2.body, p, F2, w);
     add_point_force(pr.surface1.body, p, -F2, w);
   }
-  for (int k = 0; k < c.dof; ++k) w.joint_torque[k] = 0.0;
+  for (int k = 0; k < c.dof; ++k) w.joint_torque[k] = w.applied_joint_torque[k];
   for (int i = 0; i < c.laws; ++i) {
     const ChainLaw& l = c.law[i];
     const int k = l.joint;

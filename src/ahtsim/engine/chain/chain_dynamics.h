@@ -38,6 +38,10 @@ struct ChainHeadLoad {
 /// Everything computed for one (t, q, q̇): reused between calls.
 struct ChainWorkspace {
   ChainHeadLoad head_load;  ///< input: the applied head load at this instant (inactive by default)
+  /// Input: generalized forces applied at the joints besides their laws (N·m; zero by
+  /// default): the torque-driven arm's torques and range-of-motion limits, in chain
+  /// coordinates (chain_model.h: minus the joint torque of shaker/arm.h).
+  std::array<double, kMaxDof> applied_joint_torque;
   // Output: the applied head load in ground, after compute_body_forces.
   Vec2 head_load_point_m = Vec2::Zero();  ///< relative to the base origin, like every position
   Vec2 head_load_force_N = Vec2::Zero();

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 
+#include <Eigen/Cholesky>
+
+#include "ahtsim/engine/arm_drive_record.h"
 #include "ahtsim/engine/chain/chain_dynamics.h"
 #include "ahtsim/engine/chain/cvode_solver.h"
 #include "ahtsim/engine/recorder.h"
@@ -17,7 +21,11 @@ using namespace chain;
 // ẏ = f(t, y) with y = (q, q̇): the chain on its base, held still while settling.
 class ChainOde final : public OdeSystem {
  public:
-  ChainOde(const ChainModel& c, const BaseMotion& base, const HeadLoad* load) : c_(c), base_(base), load_(load), w_(c.dof) {
+  /// `arm` (with its profile and τ^static): the torque-driven arm of a fixed-base chain
+  /// (compile_chain(model, arm)), driven while `shaking`.
+  ChainOde(const ChainModel& c, const BaseMotion& base, const HeadLoad* load, const ArmDrive* arm = nullptr,
+           const ArmTorqueEvaluator* profile = nullptr, std::array<double, 3> static_Nm = {0, 0, 0})
+      : c_(c), base_(base), load_(load), arm_(arm), profile_(profile), static_Nm_(static_Nm), w_(c.dof) {
     if (load_) {
       w_.head_load.active = true;
       w_.head_load.in_head_frame = load_->frame == LoadFrame::kHead;
@@ -40,6 +48,7 @@ class ChainOde final : public OdeSystem {
       w_.head_load.force_N = Vec2(a.force_x_N, a.force_y_N);
       w_.head_load.torque_Nm = a.torque_z_Nm;
     }
+    if (arm_) set_arm_torques(t, y);
     compute_forward_dynamics(c_, base_at(t), y, y + c_.dof, w_);
     last_rhs_time_ = std::nan("");
   }
@@ -70,12 +79,27 @@ class ChainOde final : public OdeSystem {
     return cached_base_;
   }
   const ChainWorkspace& workspace() const { return w_; }
+  /// The arm's applied torques at time t (all arms, joint torques of shaker/arm.h) and which
+  /// clamps acted: arm_applied_torques, the function Simbody's coupling applies.
+  std::array<double, 3> arm_torques(double t, std::array<bool, 3>* bound) const {
+    return arm_applied_torques(*arm_, *profile_, static_Nm_, t, bound);
+  }
   bool shaking = false;
 
  private:
+  // The arm's generalized forces in chain coordinates (q = −θ, so Q = −τ): the applied
+  // torques and the range-of-motion limits at θ = −q, θ̇ = −q̇ (SPEC §14.1).
+  void set_arm_torques(double t, const double* y) {
+    const std::array<double, 3> tau = arm_torques(t, nullptr);
+    for (int j = 0; j < 3; ++j)
+      w_.applied_joint_torque[j] = -(tau[j] + arm_range_torque(*arm_, j, -y[j], -y[c_.dof + j]));
+  }
   const ChainModel& c_;
   const BaseMotion& base_;
   const HeadLoad* load_;
+  const ArmDrive* arm_;
+  const ArmTorqueEvaluator* profile_;
+  std::array<double, 3> static_Nm_;
   ChainWorkspace w_;
   BaseKinematics cached_base_;
   double cached_time_ = std::nan(""), last_rhs_time_ = std::nan("");
@@ -84,12 +108,25 @@ class ChainOde final : public OdeSystem {
 };
 
 // What needs positions and velocities only (after ChainOde::evaluate or evaluate_kinematics).
+// The model base's (torso's) origin relative to the chain's base origin, and its angle: on
+// the chain's base itself, or welded to the arm's hand (chain_model.h).
+Vec2 torso_origin(const ChainModel& c, const ChainWorkspace& w) {
+  if (c.base_body == 0) return Vec2::Zero();
+  const int b = c.base_body;
+  const double cb = w.cos_angle[b], sb = w.sin_angle[b];
+  const Vec2& r = c.base_in_body_m;
+  return w.origin[b] + Vec2(cb * r.x() - sb * r.y(), sb * r.x() + cb * r.y());
+}
+double torso_angle(const ChainModel& c, const ChainWorkspace& w) { return w.angle[c.base_body] + c.base_in_body_angle_rad; }
+
 void observe_kinematics(const ChainModel& c, const ChainWorkspace& w, double t, const double* y, Observation& o) {
   o.time_s = t;
-  o.base = {w.base_origin_m.x(), w.base_origin_m.y(), w.angle[0]};
-  for (int k = 0; k < c.dof; ++k) o.coordinates[c.model_coordinate[k]] = y[k], o.coordinate_rates[c.model_coordinate[k]] = y[c.dof + k];
+  const Vec2 torso = w.base_origin_m + torso_origin(c, w);
+  o.base = {torso.x(), torso.y(), torso_angle(c, w)};
+  for (int k = c.arm_joints; k < c.dof; ++k)
+    o.coordinates[c.model_coordinate[k]] = y[k], o.coordinate_rates[c.model_coordinate[k]] = y[c.dof + k];
   o.head_angular_velocity = {0.0, 0.0, w.omega[c.head]};
-  o.head_angle_rel_torso_rad = std::remainder(w.angle[c.head] - w.angle[0], 2 * M_PI);
+  o.head_angle_rel_torso_rad = std::remainder(w.angle[c.head] - torso_angle(c, w), 2 * M_PI);
   for (int i = 0; i < c.pairs; ++i) o.contact_forces_N[i] = w.contact_force_N[i];
 }
 
@@ -110,17 +147,21 @@ void observe_accelerations(const ChainModel& c, const ChainWorkspace& w, Observa
                                                   Eigen::Vector3d(0, 0, w.omega[b]), s.range_mps2);
     for (int a3 = 0; a3 < 3; ++a3) o.imus[i][a3] = rd.specific_force_mps2[a3], o.imus[i][3 + a3] = rd.angular_velocity_rad_per_s[a3];
   }
-  double fx = 0, fy = 0, mz = 0;  // positions are relative to the base origin already
-  for (int b = 1; b < c.bodies; ++b) {
+  // Moments about the torso origin (the chain's base origin, or the torso welded to the arm).
+  const Vec2 o_T = torso_origin(c, w);
+  double fx = 0, fy = 0, mz = 0;
+  for (int b = c.first_carried_body; b < c.bodies; ++b) {
     const double m = c.body[b].mass_kg;
     const double px = m * (w.a_com[b].x() - c.gravity_mps2.x()), py = m * (w.a_com[b].y() - c.gravity_mps2.y());
+    const Vec2 r = w.com[b] - o_T;
     fx -= px, fy -= py;
-    mz -= w.com[b].x() * py - w.com[b].y() * px + c.body[b].inertia_zz_kgm2 * w.alpha[b];
+    mz -= r.x() * py - r.y() * px + c.body[b].inertia_zz_kgm2 * w.alpha[b];
   }
   // An applied head load is carried by the base too (Newton–Euler of everything it carries).
   const Vec2& F = w.head_load_force_N;
+  const Vec2 r = w.head_load_point_m - o_T;
   fx += F.x(), fy += F.y();
-  mz += w.head_load_point_m.x() * F.y() - w.head_load_point_m.y() * F.x() + (w.head_load.active ? w.head_load.torque_Nm : 0.0);
+  mz += r.x() * F.y() - r.y() * F.x() + (w.head_load.active ? w.head_load.torque_Nm : 0.0);
   o.load_on_base = {fx, fy, mz};
 }
 
@@ -164,11 +205,94 @@ void observe_step_end(const ChainModel& c, ChainOde& ode, const CvodeSolver& sol
   }
   std::array<double, kMaxDof> dq;
   for (int k = 0; k < c.dof; ++k) dq[k] = y[k] - ode.last_rhs_q()[k];
-  if (pairs_certainly_apart(c, w, dq.data())) ode.evaluate_apart(t, y);
+  // With the torso on the arm its pose needs the positions: no angles-only shortcut.
+  if (c.base_body == 0 && pairs_certainly_apart(c, w, dq.data())) ode.evaluate_apart(t, y);
   else ode.evaluate_kinematics(t, y);
   observe_kinematics(c, w, t, y, o);
   // Cannot set a peak (or outside the window): accelerations not evaluated.
   o.head_angular_acceleration = o.head_linear_acceleration = {0.0, 0.0, 0.0};
+}
+
+// The model's default coordinates and speeds in chain order (chain joint order may differ
+// from model order: placed by model coordinate).
+void default_state(const Model& m, const ChainModel& c, double* y) {
+  for (size_t ji = 0, k = 0; ji < m.joints.size(); ++ji, ++k)
+    for (int cj = c.arm_joints; cj < c.dof; ++cj)
+      if (c.model_coordinate[cj] == static_cast<int>(k)) {
+        y[cj] = m.joints[ji].coordinates[0].default_value;
+        y[c.dof + cj] = m.joints[ji].coordinates[0].default_speed;
+      }
+}
+
+// The torque-driven arm's observation (every grid row and step end): its applied torques
+// depend on time only; angles and rates are minus the chain coordinates (chain_model.h).
+void observe_arm(const ChainModel& c, const ChainOde& ode, double t, const double* y, bool on_grid, const Protocol& p,
+                 ArmDriveRecord& arm) {
+  std::array<bool, 3> bound{};
+  const std::array<double, 3> tau = ode.arm_torques(t, &bound);
+  std::array<double, 3> q, u;
+  for (int j = 0; j < 3; ++j) q[j] = -y[j], u[j] = -y[c.dof + j];
+  arm.observe(t, tau, bound, q, u, on_grid, p.window_start_s, p.window_end_s);
+}
+
+// The shaking phase from y at t = 0 to the protocol's end: grid rows and step ends into the
+// recorder (and the arm's record, for a torque-driven run).
+void shake(const ChainModel& c, ChainOde& ode, CvodeSolver& solver, const Protocol& p, bool screen, RunLimits& limits,
+           Recorder& rec, Observation& obs, const double* y, RunResult& r, ArmDriveRecord* arm) {
+  std::array<double, 2 * kMaxDof> yi{};
+  ode.shaking = true;  // the base's velocity jumps here; relative angles and rates stay continuous
+  solver.start(0.0, y, p.duration_s);
+  observe(c, ode, 0.0, y, obs);
+  rec.observe(obs, true);
+  if (arm) observe_arm(c, ode, 0.0, y, true, p, *arm);
+  r.settled_head_angle_rad = obs.head_angle_rel_torso_rad;
+  const long n = std::lround(p.duration_s / p.output_step_s);
+  long k = 1;
+  while (solver.time() < p.duration_s) {
+    const double t = solver.step();
+    limits.step(t);
+    for (; k <= n && (k == n ? p.duration_s : k * p.output_step_s) <= t; ++k) {
+      const double tk = k == n ? p.duration_s : k * p.output_step_s;
+      solver.interpolate(tk, yi.data());
+      observe(c, ode, tk, yi.data(), obs);
+      rec.observe(obs, true);
+      if (arm) observe_arm(c, ode, tk, yi.data(), true, p, *arm);
+    }
+    observe_step_end(c, ode, solver, rec, screen, obs);
+    rec.observe(obs, false);
+    if (arm) observe_arm(c, ode, solver.time(), solver.state(), false, p, *arm);
+  }
+}
+
+void add_stats(const CvodeStats& s, SolverStats& st) {
+  st.steps_taken += s.steps;
+  st.steps_attempted += s.steps + s.error_test_failures + s.nonlinear_convergence_failures;
+  st.realizations += s.rhs_evaluations + s.jacobian_rhs_evaluations;
+  st.jacobian_evaluations += s.jacobian_evaluations;
+  st.error_test_failures += s.error_test_failures;
+  st.convergence_failures += s.nonlinear_convergence_failures;
+}
+
+// SPEC §14.1's static solve on the coupled chain at the settled state y (the arm at rest at
+// its neutral pose): with the arm held (q̈_arm = 0) the infant's accelerations solve
+// M_ii q̈_i = Q_i, and the torques the held pins carry are τ_arm = M_ai q̈_i − Q_a (M q̈ =
+// Q + τ), as Simbody's findMotionForces on its locked pins. Returned as joint torques of
+// shaker/arm.h (all arms): minus the chain coordinates' generalized forces.
+std::array<double, 3> static_arm_torques(const ChainModel& c, const double* y, const HeadLoad* load) {
+  ChainWorkspace w(c.dof);
+  if (load) {  // held at its t = 0 value, as while settling
+    const HeadLoadSample a = load->at(0.0);
+    w.head_load = {true, load->frame == LoadFrame::kHead, Vec2(load->point_m[0], load->point_m[1]),
+                   Vec2(a.force_x_N, a.force_y_N), a.torque_z_Nm};
+  }
+  compute_kinematics(c, FixedBaseMotion().at(0.0), y, y + c.dof, w);
+  compute_mass_matrix(c, w);
+  compute_generalized_forces(c, y, y + c.dof, w);
+  const int a = c.arm_joints, n = c.dof - a;
+  const MatrixN Mii = w.mass_matrix.block(a, a, n, n);
+  const VectorN qdd_i = Mii.ldlt().solve(w.generalized_force.segment(a, n));
+  const VectorN tau = w.mass_matrix.block(0, a, a, n) * qdd_i - w.generalized_force.head(a);
+  return {-tau[0], -tau[1], -tau[2]};
 }
 
 }  // namespace
@@ -189,16 +313,9 @@ RunResult ChainEngine::run(const Model& m, const BaseMotion& base, const Protoco
   CvodeSolver solver(ode, o.accuracy, o.internal_step_limit);
   Recorder rec(m, p);
   Observation obs(m);
-  std::array<double, 2 * kMaxDof> y{}, yi{};
+  std::array<double, 2 * kMaxDof> y{};
   RunLimits limits(o);
-  for (size_t ji = 0, k = 0; ji < m.joints.size(); ++ji, ++k) {
-    // Chain joint order may differ from model order: place defaults by model coordinate.
-    for (int cj = 0; cj < c.dof; ++cj)
-      if (c.model_coordinate[cj] == static_cast<int>(k)) {
-        y[cj] = m.joints[ji].coordinates[0].default_value;
-        y[c.dof + cj] = m.joints[ji].coordinates[0].default_speed;
-      }
-  }
+  default_state(m, c, y.data());
   try {
     if (p.settle_duration_s > 0) {
       ode.shaking = false;
@@ -206,37 +323,87 @@ RunResult ChainEngine::run(const Model& m, const BaseMotion& base, const Protoco
       while (solver.time() < 0.0) limits.step(solver.step());
       std::copy(solver.state(), solver.state() + 2 * c.dof, y.begin());
     }
-    ode.shaking = true;  // the base's velocity jumps here; relative angles and rates stay continuous
-    solver.start(0.0, y.data(), p.duration_s);
-    observe(c, ode, 0.0, y.data(), obs);
-    rec.observe(obs, true);
-    r.settled_head_angle_rad = obs.head_angle_rel_torso_rad;
-    const long n = std::lround(p.duration_s / p.output_step_s);
-    long k = 1;
-    while (solver.time() < p.duration_s) {
-      const double t = solver.step();
-      limits.step(t);
-      for (; k <= n && (k == n ? p.duration_s : k * p.output_step_s) <= t; ++k) {
-        const double tk = k == n ? p.duration_s : k * p.output_step_s;
-        solver.interpolate(tk, yi.data());
-        observe(c, ode, tk, yi.data(), obs);
-        rec.observe(obs, true);
-      }
-      observe_step_end(c, ode, solver, rec, screen_step_ends_, obs);
-      rec.observe(obs, false);
-    }
+    shake(c, ode, solver, p, screen_step_ends_, limits, rec, obs, y.data(), r, nullptr);
   } catch (const Error& e) {
     r.ok = false;
     r.failure = e.what();
   }
-  const CvodeStats s = solver.stats();
-  r.stats.steps_taken = s.steps;
-  r.stats.steps_attempted = s.steps + s.error_test_failures + s.nonlinear_convergence_failures;
-  r.stats.realizations = s.rhs_evaluations + s.jacobian_rhs_evaluations;
-  r.stats.jacobian_evaluations = s.jacobian_evaluations;
-  r.stats.error_test_failures = s.error_test_failures;
-  r.stats.convergence_failures = s.nonlinear_convergence_failures;
+  add_stats(solver.stats(), r.stats);
   rec.finish(r);
+  r.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return r;
+}
+
+RunResult ChainEngine::run_arm_driven(const Model& m, const ArmDrive& drive, const Protocol& p, const SolverOptions& o) const {
+  p.validate();
+  o.validate();
+  if (o.integrator != IntegratorKind::kCpodes)
+    throw Error("the chain engine integrates with CVODE (BDF); --integrator " + to_string(o.integrator) + " needs --engine simbody");
+  const auto wall_start = std::chrono::steady_clock::now();
+  const ChainModel c = compile_chain(m, drive);  // checks the drive
+  const ChainModel infant = compile_chain(m);
+  const ArmTorqueEvaluator profile(drive.profile);
+  RunResult r;
+  r.engine = name();
+  r.base_motion = drive.describe();
+  r.stats.integrator = "cvode-bdf";
+  r.stats.accuracy = o.accuracy;
+  Recorder rec(m, p);
+  Observation obs(m);
+  ArmDriveRecord arm(drive);
+  RunLimits limits(o);
+  // The coupled state: the arm at its neutral pose and at rest, the infant at its defaults.
+  std::array<double, 2 * kMaxDof> y{};
+  for (int j = 0; j < 3; ++j) y[j] = -drive.neutral_pose_rad[j];
+  default_state(m, c, y.data());
+  // While settling the arm is held at its neutral pose (as Simbody locks its pins): the
+  // infant alone on a still base at the torso's neutral pose in ground.
+  ChainWorkspace w0(c.dof);
+  compute_kinematics(c, FixedBaseMotion().at(0.0), y.data(), y.data() + c.dof, w0);
+  const Vec2 torso = torso_origin(c, w0);
+  const FixedBaseMotion held({torso.x(), torso.y(), torso_angle(c, w0)});
+  std::unique_ptr<ChainOde> ode;
+  const FixedBaseMotion ground;
+  try {
+    if (p.settle_duration_s > 0) {
+      std::array<double, 2 * kMaxDof> yi{};
+      default_state(m, infant, yi.data());
+      ChainOde settle(infant, held, p.head_load.get());
+      CvodeSolver solver(settle, o.accuracy, o.internal_step_limit);
+      settle.shaking = false;
+      try {
+        solver.start(-p.settle_duration_s, yi.data(), 0.0);
+        while (solver.time() < 0.0) limits.step(solver.step());
+      } catch (...) {
+        add_stats(solver.stats(), r.stats);
+        throw;
+      }
+      add_stats(solver.stats(), r.stats);
+      // The same joints in the same topological order, behind the arm's three.
+      for (int k = 0; k < infant.dof; ++k)
+        for (int cj = c.arm_joints; cj < c.dof; ++cj)
+          if (c.model_coordinate[cj] == infant.model_coordinate[k])
+            y[cj] = solver.state()[k], y[c.dof + cj] = solver.state()[infant.dof + k];
+    }
+    const std::array<double, 3> static_Nm = static_arm_torques(c, y.data(), p.head_load.get());
+    arm.set_static_torque(static_Nm);
+    // Released with the profile's initial rates (chain rates are minus the joint rates).
+    for (int j = 0; j < 3; ++j) y[c.dof + j] = -drive.profile.initial_rates_rad_per_s[j];
+    ode = std::make_unique<ChainOde>(c, ground, p.head_load.get(), &drive, &profile, static_Nm);
+    CvodeSolver solver(*ode, o.accuracy, o.internal_step_limit);
+    try {
+      shake(c, *ode, solver, p, screen_step_ends_, limits, rec, obs, y.data(), r, &arm);
+    } catch (...) {
+      add_stats(solver.stats(), r.stats);
+      throw;
+    }
+    add_stats(solver.stats(), r.stats);
+  } catch (const Error& e) {
+    r.ok = false;
+    r.failure = e.what();
+  }
+  rec.finish(r);
+  arm.finish(r);
   r.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return r;
 }

@@ -3,6 +3,7 @@
 // SUNDIALS CVODE (BDF, Newton, dense), for models that qualify (chain_model.h). Same force
 // laws, outputs and protocol as the Simbody engine, which is its reference in the tests.
 #include "ahtsim/engine/engine.h"
+#include "ahtsim/motion/arm_drive.h"
 
 namespace ahtsim {
 
@@ -16,6 +17,15 @@ class ChainEngine final : public Engine {
   /// Throws ahtsim::Error when the model does not qualify (see chain_disqualification()).
   RunResult run(const Model& model, const BaseMotion& base, const Protocol& protocol,
                 const SolverOptions& solver) const override;
+  /// The torque-driven shaker coupled to the infant (SPEC §14.1; motion/arm_drive.h), as
+  /// SimbodyEngine::run_arm_driven does it: the arm held at its neutral pose while the infant
+  /// settles, the static solve's τ^static, the pins released with the profile's initial
+  /// rates, the torques (clamped to the limits) and range-of-motion limits driving the
+  /// fixed-base chain of arm + infant (chain_model.h), with the same outputs (the arm's
+  /// angle, rate and torque columns, RunResult::arm_drive). Throws ahtsim::Error when the
+  /// model does not qualify or the drive cannot run (check_arm_drive).
+  RunResult run_arm_driven(const Model& model, const ArmDrive& arm, const Protocol& protocol,
+                           const SolverOptions& solver) const;
 
  private:
   bool screen_step_ends_;

@@ -4,6 +4,17 @@
 // Plain fixed-capacity data, built once per run (or shared by many runs), no allocation
 // afterwards.
 //
+// The torque-driven shaker (SPEC §14.1, motion/arm_drive.h) compiles to a fixed-base chain:
+// body 0 is ground (held still), chain joints 0, 1, 2 are the modelled arm's shoulder, elbow
+// and wrist pins (bodies 1–3: upper arm, forearm, hand), the infant's torso is welded to the
+// hand (its mass merged into body 3, its frame at base_in_body_m, turned by
+// base_in_body_angle_rad), and the infant's joints follow (3 + 8 coordinates for the infant).
+// The arm lives in the shaker frame S, which is ground G turned half a turn about y
+// (shaker/arm_motion.h): a rotation θ about z_S is −θ about z_G, so each arm chain
+// coordinate is minus the joint angle of shaker/arm.h (and its generalized force minus the
+// joint torque), and each segment's chain frame is turned by −Θ_i (Θ_i the segment's
+// absolute angle in S) with the segment along its −y, the COM at (0, −com_from_proximal).
+//
 // Planar reduction (exact for this class): every joint axis is parallel to ground z, so
 // each body's angular velocity is ω ẑ and only the in-plane COM (x, y) and I_zz enter the
 // equations of motion; out-of-plane terms are constraint reactions the pins carry.
@@ -16,6 +27,7 @@
 #include "ahtsim/engine/contact_pair.h"
 #include "ahtsim/model/model.h"
 #include "ahtsim/model/schema.h"
+#include "ahtsim/motion/arm_drive.h"
 
 namespace ahtsim::chain {
 
@@ -89,12 +101,26 @@ struct ChainModel {
   Vec2 gravity_mps2 = Vec2::Zero();
   Eigen::Vector3d gravity3_mps2 = Eigen::Vector3d::Zero();
   int head = 0;  ///< chain body index of the head
+  /// Torque-driven arm joints at the front of the chain (3), or 0 for a prescribed base.
+  int arm_joints = 0;
+  /// The chain body that carries the model's base (torso) frame: 0 (the prescribed base
+  /// itself) or 3 (the hand, with the torso welded to it), and the torso frame's origin and
+  /// orientation in that body's frame (zero for body 0).
+  int base_body = 0;
+  Vec2 base_in_body_m = Vec2::Zero();
+  double base_in_body_angle_rad = 0.0;
+  /// The first chain body the model's base carries (the load on the base sums from it).
+  int first_carried_body = 1;
 };
 
 /// Why a model cannot run on the chain engine, or nothing when it can.
 std::optional<std::string> chain_disqualification(const Model& model);
 
-/// Compiles a model; throws ahtsim::Error with the disqualification when it does not qualify.
+/// Compiles a model on a prescribed base; throws ahtsim::Error with the disqualification
+/// when it does not qualify.
 ChainModel compile_chain(const Model& model);
+/// Compiles the torque-driven arm with the model's base welded at its grip (SPEC §14.1; see
+/// above); the same qualification as compile_chain(model).
+ChainModel compile_chain(const Model& model, const ArmDrive& arm);
 
 }  // namespace ahtsim::chain

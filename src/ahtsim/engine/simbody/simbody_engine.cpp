@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "ahtsim/engine/arm_drive_record.h"
 #include "ahtsim/engine/contact_pair.h"
 #include "ahtsim/engine/recorder.h"
 #include "ahtsim/engine/simbody/simbody_system.h"
@@ -180,37 +181,14 @@ void advance_to(Integrator& integ, double t_end, RunLimits& limits) {
 
 namespace {
 
-// The arm's per-grid-row samples and the run's arm outcome (torque-driven runs).
-struct ArmRecord {
-  std::array<std::vector<double>, 3> angle, rate, torque;
-  ArmDriveOutcome outcome;
-  void observe(const SimbodySystem& sys, const State& s, bool on_grid, double window_start, double window_end) {
-    std::array<bool, 3> bound{};
-    const std::array<double, 3> tau = sys.arm_torques->applied(*sys.arm, s.getTime(), &bound);
-    const double t = s.getTime();
-    for (int j = 0; j < 3; ++j) {
-      const double per_arm = tau[j] / sys.arm->arms;
-      if (t >= window_start && t <= window_end) {
-        outcome.peak_positive_Nm[j] = std::max(outcome.peak_positive_Nm[j], per_arm);
-        outcome.peak_negative_Nm[j] = std::max(outcome.peak_negative_Nm[j], -per_arm);
-      }
-      if (bound[j] && !outcome.limit_bound[j]) outcome.limit_bound[j] = true, outcome.first_bound_time_s[j] = t;
-      if (!on_grid) continue;
-      angle[j].push_back(sys.arm_mobods[j].getOneQ(s, 0));
-      rate[j].push_back(sys.arm_mobods[j].getOneU(s, 0));
-      torque[j].push_back(per_arm);
-    }
-  }
-  void finish(RunResult& r) {
-    const char* names[3] = {"shoulder", "elbow", "wrist"};
-    for (int j = 0; j < 3; ++j) {
-      r.series.columns.push_back({std::string("arm_") + names[j] + "_angle", "rad", std::move(angle[j])});
-      r.series.columns.push_back({std::string("arm_") + names[j] + "_rate", "rad/s", std::move(rate[j])});
-      r.series.columns.push_back({std::string("arm_") + names[j] + "_torque", "N*m", std::move(torque[j])});
-    }
-    r.arm_drive = outcome;
-  }
-};
+// One observation of the torque-driven arm (every step end and grid row).
+void observe_arm(const SimbodySystem& sys, const State& s, bool on_grid, const Protocol& p, ArmDriveRecord& rec) {
+  std::array<bool, 3> bound{};
+  const std::array<double, 3> tau = sys.arm_torques->applied(*sys.arm, s.getTime(), &bound);
+  std::array<double, 3> q, u;
+  for (int j = 0; j < 3; ++j) q[j] = sys.arm_mobods[j].getOneQ(s, 0), u[j] = sys.arm_mobods[j].getOneU(s, 0);
+  rec.observe(s.getTime(), tau, bound, q, u, on_grid, p.window_start_s, p.window_end_s);
+}
 
 // One run of a built system: settle, shake, record (shared by prescribed and torque-driven
 // runs). A torque-driven system's arm is locked while settling; at t = 0 the static solve
@@ -227,14 +205,9 @@ RunResult run_system(const Model& m, SimbodySystem& sys, const std::string& engi
   Recorder rec(m, p);
   Observation obs(m);
   RunLimits limits(o);
-  std::optional<ArmRecord> arm;
+  std::optional<ArmDriveRecord> arm;
   if (sys.arm) {
-    arm.emplace();
-    arm->outcome.arms = sys.arm->arms;
-    for (int j = 0; j < 3; ++j) {
-      arm->outcome.limit_positive_Nm[j] = sys.arm->limit_positive_Nm[j];
-      arm->outcome.limit_negative_Nm[j] = sys.arm->limit_negative_Nm[j];
-    }
+    arm.emplace(*sys.arm);
     for (const MobilizedBody& mb : sys.arm_mobods) mb.lock(state, Motion::Position);
   }
   try {
@@ -253,10 +226,8 @@ RunResult run_system(const Model& m, SimbodySystem& sys, const std::string& engi
       sys.system.realize(state, Stage::Acceleration);
       Vector motion;
       sys.matter.findMotionForces(state, motion);
-      for (int j = 0; j < 3; ++j) {
-        sys.arm_torques->static_Nm[j] = -motion[sys.arm_mobods[j].getFirstUIndex(state)];
-        arm->outcome.static_torque_Nm[j] = sys.arm_torques->static_Nm[j] / sys.arm->arms;
-      }
+      for (int j = 0; j < 3; ++j) sys.arm_torques->static_Nm[j] = -motion[sys.arm_mobods[j].getFirstUIndex(state)];
+      arm->set_static_torque(sys.arm_torques->static_Nm);
       sys.arm_torques->driving = true;
       for (int j = 0; j < 3; ++j) {
         sys.arm_mobods[j].unlock(state);
@@ -268,7 +239,7 @@ RunResult run_system(const Model& m, SimbodySystem& sys, const std::string& engi
     integ->initialize(state);
     observe(m, sys, integ->getState(), obs);
     rec.observe(obs, true);
-    if (arm) arm->observe(sys, integ->getState(), true, p.window_start_s, p.window_end_s);
+    if (arm) observe_arm(sys, integ->getState(), true, p, *arm);
     r.settled_head_angle_rad = obs.head_angle_rel_torso_rad;
     const long n = std::lround(p.duration_s / p.output_step_s);
     for (long k = 1; k <= n; ++k) {
@@ -279,7 +250,7 @@ RunResult run_system(const Model& m, SimbodySystem& sys, const std::string& engi
         const bool on_grid = st == Integrator::ReachedReportTime || integ->getTime() >= t_k;
         observe(m, sys, integ->getState(), obs);
         rec.observe(obs, on_grid);
-        if (arm) arm->observe(sys, integ->getState(), on_grid, p.window_start_s, p.window_end_s);
+        if (arm) observe_arm(sys, integ->getState(), on_grid, p, *arm);
       }
     }
     add_stats(r.stats, *integ);
@@ -288,25 +259,9 @@ RunResult run_system(const Model& m, SimbodySystem& sys, const std::string& engi
     r.failure = e.what();
   }
   rec.finish(r);
-  if (arm) {
-    // A failed run may stop between grid rows: keep the columns as long as the series.
-    for (auto* v : {&arm->angle, &arm->rate, &arm->torque})
-      for (auto& c : *v) c.resize(r.series.rows(), std::nan(""));
-    arm->finish(r);
-  }
+  if (arm) arm->finish(r);  // a failed run may stop between grid rows: the columns follow the series
   r.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return r;
-}
-
-void check_arm_drive(const ArmDrive& d) {
-  if (d.arms < 1) throw Error("torque-driven arm: arms = " + std::to_string(d.arms) + ": must be at least 1");
-  for (int i = 0; i < 3; ++i) {
-    const ArmDriveSegment& s = d.segments[i];
-    if (!(s.length_m > 0) || !(s.mass_kg > 0) || !(s.inertia_zz_kgm2 > 0))
-      throw Error("torque-driven arm: segment " + std::to_string(i) + " needs a positive length, mass and inertia");
-    if (!(d.limit_positive_Nm[i] > 0) || !(d.limit_negative_Nm[i] > 0))
-      throw Error("torque-driven arm: joint " + std::to_string(i) + " needs positive torque limits");
-  }
 }
 
 }  // namespace

@@ -135,13 +135,7 @@ class ArmTorquesImpl : public Force::Custom::Implementation {
     const std::array<double, 3> tau = sys_.arm_torques->applied(d, s.getTime());
     for (int j = 0; j < 3; ++j) {
       const MobilizedBody& mb = sys_.arm_mobods[j];
-      const ArmRange& r = d.ranges[j];
-      CoordinateLimitForce f;
-      f.upper_limit = r.upper_rad, f.lower_limit = r.lower_rad, f.transition = r.transition_rad;
-      f.upper_stiffness = f.lower_stiffness = d.arms * r.stiffness_Nm_per_rad;
-      f.damping = d.arms * r.damping_Nms_per_rad;
-      const double limit = f.upper_stiffness > 0 ? laws::coordinate_limit_force(f, mb.getOneQ(s, 0), mb.getOneU(s, 0)) : 0.0;
-      mb.applyOneMobilityForce(s, MobilizerUIndex(0), tau[j] + limit, mobility);
+      mb.applyOneMobilityForce(s, MobilizerUIndex(0), tau[j] + arm_range_torque(d, j, mb.getOneQ(s, 0), mb.getOneU(s, 0)), mobility);
     }
   }
   Real calcPotentialEnergy(const State&) const override { return 0; }
@@ -235,17 +229,11 @@ GroundLoad head_load_in_ground(const Model& m, const SimbodySystem& sys, const S
 }
 
 std::array<double, 3> ArmTorqueState::applied(const ArmDrive& d, double t, std::array<bool, 3>* bound) const {
-  std::array<double, 3> tau{0, 0, 0};
-  if (!driving) return tau;
-  if (profile) tau = profile->at(t);
-  for (int j = 0; j < 3; ++j) {
-    double v = d.arms * tau[j] + (d.profile.add_static_torque ? static_Nm[j] : 0.0);
-    const double hi = d.arms * d.limit_positive_Nm[j], lo = -d.arms * d.limit_negative_Nm[j];
-    const bool clamp = v > hi || v < lo;
-    if (bound) (*bound)[j] = clamp;
-    tau[j] = clamp ? (v > hi ? hi : lo) : v;
+  if (!driving) {
+    if (bound) bound->fill(false);
+    return {0, 0, 0};
   }
-  return tau;
+  return arm_applied_torques(d, *profile, static_Nm, t, bound);
 }
 
 SimbodySystem::SimbodySystem(const Model& m, const BaseMotion& base, const HeadLoad* load)
