@@ -342,7 +342,7 @@ TEST(TorqueDrive, RangesOfMotionAreRefusedWhenIllFormed) {
 }
 
 // The simulate tool: a spline shorter than the run is refused before any work; --engine
-// picks the engine of the coupled system (auto: chain); the shipped example runs and says
+// picks the engine of the coupled system (auto: Simbody); the shipped example runs and says
 // whether a limit bound.
 TEST(TorqueDrive, SimulateRefusesASplineShorterThanTheRunAndRunsOnEitherEngine) {
   ahtsim_test::TempFile f("short.toml", shaker_text("[torque_drive.wrist]\nknots_time_s = [0.0, 1.0]\nknots_Nm = [0.0, 1.0]\n"));
@@ -361,7 +361,7 @@ TEST(TorqueDrive, SimulateRefusesASplineShorterThanTheRunAndRunsOnEitherEngine) 
     st.engine = engine;
     const tools::SimulateRun run = tools::run_simulate(st);
     ASSERT_TRUE(run.result.ok) << run.result.failure;
-    EXPECT_EQ(run.result.engine, std::string(engine) == "simbody" ? "simbody" : "chain") << engine;
+    EXPECT_EQ(run.result.engine, std::string(engine) == "chain" ? "chain" : "simbody") << engine;
     ASSERT_TRUE(run.result.arm_drive) << engine;
   }
   st.engine = "chain";

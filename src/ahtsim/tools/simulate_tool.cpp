@@ -38,9 +38,11 @@ std::string fingerprint(const std::string& text) {
   return buf;
 }
 
-// A shaker file with [torque_drive]: the coupled arm–infant system (SPEC §14.1), on the chain
-// engine where the model qualifies and the integrator is its BDF (as choose_engine picks for
-// a prescribed base), else on Simbody.
+// A shaker file with [torque_drive]: the coupled arm–infant system (SPEC §14.1). `--engine
+// chain` runs it on the chain engine (checked against Simbody in
+// tests/engine/chain/chain_torque_drive_test.cpp); auto keeps Simbody, the engine the
+// worst-case search's torque-driven evaluations run on, so that their printed simulate lines
+// reproduce them exactly.
 SimulateRun run_torque_driven(const SimulateOptions& st, shaker::ShakerArm arm, SimulateRun run) {
   const std::string shaker = "--shaker " + st.shaker;
   if (st.frequency_hz || st.amplitudes_rad || st.phase_rad)
@@ -59,10 +61,9 @@ SimulateRun run_torque_driven(const SimulateOptions& st, shaker::ShakerArm arm, 
   }
   run.arm_drive = shaker::make_arm_drive(arm, profile, st.strength_factor);
   run.arm = std::move(arm);
-  const EngineChoice engine = choose_engine(st.engine, run.model, run.solver.integrator);
-  run.engine_note = engine.note;
-  if (st.engine == "auto" && engine.engine->name() == "chain")
-    run.engine_note = "auto: chain (the arm's three pins on ground and the model's planar chain welded at the grip)";
+  const EngineChoice engine = choose_engine(st.engine == "auto" ? "simbody" : st.engine, run.model, run.solver.integrator);
+  run.engine_note = st.engine == "auto" ? "auto: simbody for a torque-driven shaker (--engine chain runs it on the chain engine)"
+                                        : engine.note;
   if (engine.engine->name() == "chain")
     run.result = ChainEngine().run_arm_driven(run.model, *run.arm_drive, run.protocol, run.solver);
   else
