@@ -30,3 +30,9 @@ add_test(NAME Docs.ExamplesRunInOrder
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/docs-examples.py --ahtsim $<TARGET_FILE:ahtsim>
                  --repo ${CMAKE_SOURCE_DIR})
 set_tests_properties(Docs.ExamplesRunInOrder PROPERTIES LABELS docs TIMEOUT 900)
+# docs/validation.md is what scripts/validation-table.py makes from docs/validation-data.toml
+# with this binary (its cheap rows recomputed; the recorded study rows as recorded).
+add_test(NAME Docs.ValidationTableCurrent
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/validation-table.py --ahtsim $<TARGET_FILE:ahtsim>
+                 --repo ${CMAKE_SOURCE_DIR} --check)
+set_tests_properties(Docs.ValidationTableCurrent PROPERTIES LABELS docs TIMEOUT 300)
