@@ -17,5 +17,6 @@ void add_id_command(CLI::App& app);
 void add_identify_command(CLI::App& app);
 void add_sensitivity_command(CLI::App& app);
 void add_worst_case_command(CLI::App& app);
+void add_calibrate_command(CLI::App& app);
 
 }  // namespace ahtsim::cli

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   ahtsim::cli::add_identify_command(app);
   ahtsim::cli::add_sensitivity_command(app);
   ahtsim::cli::add_worst_case_command(app);
+  ahtsim::cli::add_calibrate_command(app);
   ahtsim::cli::check_numeric_options(app);
   try {
     app.parse(argc, argv);

@@ -344,6 +344,15 @@ Identification parse_identification(const std::string& text, const std::string& 
   return id;
 }
 
+identify::FreeParameter read_free_parameter(TomlTable& t) { return read_parameter(t); }
+
+void read_fit_section(TomlTable& t, identify::FitOptions& fit) {
+  Identification id;
+  id.fit = fit;
+  read_fit(t, id);
+  fit = id.fit;
+}
+
 Identification read_identification_file(const std::string& path) {
   return parse_identification(read_text_file(path), path);
 }

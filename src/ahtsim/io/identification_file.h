@@ -42,6 +42,13 @@
 namespace ahtsim::io {
 
 identify::Identification parse_identification(const std::string& toml_text, const std::string& origin);
+
+class TomlTable;
+/// One [[parameters]] entry (name, lower, upper, starts, sd), checked as in identification
+/// files; shared with calibration files (io/calibration_file.h).
+identify::FreeParameter read_free_parameter(TomlTable& table);
+/// The [fit] section into `fit`, checked as in identification files.
+void read_fit_section(TomlTable& table, identify::FitOptions& fit);
 identify::Identification read_identification_file(const std::string& path);
 
 }  // namespace ahtsim::io
