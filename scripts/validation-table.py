@@ -3,7 +3,7 @@
 with, from docs/validation-data.toml (the published values, their sources, the commands that
 produce ahtsim's figures and how to read them from the outputs).
 
-  python3 scripts/validation-table.py --ahtsim build/ahtsim [--run-slow] [--check | --write]
+  python3 scripts/validation-table.py --ahtsim build/ahtsim [--run-slow | --slow-outputs DIR] [--check | --write]
 
 Runs the data file's cheap runs (and with --run-slow its slow ones: the 3000-trial studies
 and fits) in a fresh temporary folder laid out as a clone (examples/, models/, shakers/), with
@@ -133,8 +133,11 @@ def fill(template, values, where):
         raise DataError(f"{where}: ahtsim = '{template}': {e}")
 
 
-def run_all(data, ahtsim, repo, slow):
+def run_all(data, ahtsim, repo, slow, slow_outputs=None):
     folder = tempfile.mkdtemp(prefix="ahtsim-validation-")
+    if slow_outputs:  # the slow runs' outputs, made before (e.g. study stores): linked in, not re-run
+        for name in os.listdir(slow_outputs):
+            os.symlink(os.path.abspath(os.path.join(slow_outputs, name)), os.path.join(folder, name))
     for d in ("examples", "models", "shakers"):
         shutil.copytree(os.path.join(repo, d), os.path.join(folder, d))
     done = set()
@@ -143,6 +146,9 @@ def run_all(data, ahtsim, repo, slow):
     os.symlink(os.path.abspath(ahtsim), os.path.join(bindir, "ahtsim"))
     env = dict(os.environ, PATH=bindir + os.pathsep + os.environ.get("PATH", ""))
     for r in data["run"]:
+        if r["cost"] == "slow" and slow_outputs:
+            done.add(r["id"])
+            continue
         if r["cost"] == "slow" and not slow:
             continue
         for c in r["commands"]:
@@ -169,7 +175,7 @@ def table(data, folder, done):
         else:
             if "recorded" not in row:
                 raise DataError(f"{where}: a slow row needs 'recorded' (and 'recorded_with')")
-            value = f"{row['recorded']} (recorded)"
+            value = row["recorded"] if row["recorded"] == "not run" else f"{row['recorded']} (recorded)"
         if not groups or groups[-1][0] != row["group"]:
             groups.append((row["group"], []))
         groups[-1][1].append((row, value))
@@ -209,6 +215,11 @@ def page(groups, data):
             out.append("| " + " | ".join(cell(x) for x in (row["quantity"], row["published"], row["source"], value,
                                                           f"`{row['command']}`", row["difference"])) + " |")
         out.append("")
+    recorded = [(row, value) for _, rows in groups for row, value in rows if value.endswith("(recorded)")]
+    if recorded:
+        out += ["## Where the recorded rows come from", "", "| quantity | made by |", "|---|---|"]
+        out += [f"| {cell(row['quantity'])} | {cell(row.get('recorded_with', '?'))} |" for row, _ in recorded]
+        out.append("")
     return "\n".join(out)
 
 
@@ -217,6 +228,8 @@ def main():
     ap.add_argument("--ahtsim", required=True)
     ap.add_argument("--repo", default=os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     ap.add_argument("--run-slow", action="store_true")
+    ap.add_argument("--slow-outputs", metavar="DIR",
+                    help="take the slow runs' outputs (study stores e-4.5mo.sqlite, ...) from DIR instead of running them")
     g = ap.add_mutually_exclusive_group()
     g.add_argument("--check", action="store_true")
     g.add_argument("--write", action="store_true")
@@ -228,7 +241,7 @@ def main():
             data = tomllib.load(f)
         if data.get("format") != "ahtsim-validation/1":
             raise DataError(f"{data_file}: format = '{data.get('format')}': expected 'ahtsim-validation/1'")
-        folder, done = run_all(data, a.ahtsim, a.repo, a.run_slow)
+        folder, done = run_all(data, a.ahtsim, a.repo, a.run_slow, a.slow_outputs)
         try:
             text = page(table(data, folder, done), data) + "\n"
         finally:
