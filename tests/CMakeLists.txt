@@ -36,3 +36,9 @@ add_test(NAME Docs.ValidationTableCurrent
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/validation-table.py --ahtsim $<TARGET_FILE:ahtsim>
                  --repo ${CMAKE_SOURCE_DIR} --check)
 set_tests_properties(Docs.ValidationTableCurrent PROPERTIES LABELS docs TIMEOUT 300)
+# models/infant-*-calibrated.toml are what scripts/calibrated-models.py makes from the shipped
+# calibration result (docs/calibration.md).
+add_test(NAME Models.CalibratedModelsCurrent
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/calibrated-models.py
+                 ${CMAKE_SOURCE_DIR}/examples/calibrate/infant-4.5mo-fig6.5.result.json --repo ${CMAKE_SOURCE_DIR} --check)
+set_tests_properties(Models.CalibratedModelsCurrent PROPERTIES LABELS docs TIMEOUT 60)
