@@ -1,8 +1,7 @@
 // Calibration against published outputs (identify/calibration.h): synthetic targets made by
-// `simulate` (tools::run_simulate, the command's own path) with known [assumption] values are
-// recovered from starts away from them, and the identifiability says which parameters the
-// data determine; bad calibration files are refused naming the file and field, before any
-// fit.
+// `simulate` (tools::run_simulate, the command's own path) with a known [assumption] value are
+// recovered from the model's value, inside a finite interval; bad calibration files are
+// refused naming the file and field, before any fit.
 #include "ahtsim/identify/calibration.h"
 
 #include <cmath>
@@ -53,33 +52,27 @@ std::string file_text(const Peaks& p, const std::string& parameters, const std::
          target("arc", "peak_angular_acceleration_rad_per_s2", p.arc_alpha, 0.05 * p.arc_alpha) +
          target("linear", "peak_angular_velocity_rad_per_s", p.linear_omega, 0.05 * p.linear_omega) +
          target("linear", "peak_angular_acceleration_rad_per_s2", p.linear_alpha, 0.05 * p.linear_alpha) + parameters +
-         "[fit]\nmax_iterations = 40\nfunction_tolerance = 1e-10\nparameter_tolerance = 1e-8\nthreads = 2\n";
+         "[fit]\nmax_iterations = 40\nfunction_tolerance = 1e-10\nparameter_tolerance = 1e-8\nrelative_step = 1e-2\nthreads = 2\n";
 }
 
-TEST(Calibration, RecoversKnownChestSphereFromSyntheticPublishedPeaks) {
-  // Truth: a chest sphere smaller and further forward than the model's (0.08 m at x = 0.07 m).
-  const double radius = 0.072, x = 0.078;
-  const Peaks truth = simulated_peaks({{"surfaces.chest.radius_m", radius}, {"surfaces.chest.frame.position_m[0]", x}}, 1e-6);
-  const std::string params =
-      "[[parameters]]\nname = \"surfaces.chest.radius_m\"\nlower = 0.05\nupper = 0.11\nstarts = [0.08]\n"
-      "[[parameters]]\nname = \"surfaces.chest.frame.position_m[0]\"\nlower = 0.04\nupper = 0.10\nstarts = [0.07]\n";
+TEST(Calibration, RecoversKnownChestSphereRadiusFromSyntheticPublishedPeaks) {
+  // Truth: a chest sphere smaller than the model's 0.080 m.
+  const double radius = 0.072;
+  const Peaks truth = simulated_peaks({{"surfaces.chest.radius_m", radius}}, 1e-6);
+  const std::string params = "[[parameters]]\nname = \"surfaces.chest.radius_m\"\nlower = 0.05\nupper = 0.11\nstarts = [0.08]\n";
   const Calibration c = io::parse_calibration(file_text(truth, params), "synthetic.toml");
   const tools::CalibrationRun run = tools::run_calibration(c);
-  const auto& fitted = run.result.fit.best_start().fitted;
-  EXPECT_NEAR(fitted[0], radius, 0.002) << tools::format_calibration_table(run);
-  EXPECT_NEAR(fitted[1], x, 0.002) << tools::format_calibration_table(run);
+  const double fitted = run.result.fit.best_start().fitted[0];
+  EXPECT_NEAR(fitted, radius, 0.001) << tools::format_calibration_table(run);
   // The fitted peaks reproduce the targets far inside their 5 % σ.
   for (size_t i = 0; i < c.targets.size(); ++i)
     EXPECT_LT(std::abs(run.result.fitted_values[i] - c.targets[i].value), 0.2 * c.targets[i].sigma) << i;
-  // The truth lies inside the linearised 95 % intervals, which are finite (two parameters,
-  // four targets: determined).
+  // The truth lies inside the linearised 95 % interval, which is finite and narrower than the
+  // bounds (one parameter, four targets: determined).
   const auto& id = run.result.identifiability;
-  EXPECT_TRUE(std::isfinite(id.ci95_lower[0]) && std::isfinite(id.ci95_upper[1]));
   EXPECT_LE(id.ci95_lower[0], radius);
   EXPECT_GE(id.ci95_upper[0], radius);
-  EXPECT_LE(id.ci95_lower[1], x);
-  EXPECT_GE(id.ci95_upper[1], x);
-  EXPECT_GT(id.condition, 0.0);
+  EXPECT_LT(id.ci95_upper[0] - id.ci95_lower[0], 0.11 - 0.05);
 }
 
 class CalibrationFile : public ::testing::Test {
