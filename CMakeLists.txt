@@ -20,6 +20,19 @@ set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g" CACHE STRING "RelWithDebInfo flags, 
 option(AHTSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AHTSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(AHTSIM_BUILD_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; scripts/sanitize.sh)" OFF)
+# The Python package (python/): on by default where Debian's pybind11-dev and python3-dev are installed.
+# Debian's interpreter is the one with Debian's NumPy (python3-numpy), preferred over any other on PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 CONFIG QUIET)
+if(pybind11_FOUND AND Python3_Development.Module_FOUND)
+  set(AHTSIM_PYTHON_DEFAULT ON)
+else()
+  set(AHTSIM_PYTHON_DEFAULT OFF)
+endif()
+option(AHTSIM_BUILD_PYTHON "Build the Python module ahtsim (pybind11; README \"Python\")" ${AHTSIM_PYTHON_DEFAULT})
 
 find_package(Simbody REQUIRED CONFIG)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -133,6 +146,13 @@ target_link_libraries(ahtsim_tools PRIVATE fmt::fmt nlohmann_json::nlohmann_json
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 target_link_libraries(ahtsim_study PRIVATE PkgConfig::NLOPT)
 
+# The Python extension links the layers into a shared object: their code must be position independent.
+if(AHTSIM_BUILD_PYTHON)
+  set(AHTSIM_COMPILED_LAYERS ${AHTSIM_LIBRARY_LAYERS})
+  list(REMOVE_ITEM AHTSIM_COMPILED_LAYERS ahtsim_core)
+  set_target_properties(${AHTSIM_COMPILED_LAYERS} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
+
 # Every layer in one target, for tests/, bench/ and other programs built on the library.
 add_library(ahtsim_lib INTERFACE)
 target_link_libraries(ahtsim_lib INTERFACE ${AHTSIM_LIBRARY_LAYERS} fmt::fmt)
@@ -151,4 +171,7 @@ if(AHTSIM_BUILD_BENCH)
 endif()
 if(AHTSIM_BUILD_FUZZ)
   add_subdirectory(fuzz)
+endif()
+if(AHTSIM_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

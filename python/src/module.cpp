@@ -1,0 +1,500 @@
+// The `ahtsim._ahtsim` extension: a thin shell over the library, like cli/ (README "Python").
+// Each function calls the library functions its CLI command calls, in the same order, and
+// hands back plain data (strings, lists, NumPy arrays); the Python package ahtsim/__init__.py
+// shapes them into results. No model, engine or study logic lives here.
+//
+// Every run releases the GIL (other Python threads keep running); ahtsim::Error becomes the
+// Python exception ahtsim.Error carrying the message the CLI prints after "ahtsim: error: ".
+#include <filesystem>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "ahtsim/error.h"
+#include "ahtsim/identify/sensitivity.h"
+#include "ahtsim/injury/thresholds.h"
+#include "ahtsim/io/atomic_file.h"
+#include "ahtsim/io/embedded_files.h"
+#include "ahtsim/io/identification_file.h"
+#include "ahtsim/io/identification_result_file.h"
+#include "ahtsim/io/imu_csv.h"
+#include "ahtsim/io/imu_analysis_setup.h"
+#include "ahtsim/io/model_file.h"
+#include "ahtsim/io/osim/osim_writer.h"
+#include "ahtsim/io/study_file.h"
+#include "ahtsim/model/fields.h"
+#include "ahtsim/report/fit_report.h"
+#include "ahtsim/report/study_report.h"
+#include "ahtsim/study/runner.h"
+#include "ahtsim/study/study_summary.h"
+#include "ahtsim/tools/identify_tool.h"
+#include "ahtsim/tools/imu_analyze_tool.h"
+#include "ahtsim/tools/inverse_dynamics_tool.h"
+#include "ahtsim/tools/inverse_kinematics_tool.h"
+#include "ahtsim/tools/simulate_tool.h"
+#include "ahtsim/version.h"
+
+namespace py = pybind11;
+using namespace ahtsim;
+
+namespace {
+
+py::array_t<double> to_array(const std::vector<double>& v) { return py::array_t<double>(v.size(), v.data()); }
+
+// A time series as (time_s, [(name, unit, values)]), the columns in recorder order.
+py::tuple series_to_python(const TimeSeries& s) {
+  py::list columns;
+  for (const auto& c : s.columns) columns.append(py::make_tuple(c.name, c.unit, to_array(c.values)));
+  return py::make_tuple(to_array(s.time_s), columns);
+}
+
+// ---- models (`ahtsim model list|show|export`) ----
+
+struct PyModel {
+  Model model;
+};
+
+py::list list_models() {
+  py::list out;
+  for (const auto& n : io::embedded_names("models")) out.append(py::make_tuple(n, io::load_model(n).description));
+  return out;
+}
+
+py::list model_fields(const PyModel& m) {
+  py::list out;
+  for_each_field(m.model, [&](const std::string& path, double v) {
+    const Parameter* p = binding_of(m.model, path);
+    out.append(py::make_tuple(path, v, p ? py::object(py::str(p->name)) : py::object(py::none())));
+  });
+  return out;
+}
+
+py::list model_parameters(const PyModel& m) {
+  py::list out;
+  for (const auto& p : m.model.parameters)
+    out.append(py::make_tuple(p.name, p.value,
+                              p.standard_deviation ? py::object(py::float_(*p.standard_deviation)) : py::object(py::none()),
+                              p.unit, p.source));
+  return out;
+}
+
+double model_get(PyModel& m, const std::string& name_or_path) {
+  for (const auto& p : m.model.parameters)
+    if (p.name == name_or_path) return p.value;
+  if (const double* f = find_field(m.model, name_or_path)) return *f;
+  // set_value()'s message lists the parameters; reuse it for an unknown name.
+  Model probe = m.model;
+  set_value(probe, name_or_path, 0.0);
+  throw Error(name_or_path + ": no such parameter or field");
+}
+
+void model_save(const PyModel& m, const std::string& out, const std::string& format) {
+  if (format == "osim") io::write_osim_file(m.model, out);
+  else if (format == "toml") io::write_model_file(m.model, out);
+  else throw Error("--format " + format + ": expected toml or osim");
+}
+
+// ---- simulate (`ahtsim simulate`) ----
+
+struct PySimulateRun {
+  tools::SimulateRun run;
+};
+
+PySimulateRun simulate(const std::string& model, const std::string& shaker, const std::string& shake,
+                       std::optional<double> frequency_hz, std::optional<std::array<double, 3>> amplitudes_rad,
+                       std::optional<double> phase_rad, const std::vector<std::pair<std::string, double>>& sets,
+                       std::optional<double> duration_s, double accuracy, const std::string& integrator,
+                       double output_step_s, const std::string& base_csv, const std::string& base_motion,
+                       std::optional<std::array<std::string, 3>> base_columns, double base_cutoff_hz,
+                       const std::string& base_extend, bool still, const std::string& head, const std::string& base,
+                       const std::string& engine, long max_steps, double max_wall_time_s, double strength,
+                       bool neck_load_kinetics) {
+  if (shake != "arc" && shake != "linear") throw Error("--shake " + shake + ": expected arc or linear");
+  if (integrator != "cpodes" && integrator != "rkm") throw Error("--integrator " + integrator + ": expected cpodes or rkm");
+  if (base_extend != "none" && base_extend != "hold") throw Error("--base-extend " + base_extend + ": expected none or hold");
+  tools::SimulateOptions o;
+  o.model = model;
+  o.shaker = shaker;
+  o.shake = shake == "linear" ? tools::ShakeKind::kLinear : tools::ShakeKind::kArc;
+  o.frequency_hz = frequency_hz;
+  o.amplitudes_rad = amplitudes_rad;
+  o.phase_rad = phase_rad;
+  o.sets = sets;
+  o.duration_s = duration_s;
+  o.solver.accuracy = accuracy;
+  o.solver.integrator = integrator == "rkm" ? IntegratorKind::kRungeKuttaMerson : IntegratorKind::kCpodes;
+  o.solver.max_steps = max_steps;
+  o.solver.max_wall_time_s = max_wall_time_s;
+  o.output_step_s = output_step_s;
+  o.base_csv = base_csv;
+  o.base_motion = base_motion;
+  o.base_columns = base_columns;
+  o.base_cutoff_hz = base_cutoff_hz;
+  o.hold_base_after_end = base_extend == "hold";
+  o.still_base = still;
+  o.head_body = head;
+  o.base_body = base;
+  o.engine = engine;
+  o.strength_factor = strength;
+  o.kinetics_with_neck_load = neck_load_kinetics;
+  PySimulateRun out;
+  {
+    py::gil_scoped_release release;
+    out.run = tools::run_simulate(o);
+  }
+  if (!out.run.result.ok) {
+    // The CLI's message (cli/simulate_command.cpp), hint included.
+    std::string hint;
+    if (out.run.result.failure.find("FIRST_RHSFUNC") != std::string::npos) {
+      hint = "; the model's equations are not finite at the start of the run: check the model's values for extremes";
+      for (size_t i = 0; i < sets.size(); ++i)
+        hint += fmt::format("{}{}={}", i == 0 ? " (--set " : ", --set ", sets[i].first, sets[i].second);
+      if (!sets.empty()) hint += ")";
+    }
+    throw Error("the integrator failed: " + out.run.result.failure + hint + " (no outputs written)");
+  }
+  return out;
+}
+
+// ---- thresholds (`ahtsim thresholds --json`'s numbers) ----
+
+py::dict thresholds(const std::optional<std::string>& age, std::optional<double> brain_mass_kg) {
+  const injury::ThresholdReference ref;
+  if (age && brain_mass_kg) throw Error("--age excludes --brain-mass");
+  auto entry = [](const injury::InjuryThresholds& t, py::object age_name, py::object body_mass) {
+    py::dict e;
+    e["age"] = age_name;
+    e["body_mass_kg"] = body_mass;
+    e["brain_mass_kg"] = t.brain_mass_kg;
+    e["concussion"] = py::dict(py::arg("alpha_rad_per_s2") = t.concussion_alpha_rad_per_s2,
+                               py::arg("omega_rad_per_s") = t.concussion_omega_rad_per_s);
+    e["sdh"] = py::dict(py::arg("alpha_rad_per_s2") = t.sdh_alpha_rad_per_s2, py::arg("omega_rad_per_s") = t.sdh_omega_rad_per_s);
+    return e;
+  };
+  py::list list;
+  if (brain_mass_kg) {
+    try {
+      list.append(entry(injury::scale_thresholds(*brain_mass_kg, ref), py::none(), py::none()));
+    } catch (const Error& e) {
+      throw Error(std::string("--brain-mass: ") + e.what());
+    }
+  } else {
+    for (const auto& a : ref.ages)
+      if (!age || a.age == *age) list.append(entry(injury::scale_thresholds(a.brain_mass_kg, ref), py::str(a.age), py::float_(a.body_mass_kg)));
+    if (list.empty()) {
+      std::string known;
+      for (const auto& a : ref.ages) known += (known.empty() ? "" : ", ") + a.age;
+      throw Error("--age " + *age + ": unknown age; known ages: " + known + " (or give --brain-mass in kg)");
+    }
+  }
+  py::dict j;
+  j["caveat"] = injury::threshold_caveat();
+  j["region_rule"] = injury::region_rule();
+  j["reference"] = py::dict(py::arg("brain_mass_kg") = ref.reference_brain_mass_kg,
+                            py::arg("shear_modulus_ratio") = ref.shear_modulus_ratio);
+  j["thresholds"] = list;
+  return j;
+}
+
+py::dict classify(double alpha, double omega, double brain_mass_kg) {
+  const injury::Classification c = injury::classify(alpha, omega, injury::scale_thresholds(brain_mass_kg));
+  return py::dict(py::arg("alpha_over_concussion") = c.alpha_over_concussion, py::arg("omega_over_concussion") = c.omega_over_concussion,
+                  py::arg("alpha_over_sdh") = c.alpha_over_sdh, py::arg("omega_over_sdh") = c.omega_over_sdh,
+                  py::arg("in_concussion_region") = c.concussion_region, py::arg("in_sdh_region") = c.sdh_region);
+}
+
+// ---- studies (`ahtsim study run|summary|export|report`) ----
+
+std::string default_store(const std::string& file) {
+  return "ahtsim-out/studies/" + std::filesystem::path(file).stem().string() + ".sqlite";
+}
+
+// `ahtsim study run` without MPI (cli/study_command.cpp, same order of calls).
+py::dict study_run(const std::string& file, const std::string& store_arg, long trials, int threads, long max_steps,
+                   double max_wall_time_s, double busy_timeout_s, bool progress) {
+  if (threads < 1 || threads > 1024) throw Error(fmt::format("--threads {}: expected 1 to 1024", threads));
+  study::RunSummary r;
+  std::string store_path;
+  {
+    py::gil_scoped_release release;
+    study::Study s = io::read_study_file(file);
+    if (trials > 0) s.trials = trials;
+    s.solver.max_steps = max_steps;
+    s.solver.max_wall_time_s = max_wall_time_s;
+    s.solver.validate();
+    study::PreparedStudy p = io::prepare_study(s);
+    store_path = store_arg.empty() ? default_store(file) : store_arg;
+    std::filesystem::create_directories(std::filesystem::absolute(store_path).parent_path());
+    study::RunOptions ro;
+    ro.threads = threads;
+    ro.store_busy_timeout_s = busy_timeout_s;
+    if (progress)
+      ro.progress = [](long done, long total, double rate) {
+        const double eta = rate > 0 ? (total - done) / rate : 0;
+        std::fprintf(stderr, "\r  trials %ld/%ld (%.1f %%), %.1f trials/s, ETA %.0f s   ", done, total, 100.0 * done / total, rate, eta);
+        std::fflush(stderr);
+      };
+    study::Store store(store_path, p, io::format_model(p.model), busy_timeout_s);
+    if (const long held = store.trials_requested(); held > p.study.trials) p.study.trials = held;
+    r = study::run_study(p, store, ro);
+    if (progress) std::fprintf(stderr, "\n");
+  }
+  return py::dict(py::arg("store") = store_path, py::arg("trials_run") = r.trials_run,
+                  py::arg("trials_skipped") = r.trials_skipped, py::arg("wall_s") = r.wall_s,
+                  py::arg("extremes_checked") = r.extremes_checked);
+}
+
+py::dict proportion(const study::Proportion& p) {
+  return py::dict(py::arg("successes") = p.successes, py::arg("trials") = p.trials, py::arg("estimate") = p.estimate,
+                  py::arg("lower") = p.lower, py::arg("upper") = p.upper);
+}
+
+py::dict block_to_python(const study::StudySummary& s, const study::StudySummary::Block& b) {
+  py::dict d;
+  d["trials"] = b.trials;
+  d["description"] = study::describe_trials(s, b);
+  py::dict values, probabilities, convergence, sensitivity;
+  for (const auto& q : peak_quantities()) {
+    values[q.name] = to_array(b.values[q.id]);
+    convergence[q.name] = study::describe_convergence(b.convergence[q.id]);
+    if (b.over_metric_threshold[q.id].trials > 0)
+      probabilities[py::str(fmt::format("P({} > its threshold)", q.name))] = proportion(b.over_metric_threshold[q.id]);
+  }
+  for (const auto& lp : study::headline_probabilities(b)) probabilities[py::str(lp.label)] = proportion(lp.value);
+  for (size_t i = 0; i < s.inputs.size() && i < static_cast<size_t>(b.sensitivity.rows()); ++i) {
+    py::dict row;
+    for (size_t k = 0; k < peak_quantities().size() && k < static_cast<size_t>(b.sensitivity.cols()); ++k)
+      row[peak_quantities()[k].name] = b.sensitivity(i, k);
+    sensitivity[py::str(s.inputs[i])] = row;
+  }
+  d["values"] = values;
+  d["probabilities"] = probabilities;
+  d["convergence"] = convergence;
+  d["sensitivity"] = sensitivity;
+  d["trial_indices"] = py::array_t<long>(b.trial_indices.size(), b.trial_indices.data());
+  return d;
+}
+
+py::dict study_summary(const std::string& path) {
+  const study::Store store = study::Store::open_read_only(path);
+  const study::StudySummary s = study::summarise_store(store);
+  std::ostringstream text;
+  study::print_study_summary(text, s);
+  py::dict d;
+  d["text"] = text.str();
+  d["name"] = s.name;
+  d["engine"] = s.engine;
+  d["version"] = s.version;
+  d["accuracy"] = s.accuracy;
+  d["seed"] = s.seed;
+  d["age"] = s.age;
+  d["trials_planned"] = s.trials_planned;
+  d["trials_stored"] = s.trials_stored;
+  d["ok"] = s.ok;
+  d["invalid_sample"] = s.invalid_sample;
+  d["solver_failed"] = s.solver_failed;
+  d["kinetic_filter"] = s.kinetic_filter;
+  d["strength_factor"] = s.strength_factor;
+  d["excluded_by_filter"] = s.excluded_by_filter;
+  d["thresholds"] = py::dict(py::arg("brain_mass_kg") = s.thresholds.brain_mass_kg,
+                             py::arg("concussion") = py::dict(py::arg("alpha_rad_per_s2") = s.thresholds.concussion_alpha_rad_per_s2,
+                                                              py::arg("omega_rad_per_s") = s.thresholds.concussion_omega_rad_per_s),
+                             py::arg("sdh") = py::dict(py::arg("alpha_rad_per_s2") = s.thresholds.sdh_alpha_rad_per_s2,
+                                                       py::arg("omega_rad_per_s") = s.thresholds.sdh_omega_rad_per_s));
+  d["inputs"] = s.inputs;
+  d["all"] = block_to_python(s, s.all);
+  d["within_strength"] = s.within_strength ? py::object(block_to_python(s, *s.within_strength)) : py::object(py::none());
+  d["extremes_checked"] = s.extremes_checked;
+  py::dict change;
+  for (const auto& q : peak_quantities()) change[q.name] = s.extremes_max_change[q.id];
+  d["extremes_max_change"] = change;
+  d["failure_examples"] = s.failure_examples;
+  return d;
+}
+
+std::string study_trials_csv(const std::string& path) { return study::format_trials_csv(study::Store::open_read_only(path)); }
+
+py::dict study_meta(const std::string& path) {
+  const study::Store store = study::Store::open_read_only(path);
+  py::dict d;
+  for (const char* key : {"format", "study_name", "study_file", "study_origin", "model_file", "ahtsim_version", "seed", "trials",
+                          "engine", "engine_note", "accuracy", "integrator", "age", "brain_mass_kg", "kinetic_filter",
+                          "strength_factor", "duration_s"})
+    d[key] = store.meta(key);
+  d["variables"] = store.variable_names();
+  d["results_digest"] = store.results_digest();
+  return d;
+}
+
+void study_report(const std::string& path, const std::string& out) {
+  const study::Store store = study::Store::open_read_only(path);
+  io::write_file_atomically(out, report::format_study_report(store, study::summarise_store(store)));
+}
+
+// ---- identification and sensitivity (`ahtsim identify|sensitivity FILE`) ----
+
+py::dict identify_file(const std::string& file, int threads, const std::string& out_dir, bool progress) {
+  std::string json, channels, table;
+  {
+    py::gil_scoped_release release;
+    const identify::Identification id = io::read_identification_file(file);
+    identify::FitProgress cb;
+    if (progress)
+      cb = [](int s, int it, double F) { std::fprintf(stderr, "\r  start %d iteration %3d: F = %-14.8g", s + 1, it, F); };
+    const identify::IdentificationResult r = tools::run_identification(id, cb, threads);
+    if (progress) std::fprintf(stderr, "\n");
+    std::ostringstream t;
+    io::print_result_table(t, r);
+    table = t.str();
+    json = io::format_result_json(r);
+    channels = io::format_channels_csv(r);
+    if (!out_dir.empty()) {
+      io::write_file_atomically(out_dir + "/result.json", json);
+      io::write_file_atomically(out_dir + "/fit.html", report::format_fit_report(r));
+      io::write_file_atomically(out_dir + "/channels.csv", channels);
+    }
+  }
+  return py::dict(py::arg("result_json") = json, py::arg("channels_csv") = channels, py::arg("text") = table);
+}
+
+py::dict sensitivity_file(const std::string& file, int threads, const std::string& out_dir) {
+  std::string json, table;
+  {
+    py::gil_scoped_release release;
+    const identify::Identification id = io::read_identification_file(file);
+    const identify::SimulationObjective objective = tools::prepare_objective(id);
+    const identify::SensitivityResult r = identify::run_sensitivity(objective, threads);
+    std::ostringstream t;
+    identify::print_sensitivity_table(t, r);
+    table = t.str();
+    json = identify::format_sensitivity_json(r);
+    if (!out_dir.empty()) {
+      io::write_file_atomically(out_dir + "/sensitivity.json", json);
+      io::write_file_atomically(out_dir + "/sensitivity.html", report::format_sensitivity_report(r));
+    }
+  }
+  return py::dict(py::arg("result_json") = json, py::arg("text") = table);
+}
+
+// ---- IMU analysis (`ahtsim imu analyze SETUP.toml` or a recording with --column/--imu) ----
+
+py::dict imu_analyze(const std::string& file, const std::vector<std::string>& columns, const std::string& imu,
+                     const std::string& out_dir) {
+  io::ImuAnalysisToolOptions s;
+  if (std::filesystem::path(file).extension() == ".toml") {
+    const io::ImuAnalysisSetup setup = io::read_imu_analysis_setup(file);
+    s = setup.options;
+    if (!out_dir.empty()) io::write_into_folder(s, out_dir);
+  } else {
+    s.recording = file;
+    if (!out_dir.empty()) io::write_into_folder(s, out_dir);
+  }
+  if (!columns.empty() || !imu.empty()) s.mapping.columns.clear();
+  for (const auto& text : columns) s.mapping.columns.push_back(io::parse_imu_column(text, "--column"));
+  if (!imu.empty())
+    for (const auto& col : io::simulated_imu_columns(imu)) s.mapping.columns.push_back(col);
+  if (s.mapping.columns.empty()) throw Error("imu analyze: give --column (repeatable) or --imu NAME, or a setup file");
+  tools::ImuAnalysisToolRun r;
+  {
+    py::gil_scoped_release release;
+    r = tools::run_imu_analysis_tool(s);
+  }
+  return py::dict(py::arg("result_json") = analysis::format_imu_analysis_json(r.analysis),
+                  py::arg("text") = tools::format_imu_analysis_text(r.analysis), py::arg("written") = r.written);
+}
+
+// ---- OpenSim tools (`ahtsim ik|id SETUP.xml`) ----
+
+py::dict ik_tool(const std::string& setup, std::optional<std::string> out, std::optional<std::string> report) {
+  tools::IkToolOptions o;
+  o.setup = setup;
+  o.out = out;
+  o.report = report;
+  std::vector<std::string> written;
+  std::string json;
+  {
+    py::gil_scoped_release release;
+    const tools::IkToolRun run = tools::run_ik_tool(o);
+    written = tools::write_ik_outputs(run);
+    json = tools::format_ik_report_json(run);
+  }
+  return py::dict(py::arg("report_json") = json, py::arg("written") = written);
+}
+
+py::dict id_tool(const std::string& setup, std::optional<std::string> coordinates, std::optional<std::string> out,
+            std::optional<double> cutoff_hz, std::optional<std::string> report) {
+  tools::IdToolOptions o;
+  o.setup = setup;
+  o.coordinates = coordinates;
+  o.out = out;
+  o.cutoff_hz = cutoff_hz;
+  o.report = report;
+  std::vector<std::string> written;
+  std::string json;
+  {
+    py::gil_scoped_release release;
+    const tools::IdToolRun run = tools::run_id_tool(o);
+    written = tools::write_id_outputs(run);
+    json = tools::format_id_report_json(run);
+  }
+  return py::dict(py::arg("report_json") = json, py::arg("written") = written);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_ahtsim, m) {
+  m.doc() = "ahtsim's C++ library (the Python package `ahtsim` wraps this module; use that)";
+  m.attr("__version__") = kVersion;
+  static py::exception<Error> error(m, "Error", PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const Error& e) {
+      error(e.what());
+    }
+  });
+
+  m.def("list_models", &list_models);
+  py::class_<PyModel>(m, "Model")
+      .def_static("load", [](const std::string& n) { return PyModel{io::load_model(n)}; })
+      .def_static("parse", [](const std::string& text, const std::string& origin) { return PyModel{io::parse_model(text, origin)}; })
+      .def_property_readonly("name", [](const PyModel& m) { return m.model.name; })
+      .def_property_readonly("description", [](const PyModel& m) { return m.model.description; })
+      .def_property_readonly("head_body", [](const PyModel& m) { return m.model.head_body; })
+      .def_property_readonly("base_body", [](const PyModel& m) { return m.model.base_body; })
+      .def("fields", &model_fields)
+      .def("parameters", &model_parameters)
+      .def("get", &model_get)
+      .def("set", [](PyModel& m, const std::string& n, double v) { override_value(m.model, n, v, "--set"); })
+      .def("text", [](const PyModel& m) { return io::format_model(m.model); })
+      .def("save", &model_save)
+      .def("copy", [](const PyModel& m) { return PyModel{m.model}; });
+
+  py::class_<PySimulateRun>(m, "SimulateRun")
+      .def("summary_json", [](const PySimulateRun& r) { return tools::format_summary_json(r.run); })
+      .def("series", [](const PySimulateRun& r) { return series_to_python(r.run.result.series); })
+      .def("write", [](const PySimulateRun& r, const std::string& dir) { return tools::write_simulate_outputs(r.run, dir); })
+      .def_property_readonly("engine_note", [](const PySimulateRun& r) { return r.run.engine_note; });
+  m.def("simulate", &simulate);
+  m.def("thresholds", &thresholds);
+  m.def("classify", &classify);
+  m.def("study_run", &study_run);
+  m.def("study_summary", &study_summary);
+  m.def("study_trials_csv", &study_trials_csv);
+  m.def("study_meta", &study_meta);
+  m.def("study_report", &study_report);
+  m.def("study_export", [](const std::string& path, const std::string& out) {
+    io::write_file_atomically(out, study::format_trials_csv(study::Store::open_read_only(path)));
+  });
+  m.def("identify", &identify_file);
+  m.def("sensitivity", &sensitivity_file);
+  m.def("imu_analyze", &imu_analyze);
+  m.def("ik", &ik_tool);
+  m.def("id", &id_tool);
+  m.def("hardware_threads", [] { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); });
+}
