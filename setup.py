@@ -30,8 +30,9 @@ class CMakeBuild(build_ext):
     def build_extension(self, ext):
         build_dir = os.path.abspath(os.environ.get("AHTSIM_BUILD_DIR", os.path.join(ROOT, "build")))
         jobs = os.environ.get("AHTSIM_BUILD_JOBS", "2")
-        subprocess.check_call(["cmake", "-S", ROOT, "-B", build_dir, "-DCMAKE_BUILD_TYPE=Release",
-                               "-DAHTSIM_BUILD_PYTHON=ON", f"-DPython3_EXECUTABLE={sys.executable}"])
+        if not os.path.exists(os.path.join(build_dir, "CMakeCache.txt")):  # an existing build keeps its settings
+            subprocess.check_call(["cmake", "-S", ROOT, "-B", build_dir, "-DCMAKE_BUILD_TYPE=Release",
+                                   "-DAHTSIM_BUILD_PYTHON=ON", f"-DPython3_EXECUTABLE={sys.executable}"])
         subprocess.check_call(["cmake", "--build", build_dir, "--target", "_ahtsim", f"-j{jobs}"])
         built = glob.glob(os.path.join(build_dir, "python", "ahtsim", "_ahtsim*.so"))
         if len(built) != 1:

@@ -19,3 +19,18 @@ foreach(f IN LISTS AHTSIM_PYTHON_FILES)
 endforeach()
 add_custom_target(ahtsim_python_files ALL DEPENDS ${AHTSIM_PYTHON_COPIES})
 add_dependencies(_ahtsim ahtsim_python_files)
+
+# Tests (label python): the package against the CLI, the pip install, the examples and notebook.
+if(AHTSIM_BUILD_TESTS)
+  set(AHTSIM_PYTHON_TEST_ENV "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "AHTSIM_CLI=$<TARGET_FILE:ahtsim>"
+      "AHTSIM_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  add_test(NAME Python.PackageMatchesCli
+           COMMAND ${Python3_EXECUTABLE} -m unittest -v test_ahtsim
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  add_test(NAME Python.PipInstallsOffline
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip_install_test.py ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  add_test(NAME Python.ExamplesAndNotebookRun
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/examples_test.py ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Python.PackageMatchesCli Python.PipInstallsOffline Python.ExamplesAndNotebookRun
+                       PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT "${AHTSIM_PYTHON_TEST_ENV}")
+endif()

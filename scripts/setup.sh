@@ -29,6 +29,10 @@ AHTSIM_PACKAGES=(
   libnlopt-cxx-dev        # NLopt optimisers of the worst-case search
   libopenturns-dev        # rare-event probabilities and Sobol' indices of studies
   libpng-dev              # the animation page test reads its headless-Chromium screenshots
+  pybind11-dev python3-dev python3-numpy   # the Python package (python/)
+  python3-pandas python3-matplotlib        # its DataFrames and the examples' plots
+  jupyter-notebook python3-nbconvert python3-ipykernel   # the example notebook, executed by a test
+  python3-venv python3-pip python3-setuptools            # pip install of the package (a test)
 )
 
 # Callers may ask for more (scripts/test.sh: chromium, for the report test).

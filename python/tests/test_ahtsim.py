@@ -1,0 +1,213 @@
+"""The Python package against the command line (CTest label `python`, python/CMakeLists.txt).
+
+The truth is the `ahtsim` binary built from the same sources: the same inputs must give the
+same numbers to the last bit (the package calls the functions the CLI calls), and a bad input
+the same message. Environment: AHTSIM_CLI (the binary), AHTSIM_SOURCE_DIR (the checkout),
+PYTHONPATH with the build tree's python/ folder.
+"""
+import json
+import math
+import os
+import shutil
+import subprocess
+import tempfile
+import threading
+import time
+import unittest
+
+import numpy as np
+
+import ahtsim
+
+CLI = os.environ["AHTSIM_CLI"]
+SOURCE = os.environ["AHTSIM_SOURCE_DIR"]
+STUDY = os.path.join(SOURCE, "examples", "studies", "d-combined-4.5mo.toml")
+
+# summary.json keys that depend on the wall clock (or the machine) rather than on the inputs.
+WALL_CLOCK_KEYS = {"wall_time_s"}
+
+
+def drop_wall_clock(value):
+    if isinstance(value, dict):
+        return {k: drop_wall_clock(v) for k, v in value.items() if k not in WALL_CLOCK_KEYS}
+    if isinstance(value, list):
+        return [drop_wall_clock(v) for v in value]
+    return value
+
+
+def cli(*args, cwd=None):
+    return subprocess.run([CLI, *args], cwd=cwd, capture_output=True, text=True)
+
+
+class TempDirTest(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="ahtsim-python-test-")
+
+    def tearDown(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+
+class Models(TempDirTest):
+    def test_lists_the_shipped_models_as_the_cli(self):
+        names = [n for n, _ in ahtsim.list_models()]
+        printed = [line.split()[0] for line in cli("model", "list").stdout.splitlines() if line.strip()]
+        self.assertEqual(names, printed)
+        self.assertIn("infant-4.5mo", names)
+
+    def test_fields_get_set_and_save_round_trip(self):
+        m = ahtsim.Model("infant-4.5mo")
+        fields = m.fields()
+        self.assertIn("bodies.head.mass_kg", fields)
+        self.assertEqual(m.get("bodies.head.mass_kg"), fields["bodies.head.mass_kg"])
+        m.set("bodies.head.mass_kg", 2.5)
+        self.assertEqual(m["bodies.head.mass_kg"], 2.5)
+        path = m.save(os.path.join(self.dir, "m.toml"))
+        again = ahtsim.Model(path)
+        self.assertEqual(again.get("bodies.head.mass_kg"), 2.5)
+        # The saved file names the override as the source of the new value.
+        self.assertIn("override --set bodies.head.mass_kg=2.5", again.text())
+
+    def test_unknown_field_raises_the_cli_message(self):
+        with self.assertRaises(ahtsim.Error) as e:
+            ahtsim.Model("infant-4.5mo").set("no_such_parameter", 1.0)
+        r = cli("simulate", "--set", "no_such_parameter=1", "--out", os.path.join(self.dir, "x"))
+        self.assertEqual(r.returncode, 2)
+        self.assertEqual(r.stderr.strip().splitlines()[-1], "ahtsim: error: " + str(e.exception))
+
+
+class Simulate(TempDirTest):
+    ARGS = dict(model="infant-4.5mo", shake="linear", frequency=2.5, duration=2.0, set={"damping": 0.3})
+    CLI_ARGS = ["--model", "infant-4.5mo", "--shake", "linear", "--frequency", "2.5", "--duration", "2",
+                "--set", "damping=0.3"]
+
+    def test_summary_and_timeseries_equal_the_cli_to_the_last_bit(self):
+        out = os.path.join(self.dir, "cli")
+        r = cli("simulate", *self.CLI_ARGS, "--out", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(out, "summary.json")) as f:
+            expected = json.load(f)
+        run = ahtsim.simulate(**self.ARGS)
+        for key in ("peak_angular_velocity_rad_per_s", "peak_angular_acceleration_rad_per_s2",
+                    "peak_linear_acceleration_mps2", "max_contact_force_N", "peak_angular_velocity_time_s"):
+            self.assertEqual(run.summary[key], expected[key], key)  # exact: no tolerance
+        self.assertEqual(drop_wall_clock(run.summary), drop_wall_clock(expected))
+        # Every column of timeseries.csv, value for value (the CSV holds shortest round-trip numbers).
+        table = np.genfromtxt(os.path.join(out, "timeseries.csv"), delimiter=",", names=True, deletechars="")
+        with open(os.path.join(out, "timeseries.csv")) as f:
+            header = f.readline().strip().split(",")
+        self.assertTrue(np.array_equal(run.timeseries.time_s, table[table.dtype.names[0]]))
+        for k, cell in enumerate(header[1:], start=1):
+            name = cell.split(" [")[0]
+            self.assertTrue(np.array_equal(run.timeseries[name], table[table.dtype.names[k]]), name)
+            unit = cell[len(name) + 2:-1] if " [" in cell else ""
+            self.assertEqual(run.timeseries.units[name], unit, name)
+
+    def test_written_outputs_equal_the_cli_files(self):
+        out_cli, out_py = os.path.join(self.dir, "cli"), os.path.join(self.dir, "py")
+        self.assertEqual(cli("simulate", *self.CLI_ARGS, "--out", out_cli).returncode, 0)
+        ahtsim.simulate(**self.ARGS, out=out_py)
+        for name in ("timeseries.csv", "timeseries.sto"):
+            with open(os.path.join(out_cli, name)) as a, open(os.path.join(out_py, name)) as b:
+                self.assertEqual(a.read(), b.read(), name)
+
+    def test_a_model_object_runs_as_the_cli_with_set(self):
+        m = ahtsim.Model("infant-4.5mo").set("damping", 0.3)
+        run = ahtsim.simulate(m, "linear", frequency=2.5, duration=2.0)
+        self.assertEqual(drop_wall_clock(run.summary), drop_wall_clock(ahtsim.simulate(**self.ARGS).summary))
+
+    def test_pandas_frame_has_the_csv_header(self):
+        try:
+            import pandas  # noqa: F401
+        except ImportError:
+            self.skipTest("pandas is not installed")
+        run = ahtsim.simulate(duration=0.5)
+        df = run.timeseries.to_pandas()
+        self.assertEqual(len(df), len(run.timeseries))
+        self.assertEqual(df.index.name, "time [s]")
+        self.assertIn("head_angular_velocity_z [rad/s]", df.columns)
+
+    def test_bad_inputs_raise_the_cli_messages(self):
+        cases = [
+            (dict(model="no-such-model"), ["--model", "no-such-model"]),
+            (dict(set={"no_such_parameter": 1.0}), ["--set", "no_such_parameter=1"]),
+            (dict(base_csv=os.path.join(SOURCE, "examples", "base-motion-sway.csv"), duration=100.0),
+             ["--base-csv", os.path.join(SOURCE, "examples", "base-motion-sway.csv"), "--duration", "100"]),
+        ]
+        for kwargs, args in cases:
+            with self.subTest(args=args):
+                with self.assertRaises(ahtsim.Error) as e:
+                    ahtsim.simulate(**kwargs)
+                r = cli("simulate", *args, "--out", os.path.join(self.dir, "never"))
+                self.assertEqual(r.returncode, 2, r.stderr)
+                self.assertEqual(r.stderr.strip().splitlines()[-1], "ahtsim: error: " + str(e.exception))
+                self.assertFalse(os.path.exists(os.path.join(self.dir, "never")))
+
+    def test_the_gil_is_released_during_a_run(self):
+        # The main thread sleeps in 1 ms naps while another thread runs a simulation: each nap
+        # needs the GIL back to count, so with the GIL held for the whole run it would count at
+        # most once or twice; released, it counts throughout (a Simbody run of seconds).
+        state = {"in_call": False, "done": False}
+
+        def work():
+            state["in_call"] = True
+            ahtsim._ahtsim.simulate("infant-4.5mo", "adult-male-50th", "arc", None, None, None, [], 1.0, 1e-6, "cpodes",
+                                    1e-3, "", "", None, 10.0, "none", False, "", "", "simbody", 1000000, 3600.0, 1.0,
+                                    False)
+            state["in_call"] = False
+            state["done"] = True
+
+        t = threading.Thread(target=work)
+        t.start()
+        while not state["in_call"] and not state["done"]:
+            time.sleep(0.0005)
+        naps = 0
+        while state["in_call"]:
+            time.sleep(0.001)
+            naps += 1
+        t.join()
+        self.assertGreater(naps, 20)
+
+    def test_thresholds_equal_the_cli_json(self):
+        for py_args, cli_args in ((dict(), []), (dict(age="newborn"), ["--age", "newborn"]),
+                                  (dict(brain_mass=0.7), ["--brain-mass", "0.7"])):
+            expected = json.loads(cli("thresholds", "--json", *cli_args).stdout)
+            got = ahtsim.thresholds(**py_args)
+            self.assertEqual(got["thresholds"], expected["thresholds"])
+            self.assertEqual(got["caveat"], expected["caveat"])
+        with self.assertRaises(ahtsim.Error) as e:
+            ahtsim.thresholds(age="adult")
+        self.assertEqual(cli("thresholds", "--age", "adult").stderr.strip(), "ahtsim: error: " + str(e.exception))
+
+
+class Studies(TempDirTest):
+    def test_a_small_study_stores_the_cli_rows_to_the_last_bit(self):
+        a, b = os.path.join(self.dir, "cli.sqlite"), os.path.join(self.dir, "py.sqlite")
+        r = cli("study", "run", STUDY, "--trials", "24", "--threads", "2", "--store", a)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        store = ahtsim.run_study(STUDY, trials=24, threads=1, store=b)
+        self.assertEqual(store.last_run["trials_run"], 24)
+        self.assertEqual(store.meta["results_digest"], ahtsim.open_store(a).meta["results_digest"])
+        csv_cli = os.path.join(self.dir, "cli.csv")
+        self.assertEqual(cli("study", "export", a, "--out", csv_cli).returncode, 0)
+        with open(csv_cli) as f:
+            self.assertEqual(store.trials_csv(), f.read())
+        trials = store.trials()
+        self.assertEqual(list(trials["trial"]), list(range(24)))
+        # The summary's values are the stored trials' (ok ones), and its text is the CLI's.
+        s = store.summary()
+        ok = trials["status"] == "ok"
+        self.assertTrue(np.array_equal(np.sort(s["all"]["values"]["peak_angular_velocity_rad_per_s"]),
+                                       np.sort(trials["peak_angular_velocity_rad_per_s"][ok])))
+        self.assertEqual(s["text"], cli("study", "summary", b).stdout)
+        # Resuming runs nothing; growing runs only the new trials.
+        self.assertEqual(ahtsim.run_study(STUDY, trials=24, threads=1, store=b).last_run["trials_run"], 0)
+        self.assertEqual(ahtsim.run_study(STUDY, trials=30, threads=2, store=b).last_run["trials_run"], 6)
+
+    def test_a_missing_store_raises_naming_it(self):
+        with self.assertRaises(ahtsim.Error) as e:
+            ahtsim.open_store(os.path.join(self.dir, "none.sqlite"))
+        self.assertIn("none.sqlite", str(e.exception))
+
+
+if __name__ == "__main__":
+    unittest.main()
