@@ -3,7 +3,8 @@
 # PYTHONPATH=build/python imports it from the build tree. setup.py builds the same target for
 # `pip install --no-build-isolation .`.
 set(AHTSIM_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/ahtsim)
-pybind11_add_module(_ahtsim src/module.cpp)
+# NO_EXTRAS: no LTO (the layers it links are not LTO objects) and no stripping.
+pybind11_add_module(_ahtsim NO_EXTRAS src/module.cpp)
 target_link_libraries(_ahtsim PRIVATE ahtsim_lib fmt::fmt)
 add_dependencies(_ahtsim ahtsim_layer_check)
 set_target_properties(_ahtsim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${AHTSIM_PYTHON_PACKAGE_DIR})
