@@ -27,7 +27,9 @@ try:
             sys.exit(f"{args[0]}: wrote no {figure}")
     notebook_out = os.path.join(tmp, "notebook")
     os.makedirs(notebook_out)
+    # The notebook keeps its figures inline (the kernel's own backend), so no MPLBACKEND there.
     nb_env = dict(env, AHTSIM_EXAMPLE_OUT=notebook_out, AHTSIM_EXAMPLE_TRIALS="60")
+    nb_env.pop("MPLBACKEND")
     print("== jupyter nbconvert --execute tour.ipynb", flush=True)
     subprocess.run([sys.executable, "-m", "nbconvert", "--to", "notebook", "--execute", "--output-dir", notebook_out,
                     "--ExecutePreprocessor.timeout=600", os.path.join(examples, "tour.ipynb")],
@@ -35,6 +37,10 @@ try:
     for f in ("tour.ipynb", "reference-shakes.png", "cdfs.png"):
         if not os.path.isfile(os.path.join(notebook_out, f)):
             sys.exit(f"tour.ipynb: wrote no {f}")
+    with open(os.path.join(notebook_out, "tour.ipynb"), encoding="utf-8") as f:
+        executed = f.read()
+    if executed.count('"image/png"') < 2:
+        sys.exit("tour.ipynb: the executed notebook holds fewer than two inline figures")
     print("examples and notebook ran; outputs in", tmp)
 finally:
     if os.environ.get("AHTSIM_KEEP_EXAMPLE_OUTPUTS") != "1":
