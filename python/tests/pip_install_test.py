@@ -18,7 +18,8 @@ try:
     venv = os.path.join(tmp, "venv")
     subprocess.check_call(["/usr/bin/python3", "-m", "venv", "--system-site-packages", venv])
     py = os.path.join(venv, "bin", "python")
-    env = dict(os.environ, AHTSIM_BUILD_DIR=build, PIP_NO_INDEX="1", PIP_DISABLE_PIP_VERSION_CHECK="1")
+    env = dict(os.environ, AHTSIM_BUILD_DIR=build, PIP_NO_INDEX="1", PIP_DISABLE_PIP_VERSION_CHECK="1",
+               PIP_NO_CACHE_DIR="1")
     env.pop("PYTHONPATH", None)
     subprocess.check_call([py, "-m", "pip", "install", "--no-build-isolation", "--no-index", source], env=env, cwd=tmp)
     check = ("import ahtsim, os, sys; "
