@@ -30,6 +30,7 @@ __version__: str = _ahtsim.__version__
 __all__ = [
     "Error", "Model", "TimeSeries", "SimulationResult", "StudyStore", "list_models", "simulate", "thresholds",
     "classify", "run_study", "open_store", "identify", "sensitivity", "imu_analyze", "ik", "id",
+    "anatomy_build", "anatomy_register",
 ]
 
 
@@ -431,3 +432,21 @@ def id(setup: Union[str, os.PathLike], *, coordinates: Optional[str] = None, out
     report as a dict, "written": the files written}."""
     r = _ahtsim.id(os.fspath(setup), coordinates, out, _finite("--cutoff", cutoff), report)
     return {"report": json.loads(r["report_json"]), "written": list(r["written"])}
+
+
+# ---------------------------------------------------------------- anatomy (`ahtsim anatomy build|register`)
+
+def anatomy_build(file: Union[str, os.PathLike], out: Union[str, os.PathLike]) -> Model:
+    """Builds a model file from bone meshes and landmarks (``ahtsim anatomy build FILE --out OUT``,
+    SPEC §10), written atomically; returns the written model loaded."""
+    _ahtsim.anatomy_build(os.fspath(file), os.fspath(out))
+    return Model(out)
+
+
+def anatomy_register(moving: Union[str, os.PathLike], fixed: Union[str, os.PathLike], *, method: str = "point",
+                     scale: float = 1.0, init_centroids: bool = False) -> Dict[str, Any]:
+    """Rigid registration of one bone mesh onto another (``ahtsim anatomy register``): method
+    "point" or "plane" (ICP) or "kabsch" (same vertex order); scale converts the meshes' unit to
+    m. Returns the ``--json`` report as a dict (transform, RMS distances in m, converged, ...)."""
+    return json.loads(_ahtsim.anatomy_register(os.fspath(moving), os.fspath(fixed), method, _finite("--scale", scale),
+                                               bool(init_centroids)))

@@ -15,10 +15,14 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "ahtsim/anatomy/registration.h"
 #include "ahtsim/error.h"
 #include "ahtsim/identify/sensitivity.h"
 #include "ahtsim/injury/thresholds.h"
+#include "ahtsim/io/anatomy_build_file.h"
+#include "ahtsim/io/anatomy_json.h"
 #include "ahtsim/io/atomic_file.h"
+#include "ahtsim/io/mesh_file.h"
 #include "ahtsim/io/embedded_files.h"
 #include "ahtsim/io/identification_file.h"
 #include "ahtsim/io/identification_result_file.h"
@@ -445,6 +449,38 @@ py::dict id_tool(const std::string& setup, std::optional<std::string> coordinate
   return py::dict(py::arg("report_json") = json, py::arg("written") = written);
 }
 
+// ---- anatomy (`ahtsim anatomy build|register`) ----
+
+std::string anatomy_build(const std::string& file, const std::string& out) {
+  io::AnatomyBuildResult r;
+  {
+    py::gil_scoped_release release;
+    r = io::build_model_from_file(file);
+    io::write_model_file(r.model, out);
+  }
+  return r.model.name;
+}
+
+std::string anatomy_register(const std::string& moving_path, const std::string& fixed_path, const std::string& method,
+                             double scale, bool init_centroids) {
+  if (method != "point" && method != "plane" && method != "kabsch")
+    throw Error("--method " + method + ": expected point, plane or kabsch");
+  py::gil_scoped_release release;
+  const anatomy::TriangleMesh moving = io::read_mesh(moving_path, scale);
+  const anatomy::TriangleMesh fixed = io::read_mesh(fixed_path, scale);
+  anatomy::RegistrationResult r;
+  if (method == "kabsch") {
+    r = anatomy::register_known_correspondences(moving.vertices_m, fixed.vertices_m);
+  } else {
+    anatomy::IcpOptions icp;
+    icp.metric = method == "plane" ? anatomy::IcpMetric::kPointToPlane : anatomy::IcpMetric::kPointToPoint;
+    if (init_centroids)
+      icp.initial_guess = Eigen::Translation3d(fixed.vertices_m.rowwise().mean() - moving.vertices_m.rowwise().mean()) * icp.initial_guess;
+    r = anatomy::register_icp(moving, fixed, icp);
+  }
+  return io::registration_json(r, moving.source, fixed.source).dump(2);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_ahtsim, m) {
@@ -496,5 +532,7 @@ PYBIND11_MODULE(_ahtsim, m) {
   m.def("imu_analyze", &imu_analyze);
   m.def("ik", &ik_tool);
   m.def("id", &id_tool);
+  m.def("anatomy_build", &anatomy_build);
+  m.def("anatomy_register", &anatomy_register);
   m.def("hardware_threads", [] { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); });
 }

@@ -209,5 +209,29 @@ class Studies(TempDirTest):
         self.assertIn("none.sqlite", str(e.exception))
 
 
+class Anatomy(TempDirTest):
+    GEOMETRY = os.path.join(SOURCE, "..", "shared", "data", "opensim-models", "Geometry")
+
+    def test_register_reports_the_cli_json(self):
+        a, b = os.path.join(self.GEOMETRY, "cerv3.vtp"), os.path.join(self.GEOMETRY, "cerv3sm.vtp")
+        if not os.path.exists(a):
+            self.skipTest("../shared/data is not there")
+        out = os.path.join(self.dir, "reg.json")
+        r = cli("anatomy", "register", a, b, "--method", "plane", "--out-json", out)
+        self.assertIn(r.returncode, (0, 1), r.stderr)
+        with open(out) as f:
+            self.assertEqual(ahtsim.anatomy_register(a, b, method="plane"), json.load(f))
+
+    def test_build_writes_the_cli_model_file(self):
+        spec = os.path.join(SOURCE, "examples", "anatomy", "adult-C3-C7.toml")
+        a, b = os.path.join(self.dir, "cli.toml"), os.path.join(self.dir, "py.toml")
+        r = cli("anatomy", "build", spec, "--out", a)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        model = ahtsim.anatomy_build(spec, b)
+        with open(a) as fa, open(b) as fb:
+            self.assertEqual(fa.read(), fb.read())
+        self.assertEqual(model.fields(), ahtsim.Model(a).fields())
+
+
 if __name__ == "__main__":
     unittest.main()
