@@ -209,6 +209,30 @@ class Studies(TempDirTest):
         self.assertIn("none.sqlite", str(e.exception))
 
 
+class Tools(TempDirTest):
+    def test_imu_analysis_equals_the_cli_json(self):
+        setup = os.path.join(SOURCE, "examples", "imu", "lamb1-shake.toml")
+        a, b = os.path.join(self.dir, "cli"), os.path.join(self.dir, "py")
+        r = cli("imu", "analyze", setup, "--out", a)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        got = ahtsim.imu_analyze(setup, out=b)
+        with open(os.path.join(a, "imu-analysis.json")) as f:
+            self.assertEqual(got["result"], json.load(f))
+        self.assertEqual(r.stdout.split("wrote")[0], got["text"])
+
+    def test_inverse_kinematics_writes_the_cli_motion(self):
+        setup = os.path.join(SOURCE, "..", "shared", "data", "opensim-models", "arm26_Setup_InverseKinematics.xml")
+        if not os.path.exists(setup):
+            self.skipTest("../shared/data is not there")
+        a, b = os.path.join(self.dir, "cli.mot"), os.path.join(self.dir, "py.mot")
+        r = cli("ik", setup, "--out", a)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        got = ahtsim.ik(setup, out=b)
+        self.assertIn(b, got["written"])
+        with open(a) as fa, open(b) as fb:
+            self.assertEqual(fa.read(), fb.read())
+
+
 class Anatomy(TempDirTest):
     GEOMETRY = os.path.join(SOURCE, "..", "shared", "data", "opensim-models", "Geometry")
 
