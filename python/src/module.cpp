@@ -232,6 +232,8 @@ py::dict study_run(const std::string& file, const std::string& store_arg, long t
     s.solver.max_wall_time_s = max_wall_time_s;
     s.solver.validate();
     study::PreparedStudy p = io::prepare_study(s);
+    if (p.study.rare_event || p.study.sobol)
+      throw Error(file + ": a rare-event or [sobol] study is run by `ahtsim study run`; the Python package runs sampled studies only");
     store_path = store_arg.empty() ? default_store(file) : store_arg;
     std::filesystem::create_directories(std::filesystem::absolute(store_path).parent_path());
     study::RunOptions ro;
