@@ -23,14 +23,16 @@ install_missing "${packages[@]}"
 
 # -O1: the usual sanitizer trade-off between build and run time. No -DNDEBUG (SPEC §13):
 # build type None adds no flags of its own. fuzzer-no-link: coverage instrumentation for the
-# harnesses of fuzz/, harmless in the other programs.
+# harnesses of fuzz/, harmless in the other programs. No Python module: an ASan-instrumented
+# extension cannot be loaded into Debian's uninstrumented interpreter without preloading the
+# runtime, so the package's tests (label python) run only in the normal build.
 san="-fsanitize=address,undefined -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -gline-tables-only"
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   "${launcher[@]}" "-DCMAKE_C_FLAGS=-O1 $san" "-DCMAKE_CXX_FLAGS=-O1 $san" \
   -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined \
-  -DAHTSIM_BUILD_BENCH=OFF -DAHTSIM_BUILD_FUZZ=ON > build-asan.log 2>&1 || { cat build-asan.log; exit 1; }
+  -DAHTSIM_BUILD_BENCH=OFF -DAHTSIM_BUILD_FUZZ=ON -DAHTSIM_BUILD_PYTHON=OFF > build-asan.log 2>&1 || { cat build-asan.log; exit 1; }
 cmake --build build-asan -j"$(nproc)" >> build-asan.log 2>&1 || { tail -60 build-asan.log; exit 1; }
 echo "ahtsim: built in ./build-asan with ASan+UBSan (log: build-asan.log)"
 
