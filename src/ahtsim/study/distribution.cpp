@@ -51,6 +51,16 @@ LogNormalParameters lognormal_parameters(double mean, double sd) {
   return {std::log(mean) - 0.5 * s2, std::sqrt(s2)};
 }
 
+bool is_random(const Distribution& d) {
+  switch (d.kind) {
+    case DistributionKind::kNormal:
+    case DistributionKind::kLogNormal: return d.sd > 0;
+    case DistributionKind::kUniform: return d.upper > d.lower;
+    case DistributionKind::kDeterministic: return false;
+  }
+  return false;
+}
+
 double sample(const Distribution& d, double u) {
   switch (d.kind) {
     case DistributionKind::kNormal:

@@ -25,6 +25,10 @@ std::string to_string(DistributionKind kind);
 /// "normal", "lognormal", "uniform", "deterministic"; throws for anything else.
 DistributionKind distribution_kind_from_string(const std::string& text, const std::string& what);
 
+/// Whether `d` spreads its values (not deterministic, not of zero width): the variables an
+/// OpenTURNS algorithm samples (study/rare_event.h, study/sobol_indices.h).
+bool is_random(const Distribution& d);
+
 /// The inverse CDF at u ∈ (0, 1).
 double sample(const Distribution& d, double u);
 

@@ -42,17 +42,6 @@ constexpr RareEventMethod kMethods[] = {RareEventMethod::kCrude,  RareEventMetho
                                         RareEventMethod::kSubset, RareEventMethod::kForm, RareEventMethod::kSorm,
                                         RareEventMethod::kImportance, RareEventMethod::kNais};
 
-/// A variable OpenTURNS samples: a spread distribution (not deterministic, not zero-width).
-bool is_random(const Distribution& d) {
-  switch (d.kind) {
-    case DistributionKind::kNormal:
-    case DistributionKind::kLogNormal: return d.sd > 0;
-    case DistributionKind::kUniform: return d.upper > d.lower;
-    case DistributionKind::kDeterministic: return false;
-  }
-  return false;
-}
-
 /// The value a non-random variable is held at.
 double fixed_value(const Distribution& d) { return d.kind == DistributionKind::kUniform ? d.lower : d.mean; }
 

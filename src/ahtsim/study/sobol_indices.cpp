@@ -20,16 +20,6 @@
 namespace ahtsim::study {
 namespace {
 
-bool is_random(const Distribution& d) {
-  switch (d.kind) {
-    case DistributionKind::kNormal:
-    case DistributionKind::kLogNormal: return d.sd > 0;
-    case DistributionKind::kUniform: return d.upper > d.lower;
-    case DistributionKind::kDeterministic: return false;
-  }
-  return false;
-}
-
 OT::Distribution marginal(const Distribution& d) {
   switch (d.kind) {
     case DistributionKind::kNormal: return OT::Normal(d.mean, d.sd);

@@ -15,52 +15,12 @@
 #include <fmt/format.h>
 
 #include "ahtsim/error.h"
+#include "ahtsim/study/sqlite_statement.h"
 #include "ahtsim/study/trial_codec.h"
 #include "ahtsim/version.h"
 
 namespace ahtsim::study {
 namespace {
-
-// A prepared statement that finalizes itself.
-class Statement {
- public:
-  Statement(sqlite3* db, const std::string& sql, const std::string& path) : db_(db), path_(path) {
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr) != SQLITE_OK)
-      throw Error(path + ": SQLite: " + sqlite3_errmsg(db) + " in: " + sql);
-  }
-  ~Statement() { sqlite3_finalize(s_); }
-  Statement& bind(int i, double v) { return check(sqlite3_bind_double(s_, i, v)); }
-  Statement& bind(int i, long v) { return check(sqlite3_bind_int64(s_, i, v)); }
-  Statement& bind(int i, const std::string& v) { return check(sqlite3_bind_text(s_, i, v.c_str(), -1, SQLITE_TRANSIENT)); }
-  bool step() {
-    const int rc = sqlite3_step(s_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc == SQLITE_DONE) return false;
-    throw Error(path_ + ": SQLite: " + sqlite3_errmsg(db_));
-  }
-  double real(int c) const { return sqlite3_column_double(s_, c); }
-  /// NaN for an empty (NULL) cell: a value the store's layout did not keep.
-  double real_or_nan(int c) const { return sqlite3_column_type(s_, c) == SQLITE_NULL ? std::nan("") : real(c); }
-  long integer(int c) const { return static_cast<long>(sqlite3_column_int64(s_, c)); }
-  std::string text(int c) const {
-    const unsigned char* t = sqlite3_column_text(s_, c);
-    return t ? reinterpret_cast<const char*>(t) : "";
-  }
-  int columns() const { return sqlite3_column_count(s_); }
-  /// A cell as exact text: doubles in their shortest round-trip form.
-  std::string exact(int c) const {
-    return sqlite3_column_type(s_, c) == SQLITE_FLOAT ? fmt::format("{}", real(c)) : text(c);
-  }
-
- private:
-  Statement& check(int rc) {
-    if (rc != SQLITE_OK) throw Error(path_ + ": SQLite bind: " + sqlite3_errmsg(db_));
-    return *this;
-  }
-  sqlite3* db_;
-  sqlite3_stmt* s_ = nullptr;
-  std::string path_;
-};
 
 // Store layouts: "ahtsim-store/1" named the peaks peak_alpha, peak_omega, … and did not
 // keep the times of the linear-acceleration and contact-force peaks; "ahtsim-store/2"
@@ -187,15 +147,6 @@ void release_claim(const std::string& store_path, int fd) {
   if (fd < 0) return;
   ::unlink(claim_path(store_path).c_str());
   ::close(fd);
-}
-
-void exec_on(sqlite3* db, const std::string& path, const std::string& sql) {
-  char* err = nullptr;
-  if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
-    const std::string why = err ? err : "?";
-    sqlite3_free(err);
-    throw Error(path + ": SQLite: " + why);
-  }
 }
 
 std::set<std::string> table_columns(sqlite3* db, const std::string& path, const std::string& table) {

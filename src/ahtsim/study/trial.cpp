@@ -18,15 +18,6 @@
 namespace ahtsim::study {
 namespace {
 
-double* shake_field(shaker::ShakeSinusoids& s, const std::string& name) {
-  if (name == "shake.frequency_hz") return &s.frequency_hz;
-  if (name == "shake.amplitude_shoulder_rad") return &s.amplitude_rad[0];
-  if (name == "shake.amplitude_elbow_rad") return &s.amplitude_rad[1];
-  if (name == "shake.amplitude_wrist_rad") return &s.amplitude_rad[2];
-  if (name == "shake.phase_rad") return &s.phase_rad;
-  return nullptr;
-}
-
 constexpr const char* kJointNames[3] = {"shoulder", "elbow", "wrist"};
 
 int torque_joint(const std::string& name) {
@@ -142,6 +133,15 @@ PreparedStudy prepare_study(const Study& st, Model model, shaker::ShakerArm arm)
   // Studies keep peaks, not time series, unless the neck-load kinetics need the 1-kHz grid.
   p.protocol.output_step_s = st.kinetic_filter.neck_load ? 1e-3 : st.duration_s;
   return p;
+}
+
+double* shake_field(shaker::ShakeSinusoids& s, const std::string& name) {
+  if (name == "shake.frequency_hz") return &s.frequency_hz;
+  if (name == "shake.amplitude_shoulder_rad") return &s.amplitude_rad[0];
+  if (name == "shake.amplitude_elbow_rad") return &s.amplitude_rad[1];
+  if (name == "shake.amplitude_wrist_rad") return &s.amplitude_rad[2];
+  if (name == "shake.phase_rad") return &s.phase_rad;
+  return nullptr;
 }
 
 void apply_trial_sample(const PreparedStudy& p, long index, const std::vector<double>& inputs, Model& model,

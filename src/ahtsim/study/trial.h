@@ -64,6 +64,10 @@ struct TrialResult {
   bool within_strength = true;
 };
 
+/// The shake parameter a study or worst-case variable names ("shake.frequency_hz",
+/// "shake.amplitude_<joint>_rad", "shake.phase_rad"), or nullptr for any other name.
+double* shake_field(shaker::ShakeSinusoids& shake, const std::string& name);
+
 /// Applies trial `index`'s sampled `inputs` to `model`, `shake` and, for a torque-driven
 /// shaker, `drive` (copies of the study's); throws ahtsim::Error naming the trial for a sample
 /// the model rejects.

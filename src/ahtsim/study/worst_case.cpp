@@ -20,15 +20,6 @@ namespace {
 constexpr const char* kShakeVariables[] = {"shake.frequency_hz", "shake.amplitude_shoulder_rad", "shake.amplitude_elbow_rad",
                                            "shake.amplitude_wrist_rad", "shake.phase_rad"};
 
-double* shake_field(shaker::ShakeSinusoids& s, const std::string& name) {
-  if (name == "shake.frequency_hz") return &s.frequency_hz;
-  if (name == "shake.amplitude_shoulder_rad") return &s.amplitude_rad[0];
-  if (name == "shake.amplitude_elbow_rad") return &s.amplitude_rad[1];
-  if (name == "shake.amplitude_wrist_rad") return &s.amplitude_rad[2];
-  if (name == "shake.phase_rad") return &s.phase_rad;
-  return nullptr;
-}
-
 // (b)'s profile before x: one harmonic per joint at the shared frequency, zero amplitude.
 struct TorqueHarmonics {
   double frequency_hz = 2.0;

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "ahtsim/error.h"
+#include "ahtsim/study/sqlite_statement.h"
 #include "ahtsim/study/trial.h"
 #include "ahtsim/version.h"
 
@@ -16,47 +17,6 @@ namespace ahtsim::study {
 namespace {
 
 constexpr const char* kFormat = "ahtsim-worst-case-store/1";
-
-class Stmt {
- public:
-  Stmt(sqlite3* db, const std::string& sql, const std::string& path) : db_(db), path_(path) {
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr) != SQLITE_OK)
-      throw Error(path + ": SQLite: " + sqlite3_errmsg(db) + " in: " + sql);
-  }
-  ~Stmt() { sqlite3_finalize(s_); }
-  void bind(int i, double v) { check(sqlite3_bind_double(s_, i, v)); }
-  void bind(int i, long v) { check(sqlite3_bind_int64(s_, i, v)); }
-  void bind(int i, const std::string& v) { check(sqlite3_bind_text(s_, i, v.c_str(), -1, SQLITE_TRANSIENT)); }
-  bool step() {
-    const int rc = sqlite3_step(s_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc == SQLITE_DONE) return false;
-    throw Error(path_ + ": SQLite: " + sqlite3_errmsg(db_));
-  }
-  double real(int c) const { return sqlite3_column_double(s_, c); }
-  long integer(int c) const { return static_cast<long>(sqlite3_column_int64(s_, c)); }
-  std::string text(int c) const {
-    const unsigned char* t = sqlite3_column_text(s_, c);
-    return t ? reinterpret_cast<const char*>(t) : "";
-  }
-
- private:
-  void check(int rc) {
-    if (rc != SQLITE_OK) throw Error(path_ + ": SQLite bind: " + sqlite3_errmsg(db_));
-  }
-  sqlite3* db_;
-  sqlite3_stmt* s_ = nullptr;
-  std::string path_;
-};
-
-void exec(sqlite3* db, const std::string& path, const std::string& sql) {
-  char* err = nullptr;
-  if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
-    const std::string why = err ? err : "?";
-    sqlite3_free(err);
-    throw Error(path + ": SQLite: " + why);
-  }
-}
 
 // The evaluation columns after key, x, ok, reason, in WorstCaseEvaluation order.
 std::vector<std::string> value_columns() {
@@ -106,30 +66,30 @@ WorstCaseStore::WorstCaseStore(const std::string& path, const std::string& ident
     sqlite3_busy_timeout(db_, 10000);
     std::string cols;
     for (const auto& c : value_columns()) cols += ", " + c + " REAL";
-    exec(db_, path, "CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
+    exec_on(db_, path, "CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
                     "CREATE TABLE IF NOT EXISTS evaluations(key TEXT PRIMARY KEY, x TEXT NOT NULL, ok INTEGER NOT NULL, "
                     "reason TEXT NOT NULL" + cols + ", steps INTEGER);");
     std::string format, stored_identity;
     {
-      Stmt s(db_, "SELECT key, value FROM meta", path);
+      Statement s(db_, "SELECT key, value FROM meta", path);
       while (s.step()) {
         if (s.text(0) == "format") format = s.text(1);
         if (s.text(0) == "identity") stored_identity = s.text(1);
       }
     }
     if (format.empty()) {
-      exec(db_, path, "BEGIN");
+      exec_on(db_, path, "BEGIN");
       const std::time_t now = std::time(nullptr);
       char when[32];
       std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
       for (const auto& [k, v] : std::vector<std::pair<std::string, std::string>>{
                {"format", kFormat}, {"identity", identity}, {"ahtsim_version", kVersion}, {"created", when}}) {
-        Stmt s(db_, "INSERT INTO meta(key, value) VALUES(?, ?)", path);
+        Statement s(db_, "INSERT INTO meta(key, value) VALUES(?, ?)", path);
         s.bind(1, k);
         s.bind(2, v);
         s.step();
       }
-      exec(db_, path, "COMMIT");
+      exec_on(db_, path, "COMMIT");
     } else if (format != kFormat) {
       throw Error(path + ": format \"" + format + "\" is not a worst-case store (" + kFormat + ")");
     } else if (stored_identity != identity) {
@@ -148,7 +108,7 @@ std::optional<WorstCaseEvaluation> WorstCaseStore::find(const std::vector<double
   std::lock_guard<std::mutex> lock(mutex_);
   std::string cols;
   for (const auto& c : value_columns()) cols += ", " + c;
-  Stmt s(db_, "SELECT ok, reason" + cols + ", steps FROM evaluations WHERE key = ?", path_);
+  Statement s(db_, "SELECT ok, reason" + cols + ", steps FROM evaluations WHERE key = ?", path_);
   s.bind(1, key(x));
   if (!s.step()) return std::nullopt;
   WorstCaseEvaluation e;
@@ -165,7 +125,7 @@ void WorstCaseStore::put(const std::vector<double>& x, const WorstCaseEvaluation
   const auto names = value_columns();
   std::string cols, marks;
   for (const auto& c : names) cols += ", " + c, marks += ", ?";
-  Stmt s(db_, "INSERT OR REPLACE INTO evaluations(key, x, ok, reason" + cols + ", steps) VALUES(?, ?, ?, ?" + marks + ", ?)", path_);
+  Statement s(db_, "INSERT OR REPLACE INTO evaluations(key, x, ok, reason" + cols + ", steps) VALUES(?, ?, ?, ?" + marks + ", ?)", path_);
   s.bind(1, key(x));
   s.bind(2, x_text(x));
   s.bind(3, static_cast<long>(e.ok));
@@ -179,7 +139,7 @@ void WorstCaseStore::put(const std::vector<double>& x, const WorstCaseEvaluation
 
 long WorstCaseStore::size() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  Stmt s(db_, "SELECT COUNT(*) FROM evaluations", path_);
+  Statement s(db_, "SELECT COUNT(*) FROM evaluations", path_);
   s.step();
   return s.integer(0);
 }
