@@ -4,6 +4,7 @@
 // shipped models and OpenSim's examples, which they must all admit.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "ahtsim/engine/engine.h"
@@ -76,6 +77,7 @@ TEST(ModelBounds, EveryShippedModelIsWithinTheBounds) {
 
 TEST(ModelBounds, AnOsimContactStiffnessOf1e300IsRefusedAtReading) {
   const std::string path = std::string(AHTSIM_SHARED_DATA_DIR) + "/opensim-models/bouncing_block.osim";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent (../shared/data not checked out)";
   const std::string text = replaced(io::read_text_file(path), "<stiffness>100000000</stiffness>", "<stiffness>1e300</stiffness>");
   expect_all(refusal([&] { io::parse_osim(text, "block.osim"); }), {"block.osim", "stiffness_Pa", "1e+300", "at most"});
 }
@@ -107,6 +109,7 @@ TEST(ModelNames, ACoordinateNameWithANewlineIsRefused) {
 
 TEST(ModelNames, AnOsimNameWithACommaIsRefused) {
   const std::string path = std::string(AHTSIM_SHARED_DATA_DIR) + "/opensim-models/double_pendulum.osim";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent (../shared/data not checked out)";
   const std::string text = replaced(io::read_text_file(path), "<Coordinate name=\"q1\">", "<Coordinate name=\"q,1\">");
   expect_all(refusal([&] { io::parse_osim(text, "pendulum.osim"); }), {"pendulum.osim", "\"q,1\"", "comma"});
 }

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -55,6 +56,10 @@ TEST(ModelSchema, EveryLawTypeHasItsTable) {
   EXPECT_EQ(schema::required_for_law("linear"), "is required for a linear law");
 }
 
+const std::string kBouncingBlock = std::string(AHTSIM_SHARED_DATA_DIR) + "/opensim-models/bouncing_block.osim";
+#define SKIP_WITHOUT_BOUNCING_BLOCK() \
+  if (!std::filesystem::exists(kBouncingBlock)) GTEST_SKIP() << kBouncingBlock << " is absent (../shared/data not checked out)"
+
 Model bouncing_block() {
   std::ostringstream warnings;
   io::ModelLoadOptions o;
@@ -63,6 +68,7 @@ Model bouncing_block() {
 }
 
 TEST(ModelSchema, LimitForcesAndBushingsHaveFieldPathsThatSetAddresses) {
+  SKIP_WITHOUT_BOUNCING_BLOCK();
   Model m = bouncing_block();
   ASSERT_EQ(m.limit_forces.size(), 1u);
   ASSERT_EQ(m.bushings.size(), 1u);
@@ -81,6 +87,7 @@ TEST(ModelSchema, LimitForcesAndBushingsHaveFieldPathsThatSetAddresses) {
 }
 
 TEST(ModelSchema, LimitForcesAreValidatedUnderTheirFieldPaths) {
+  SKIP_WITHOUT_BOUNCING_BLOCK();
   Model m = bouncing_block();
   const std::string path = "limit_forces." + m.limit_forces[0].name + ".upper_stiffness";
   set_value(m, path, -1.0);
@@ -104,6 +111,7 @@ TEST(ModelSchema, LimitForcesAreValidatedUnderTheirFieldPaths) {
 // Field positions are what a study stores: the new sections come after every field the
 // walk had before, so a model's earlier fields keep their positions.
 TEST(ModelSchema, ImportOnlySectionsComeLastInTheWalk) {
+  SKIP_WITHOUT_BOUNCING_BLOCK();
   const Model full = bouncing_block();
   Model without = full;
   without.limit_forces.clear();
