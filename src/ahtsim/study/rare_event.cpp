@@ -33,6 +33,7 @@
 #include <openturns/Uniform.hxx>
 
 #include "ahtsim/error.h"
+#include "ahtsim/study/openturns_marginal.h"
 #include "ahtsim/study/statistics.h"
 
 namespace ahtsim::study {
@@ -44,16 +45,6 @@ constexpr RareEventMethod kMethods[] = {RareEventMethod::kCrude,  RareEventMetho
 
 /// The value a non-random variable is held at.
 double fixed_value(const Distribution& d) { return d.kind == DistributionKind::kUniform ? d.lower : d.mean; }
-
-OT::Distribution marginal(const Distribution& d) {
-  switch (d.kind) {
-    case DistributionKind::kNormal: return OT::Normal(d.mean, d.sd);
-    case DistributionKind::kLogNormal: return OT::LogNormalMuSigma(d.mean, d.sd).getDistribution();  // SPEC §8 convention
-    case DistributionKind::kUniform: return OT::Uniform(d.lower, d.upper);
-    case DistributionKind::kDeterministic: break;
-  }
-  throw Error("rare-event estimate: a deterministic variable has no marginal distribution");
-}
 
 /// Standard deviation of a marginal (the scale of its finite-difference step).
 double spread(const Distribution& d) {
@@ -148,7 +139,7 @@ RareEventResult estimate_probability(const std::vector<Distribution>& variables,
     full[i] = fixed_value(variables[i]);
     if (!is_random(variables[i])) continue;
     random.push_back(i);
-    marginals.add(marginal(variables[i]));
+    marginals.add(openturns_marginal(variables[i], "rare-event estimate"));
     step.add(o.gradient_step_sd * spread(variables[i]));
   }
   if (random.empty()) throw Error("rare-event estimate: no variable is random");

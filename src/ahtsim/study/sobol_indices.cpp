@@ -16,19 +16,10 @@
 #include <openturns/Uniform.hxx>
 
 #include "ahtsim/error.h"
+#include "ahtsim/study/openturns_marginal.h"
 
 namespace ahtsim::study {
 namespace {
-
-OT::Distribution marginal(const Distribution& d) {
-  switch (d.kind) {
-    case DistributionKind::kNormal: return OT::Normal(d.mean, d.sd);
-    case DistributionKind::kLogNormal: return OT::LogNormalMuSigma(d.mean, d.sd).getDistribution();  // SPEC §8 convention
-    case DistributionKind::kUniform: return OT::Uniform(d.lower, d.upper);
-    case DistributionKind::kDeterministic: break;
-  }
-  throw Error("Sobol' indices: a deterministic variable has no marginal distribution");
-}
 
 template <class Algorithm>
 void estimate(const OT::Sample& x, const OT::Sample& y, OT::UnsignedInteger n, const SobolOptions& o,
@@ -74,7 +65,7 @@ SobolResult sobol_indices(const std::vector<Distribution>& variables, const Batc
     full[i] = variables[i].kind == DistributionKind::kUniform ? variables[i].lower : variables[i].mean;
     if (!is_random(variables[i])) continue;
     random.push_back(i);
-    marginals.add(marginal(variables[i]));
+    marginals.add(openturns_marginal(variables[i], "Sobol' indices"));
   }
   if (random.size() < 2) throw Error("Sobol' indices: fewer than two random variables");
   SobolResult r;
