@@ -1,5 +1,5 @@
 #pragma once
-// The animated sagittal skeleton (issue 17 "see the shake"): a run's recorded motion drawn on
+// The animated sagittal skeleton, so a reader sees the shake itself: a run's recorded motion drawn on
 // canvases — the torso, each vertebra and the head as segments between their joints, the
 // contact spheres (filled while they carry force), the contact-force vector on the head, and
 // the shaker's arm (shoulder–elbow–wrist–grip) where the run has one — beside the head's
