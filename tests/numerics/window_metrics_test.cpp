@@ -1,7 +1,8 @@
 // Sliding-window criteria (numerics/window_metrics.h, SPEC §14.2) against closed forms of
 // HIC for a constant, a half-sine and a triangular pulse, against a brute-force O(n²)
-// evaluation of the same candidate windows on random irregular series, and at the window
-// length's edge cases.
+// evaluation of the same candidate windows (the definition) on random irregular series and
+// on adversarial ones for the bounds that skip candidates, and at the window length's edge
+// cases.
 #include "ahtsim/numerics/window_metrics.h"
 
 #include <gtest/gtest.h>
@@ -19,7 +20,17 @@ namespace {
 
 struct Series {
   std::vector<double> t, x;
+  std::vector<double> cumulative;  ///< ∫ from the first sample to each sample (with_integrals)
 };
+
+// Fills s.cumulative by the trapezoid rule, segment by segment (a repeated time is a segment
+// of zero width: a jump).
+Series with_integrals(Series s) {
+  s.cumulative.assign(s.t.size(), 0.0);
+  for (size_t k = 1; k < s.t.size(); ++k)
+    s.cumulative[k] = s.cumulative[k - 1] + 0.5 * (s.x[k - 1] + s.x[k]) * (s.t[k] - s.t[k - 1]);
+  return s;
+}
 
 // Samples of f on [t0, t1] with steps drawn uniformly in [h/2, 3h/2] (an adaptive
 // integrator's irregular steps), both ends included.
@@ -29,7 +40,7 @@ Series sample(const std::function<double(double)>& f, double t0, double t1, doub
   Series s;
   for (double t = t0; t < t1; t += step(rng)) s.t.push_back(t), s.x.push_back(f(t));
   s.t.push_back(t1), s.x.push_back(f(t1));
-  return s;
+  return with_integrals(s);
 }
 
 WindowMaximum online_power(const Series& s, double w, double p = 2.5, double scale = 1.0) {
@@ -73,12 +84,12 @@ double interpolant(const Series& s, double t) {
   return h > 0 ? s.x[k - 1] + (s.x[k] - s.x[k - 1]) * (t - s.t[k - 1]) / h : s.x[k];
 }
 double integral(const Series& s, double t) {
-  double sum = 0;
-  for (size_t k = 1; k < s.t.size() && s.t[k - 1] < t; ++k) {
-    const double b = std::min(t, s.t[k]);
-    sum += 0.5 * (s.x[k - 1] + interpolant(s, b)) * (b - s.t[k - 1]);
-  }
-  return sum;
+  if (!(t > s.t.front())) return 0.0;
+  const size_t k = std::upper_bound(s.t.begin(), s.t.end(), t) - s.t.begin() - 1;  // t_k ≤ t
+  if (k + 1 == s.t.size()) return s.cumulative[k];
+  const double tau = t - s.t[k];
+  const double x = s.x[k] + (s.x[k + 1] - s.x[k]) * tau / (s.t[k + 1] - s.t[k]);
+  return s.cumulative[k] + 0.5 * (s.x[k] + x) * tau;
 }
 
 double hic_of(const Series& s, double t1, double t2) {
@@ -159,6 +170,51 @@ TEST(SlidingWindowPowerMaximum, EqualsBruteForceOnRandomIrregularSeries) {
   }
 }
 
+// Series that stress the bounds that skip candidates (window_metrics.h): isolated spikes on
+// a zero background, plateaus at equal levels (many windows tie), stretches of exact zeros,
+// a rising ramp (each new sample a new window maximum), and a descending staircase; steps
+// irregular, some times repeated (jumps).
+std::vector<Series> adversarial_series(double lo, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Series> all;
+  auto series = [&](const std::function<double(double)>& f, double h) {
+    Series s = sample(f, 0.0, 0.2, h, static_cast<unsigned>(rng()));
+    for (size_t i = 1; i + 1 < s.t.size(); i += 37) s.t[i] = s.t[i - 1];  // repeated times: jumps
+    all.push_back(with_integrals(s));
+  };
+  for (double h : {2e-4, 1.3e-3}) {
+    // Spikes: one sample in ~40 at a random height up to 200 (and below zero where the
+    // criterion allows), the rest 0.
+    series([&](double) { return u(rng) < 0.025 ? lo + (200 - lo) * u(rng) : 0.0; }, h);
+    // Plateaus of 10 ms at levels 0, 5 or 12 (equal levels recur), and bursts of spikes.
+    series([&](double t) { const int k = static_cast<int>(t / 0.01) % 4; return k == 3 ? (u(rng) < 0.1 ? 60.0 : 0.0) : 5.0 * k + (k == 2 ? 2 : 0); }, h);
+    // Zero, then a ramp, then a plateau at its top, then zero again, with lo inside.
+    series([&](double t) { return t < 0.05 ? 0.0 : t < 0.1 ? 400 * (t - 0.05) : t < 0.15 ? 20.0 : (t < 0.17 ? lo : 0.0); }, h);
+    // A descending staircase (every window's best start at its oldest sample) with noise.
+    series([&](double t) { return std::max(0.0, 100 - 500 * t) + u(rng); }, h);
+  }
+  return all;
+}
+
+TEST(SlidingWindowPowerMaximum, EqualsBruteForceOnAdversarialSeries) {
+  // The maximum equals the definition's (all candidate windows, integrals summed from the
+  // first sample independently of the class) to rounding; where windows tie (plateaus) the
+  // one reported may differ, so it is checked to attain the maximum by the definition.
+  unsigned seed = 0;
+  for (const Series& s : adversarial_series(0.0, 31)) {
+    for (double w : {0.015, 0.036}) {
+      const WindowMaximum online = online_power(s, w);
+      const WindowMaximum brute = brute_force(s, w, [&](double t1, double t2) { return hic_of(s, t1, t2); });
+      ASSERT_GT(brute.value, 0.0);
+      EXPECT_NEAR(online.value, brute.value, 1e-12 * brute.value) << "series " << seed << " w " << w;
+      EXPECT_NEAR(hic_of(s, online.start_s, online.end_s), brute.value, 1e-12 * brute.value) << "series " << seed << " w " << w;
+      EXPECT_LE(online.end_s - online.start_s, w * (1 + 1e-12)) << "series " << seed << " w " << w;
+    }
+    ++seed;
+  }
+}
+
 TEST(SlidingWindowPowerMaximum, ScaleAndWindowEdges) {
   // Two samples exactly w apart (binary-exact times): the pair counts.
   {
@@ -236,6 +292,23 @@ TEST(SlidingWindowChangeMaximum, EqualsBruteForceOnRandomIrregularSeries) {
     }
   }
   EXPECT_THROW(SlidingWindowChangeMaximum(0.0), Error);
+}
+
+TEST(SlidingWindowChangeMaximum, EqualsBruteForceOnAdversarialSeries) {
+  // As the power maximum's test, with negative spikes and a negative stretch.
+  unsigned seed = 0;
+  for (const Series& s : adversarial_series(-150.0, 41)) {
+    for (double L : {0.005, 0.036}) {
+      const auto change = [&](double t1, double t2) { return std::abs(interpolant(s, t2) - interpolant(s, t1)); };
+      const WindowMaximum online = online_change(s, L);
+      const WindowMaximum brute = brute_force(s, L, change);
+      ASSERT_GT(brute.value, 0.0);
+      EXPECT_NEAR(online.value, brute.value, 1e-12 * brute.value) << "series " << seed << " L " << L;
+      EXPECT_NEAR(change(online.start_s, online.end_s), brute.value, 1e-12 * brute.value) << "series " << seed << " L " << L;
+      EXPECT_LE(online.end_s - online.start_s, L * (1 + 1e-12)) << "series " << seed << " L " << L;
+    }
+    ++seed;
+  }
 }
 
 }  // namespace

@@ -8,8 +8,15 @@
 //   - every window of length exactly w with one end at a sample and the other between two
 //     samples (the interpolant there), so that a window limit that falls between steps
 //     still counts.
-// Per sample the cost is the number of samples inside the window: O(n·w/h) in all; the
-// samples kept are those of one window (SampleRing).
+// Per sample the cost is at most the number of samples inside the window, O(n·w/h) in all
+// (the samples kept are those of one window, SampleRing), and usually O(1): a bound on every
+// window ending at the new sample, from the largest sample inside the window (a monotone
+// queue of running maxima, RunningExtremes), skips the candidates that cannot beat the
+// maximum so far. The bounds hold in exact arithmetic; in floating point a skipped
+// candidate's computed value can exceed its computed bound only by rounding (a few ulps of
+// the interpolant and of the cumulative integral's differences), so the maximum equals the
+// one over all candidates to that rounding, and the window reported can differ only between
+// candidates that tie within it.
 #include <cstddef>
 #include <vector>
 
@@ -28,6 +35,7 @@ class SampleRing {
   const T& front() const { return (*this)[0]; }
   const T& back() const { return (*this)[size_ - 1]; }
   void pop_front() { head_ = (head_ + 1) & (data_.size() - 1), --size_; }
+  void pop_back() { --size_; }
   void push_back(const T& x) {
     if (size_ == data_.size()) {
       std::vector<T> grown(data_.empty() ? 64 : 2 * data_.size());
@@ -40,6 +48,37 @@ class SampleRing {
  private:
   std::vector<T> data_;
   size_t head_ = 0, size_ = 0;
+};
+
+/// The largest (and smallest) of the samples inside a sliding window, for every suffix of it:
+/// a monotone queue of the samples that no later sample exceeds (falls below), numbered by
+/// their position in the series. The largest of samples first..last is the first entry
+/// numbered ≥ first; each sample enters and leaves each queue once.
+class RunningExtremes {
+ public:
+  struct Entry {
+    size_t index;  ///< position of the sample in the series
+    double x;
+  };
+  explicit RunningExtremes(bool track_minimum) : track_minimum_(track_minimum) {}
+  void push_back(size_t index, double x) {
+    while (!maxima_.empty() && maxima_.back().x <= x) maxima_.pop_back();
+    maxima_.push_back({index, x});
+    if (!track_minimum_) return;
+    while (!minima_.empty() && minima_.back().x >= x) minima_.pop_back();
+    minima_.push_back({index, x});
+  }
+  /// Forgets the sample numbered `index` (the oldest one kept).
+  void pop_front(size_t index) {
+    if (!maxima_.empty() && maxima_.front().index == index) maxima_.pop_front();
+    if (!minima_.empty() && minima_.front().index == index) minima_.pop_front();
+  }
+  const SampleRing<Entry>& maxima() const { return maxima_; }  ///< x decreasing, index increasing
+  const SampleRing<Entry>& minima() const { return minima_; }  ///< x increasing (if tracked)
+
+ private:
+  bool track_minimum_;
+  SampleRing<Entry> maxima_, minima_;
 };
 
 /// One window [start_s, end_s] and the criterion's value over it.
@@ -72,8 +111,11 @@ class SlidingWindowPowerMaximum {
   };
   double integral_at(double t) const;  ///< ∫ x up to t, t within the kept samples
   void consider(double t1, double i1, double t2, double i2);
+  double power_less_one(double x) const;  ///< x^(p − 1), x ≥ 0
   double window_s_, exponent_, scale_;
   SampleRing<Sample> kept_;  ///< samples with t ≥ latest − w, and the one before them
+  size_t front_index_ = 0;   ///< position in the series of kept_[0]
+  RunningExtremes extremes_{false};
   WindowMaximum best_;
 };
 
@@ -98,6 +140,8 @@ class SlidingWindowChangeMaximum {
   void consider(double t1, double x1, double t2, double x2);
   double interval_s_;
   SampleRing<Sample> kept_;
+  size_t front_index_ = 0;  ///< position in the series of kept_[0]
+  RunningExtremes extremes_{true};
   WindowMaximum best_;
 };
 
