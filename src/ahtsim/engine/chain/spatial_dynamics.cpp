@@ -312,11 +312,18 @@ void compute_spatial_forward_dynamics(const SpatialModel& c, const SpatialBaseSt
   body_bias(c, w);
   body_inertias(c, w);
   apply_loads(c, q, qd, w);
-  // Articulated-body recursion (Featherstone 2008, Table 7.1), children before parents.
+  // Articulated-body recursion (Featherstone 2008, Table 7.1), children before parents. Each
+  // body's I^A lives in w.art_inertia[slot[b]]; I^a = I^A − U Uᵀ/D overwrites it in place (b
+  // needs it no more). A massless frame with one child (the frames between a joint's
+  // rotations) has I^A = 0 + I^a of that child: it takes the child's slot instead of a copy,
+  // the same numbers with two 6 × 6 passes fewer.
+  std::array<int, kMaxSpatialBodies> children{}, slot;
+  for (int k = 0; k < c.dof; ++k) ++children[c.axis[k].parent];
+  for (int b = 0; b < c.bodies; ++b) slot[b] = b;
   for (int k = c.dof - 1; k >= 0; --k) {
     const int b = k + 1, p = c.axis[k].parent;
     const SpatialVector& s = w.s[k];
-    const SpatialMatrix& IA = w.art_inertia[b];
+    SpatialMatrix& IA = w.art_inertia[slot[b]];
     SpatialVector& U = w.art_U[k];
     U.noalias() = IA * s;
     const double inv_D = 1.0 / s.dot(U);
@@ -324,10 +331,11 @@ void compute_spatial_forward_dynamics(const SpatialModel& c, const SpatialBaseSt
     const double u = w.joint_torque[k] - s.dot(w.art_bias[b]);
     w.art_u[k] = u;
     if (p == 0) continue;  // the base is prescribed
-    SpatialMatrix Ia = IA;
+    SpatialMatrix& Ia = IA;
     Ia.noalias() -= (U * inv_D) * U.transpose();
     w.art_bias[p] += w.art_bias[b] + Ia * w.c[k] + U * (u * inv_D);
-    w.art_inertia[p] += Ia;
+    if (children[p] == 1 && massless_frame(c.body[p])) slot[p] = slot[b];
+    else w.art_inertia[p] += Ia;
   }
   for (int k = 0; k < c.dof; ++k) {  // parents before children
     const int b = k + 1, p = c.axis[k].parent;
