@@ -70,8 +70,11 @@ inline void add_point_force(int b, const Vec3d& p, const Vec3d& F, SpatialWorksp
 }
 
 // Orientations, origins, motion axes and COMs of the bodies moved by axes first_axis, ...
-// (parents first: the bodies before first_axis + 1 are w's and not moved by them).
-void compute_positions_from(const SpatialModel& c, const double* q, int first_axis, SpatialWorkspace& w);
+// (parents first: the bodies before first_axis + 1 are w's and not moved by them). With
+// only_first_angle_changed, the axes after first_axis keep w's sines and cosines (their
+// angles are those w was computed at: a Jacobian column).
+void compute_positions_from(const SpatialModel& c, const double* q, int first_axis, SpatialWorkspace& w,
+                            bool only_first_angle_changed = false);
 // The velocities, velocity-product terms and COM velocities of the bodies moved by axes
 // first_axis, ... (the base's velocity and acceleration and the bodies before are w's).
 void compute_velocities_from(const SpatialModel& c, const double* qd, int first_axis, SpatialWorkspace& w);
@@ -132,8 +135,10 @@ laws::ContactKinematics evaluate_pair(const SpatialModel& c, int i, SpatialWorks
 }
 
 // The applied loads (after body_bias): the head load and the contact forces into the bodies'
-// bias forces, the joint laws' generalized forces into w.joint_torque.
-void apply_loads(const SpatialModel& c, const double* q, const double* qd, SpatialWorkspace& w) {
+// bias forces, the joint laws' generalized forces into w.joint_torque — of every axis, or of
+// axis law_axis alone when only its coordinate or rate differs from those w's torques were
+// evaluated at (a Jacobian column; each law sees its own axis only).
+void apply_loads(const SpatialModel& c, const double* q, const double* qd, SpatialWorkspace& w, int law_axis = -1) {
   w.head_load_force_N.setZero();
   w.head_load_torque_Nm.setZero();
   if (w.head_load.active) {  // the prescribed head load (quasi-static experiments, SPEC §9)
@@ -153,6 +158,12 @@ void apply_loads(const SpatialModel& c, const double* q, const double* qd, Spati
     const Vec3d F = laws::hunt_crossley_force_on_surface2(pr.parameters, k);
     add_point_force(pr.surface2.body, k.point_m, F, w);
     add_point_force(pr.surface1.body, k.point_m, -F, w);
+  }
+  if (law_axis >= 0) {
+    w.joint_torque[law_axis] = 0.0;
+    for (int i = 0; i < c.laws; ++i)
+      if (c.law[i].axis == law_axis) w.joint_torque[law_axis] += laws::joint_torque(c.law[i].law, q[law_axis], qd[law_axis]);
+    return;
   }
   for (int k = 0; k < c.dof; ++k) w.joint_torque[k] = 0.0;
   for (int i = 0; i < c.laws; ++i) {
@@ -240,6 +251,7 @@ SpatialWorkspace::SpatialWorkspace(int dof) : qdd(dof) {
   contact_force_N.fill(0.0);
   contact_depth_m.fill(0.0);
   joint_torque.fill(0.0);
+  sin_q.fill(0.0), cos_q.fill(1.0);
 }
 
 void compute_spatial_kinematics(const SpatialModel& c, const SpatialBaseState& base, const double* q, const double* qd,
@@ -253,7 +265,8 @@ void compute_spatial_kinematics(const SpatialModel& c, const SpatialBaseState& b
 
 namespace {
 
-void compute_positions_from(const SpatialModel& c, const double* q, int first_axis, SpatialWorkspace& w) {
+void compute_positions_from(const SpatialModel& c, const double* q, int first_axis, SpatialWorkspace& w,
+                            bool only_first_angle_changed) {
   for (int k = first_axis; k < c.dof; ++k) {
     const SpatialAxis& ax = c.axis[k];
     const int p = ax.parent, b = k + 1;
@@ -263,8 +276,8 @@ void compute_positions_from(const SpatialModel& c, const double* q, int first_ax
     const Vec3d u = ax.principal >= 0 ? Vec3d(R.col(ax.principal)) : Vec3d(R * ax.axis);
     SpatialVector& s = w.s[k];
     if (ax.rotation) {
-      double sn, cs;
-      ::sincos(q[k], &sn, &cs);
+      if (!only_first_angle_changed || k == first_axis) ::sincos(q[k], &w.sin_q[k], &w.cos_q[k]);
+      const double sn = w.sin_q[k], cs = w.cos_q[k];
       if (ax.principal >= 0) turn_about_principal(R, ax.principal, cs, sn);
       else R = R * Eigen::AngleAxisd(q[k], ax.axis).toRotationMatrix();
       w.origin[b] = xF;
@@ -361,16 +374,20 @@ void compute_spatial_acceleration_jacobian(const SpatialModel& c, [[maybe_unused
   body_bias(c, scratch, c.bodies);
   std::array<SpatialVector, kMaxSpatialBodies> bias;
   std::copy(scratch.art_bias.begin(), scratch.art_bias.begin() + c.bodies, bias.begin());
-  auto residual = [&](int j, double* out) {  // r at (x, v), bodies from j + 1 moved
+  // The joint torques at (q, q̇): a column changes axis j's alone.
+  std::array<double, kMaxSpatialDof> tau0;
+  auto residual = [&](int j, double* out) {  // r at (x, v), bodies from j + 1 moved, axis j's law
     std::copy(bias.begin() + 1, bias.begin() + j + 1, scratch.art_bias.begin() + 1);
-    apply_loads(c, x.data(), v.data(), scratch);
+    apply_loads(c, x.data(), v.data(), scratch, j < n ? j : -1);
     inverse_dynamics_residual(c, qdd, scratch, out);
   };
-  // The axis-j body's velocity terms back at (q, q̇), for the next column.
+  // The axis-j body's velocity terms and axis j's torque back at (q, q̇), for the next column.
   auto restore_velocities = [&](int j) {
     scratch.v[j + 1] = w.v[j + 1], scratch.c[j] = w.c[j], scratch.v_com[j + 1] = w.v_com[j + 1];
+    scratch.joint_torque[j] = tau0[j];
   };
   residual(n, r0.data());  // zero up to rounding; subtracted so that the rounding cancels
+  std::copy(scratch.joint_torque.begin(), scratch.joint_torque.begin() + n, tau0.begin());
   // A_v: M(q) and every position-dependent quantity are w's; only the velocities change.
   for (int j = 0; j < n; ++j) {
     const double vj = v[j];
@@ -394,7 +411,7 @@ void compute_spatial_acceleration_jacobian(const SpatialModel& c, [[maybe_unused
     const double xj = x[j];
     const double h = std::sqrt(DBL_EPSILON) * std::max(std::abs(xj), 1.0);  // CVODE's increment
     x[j] = xj + h;
-    compute_positions_from(c, x.data(), j, scratch);
+    compute_positions_from(c, x.data(), j, scratch, true);
     compute_velocities_from(c, v.data(), j, scratch);
     body_bias(c, scratch, j + 1, j + 1);
     residual(j, r.data());
@@ -404,6 +421,7 @@ void compute_spatial_acceleration_jacobian(const SpatialModel& c, [[maybe_unused
     const int b = j + 1;  // axis j's body back at q
     scratch.R[b] = w.R[b], scratch.origin[b] = w.origin[b], scratch.com[b] = w.com[b];
     scratch.inertia_com[b] = w.inertia_com[b], scratch.s[j] = w.s[j];
+    scratch.sin_q[j] = w.sin_q[j], scratch.cos_q[j] = w.cos_q[j];
     restore_velocities(j);
   }
 }

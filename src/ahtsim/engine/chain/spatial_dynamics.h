@@ -76,6 +76,7 @@ struct SpatialWorkspace {
   std::array<SpatialVector, kMaxSpatialBodies> v, a;
   // Per axis: motion axis s_k and velocity-product acceleration c_k (both at O, ground).
   std::array<SpatialVector, kMaxSpatialDof> s, c;
+  std::array<double, kMaxSpatialDof> sin_q, cos_q;  ///< of each rotation axis's angle, after the kinematics
   std::array<double, kMaxSpatialDof> joint_torque;  ///< the laws' generalized force (N·m or N)
   std::array<double, kMaxSpatialPairs> contact_force_N;  ///< normal force per pair
   std::array<double, kMaxSpatialPairs> contact_depth_m;  ///< signed penetration per pair
