@@ -92,10 +92,11 @@ double integral(const Series& s, double t) {
   return s.cumulative[k] + 0.5 * (s.x[k] + x) * tau;
 }
 
-double hic_of(const Series& s, double t1, double t2) {
+double power_of(const Series& s, double t1, double t2, double p) {
   const double mean = (integral(s, t2) - integral(s, t1)) / (t2 - t1);
-  return mean > 0 ? (t2 - t1) * std::pow(mean, 2.5) : 0.0;
+  return mean > 0 ? (t2 - t1) * std::pow(mean, p) : 0.0;
 }
+double hic_of(const Series& s, double t1, double t2) { return power_of(s, t1, t2, 2.5); }
 
 TEST(SlidingWindowPowerMaximum, ConstantPulseLongerThanTheWindowIsLevelToThe2_5TimesW) {
   // |a|/g = 4 for 50 ms (the rest of the record at rest), w = 15 ms and 36 ms: HIC = 4^2.5·w.
@@ -210,6 +211,19 @@ TEST(SlidingWindowPowerMaximum, EqualsBruteForceOnAdversarialSeries) {
       EXPECT_NEAR(online.value, brute.value, 1e-12 * brute.value) << "series " << seed << " w " << w;
       EXPECT_NEAR(hic_of(s, online.start_s, online.end_s), brute.value, 1e-12 * brute.value) << "series " << seed << " w " << w;
       EXPECT_LE(online.end_s - online.start_s, w * (1 + 1e-12)) << "series " << seed << " w " << w;
+    }
+    ++seed;
+  }
+}
+
+TEST(SlidingWindowPowerMaximum, OtherExponentsEqualBruteForce) {
+  // The bounds for an exponent other than HIC's 2.5 (pow instead of the product forms).
+  unsigned seed = 0;
+  for (const Series& s : adversarial_series(0.0, 53)) {
+    for (double p : {1.5, 2.0, 4.0}) {
+      const WindowMaximum online = online_power(s, 0.036, p);
+      const WindowMaximum brute = brute_force(s, 0.036, [&](double t1, double t2) { return power_of(s, t1, t2, p); });
+      EXPECT_NEAR(online.value, brute.value, 1e-12 * brute.value) << "series " << seed << " p " << p;
     }
     ++seed;
   }

@@ -101,7 +101,22 @@ void SlidingWindowPowerMaximum::add(double t, double value) {
     // from a point inside a step. With HIC's and RIC's exponent 2.5 a window beats the best
     // B only if ΔI⁵ > B²·d³ (v = ΔI^2.5 / d^1.5 squared): products only, pow for a new best.
     const bool hic_exponent = exponent_ == 2.5;
-    for (size_t i = 0; i < n; ++i) {
+    // And their ∫ is at most ΔI_0, so a window of length d has value at most ΔI_0^p/d^(p−1):
+    // none of length D = (ΔI_0^p / B)^(1/(p−1)) or more beats the best B. The scan starts at
+    // the first sample less than D before this one (by bisection).
+    size_t first = 0;
+    if (best_.value > 0) {
+      const double di0 = integral - kept_[0].integral;
+      const double D = (1 + kBoundMargin) * (hic_exponent ? std::cbrt(di0 * di0 * di0 * di0 * di0 / (best_.value * best_.value))
+                                                          : std::pow(std::pow(di0, exponent_) / best_.value, 1 / (exponent_ - 1)));
+      size_t hi = n;
+      while (first < hi) {  // the first i with t − t_i < D
+        const size_t mid = first + (hi - first) / 2;
+        if (t - kept_[mid].t >= D) first = mid + 1;
+        else hi = mid;
+      }
+    }
+    for (size_t i = first; i < n; ++i) {
       const Sample& k = kept_[i];
       if (maxima[m].index < front_index_ + i) {
         while (maxima[m].index < front_index_ + i) ++m;
