@@ -4,6 +4,7 @@
 // run again re-simulates nothing (its evaluations are in the store, keyed by input point).
 #include "ahtsim/study/rare_event_study.h"
 
+#include <cmath>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -75,6 +76,25 @@ TEST(RareEventStudyFile, ErrorsNameTheFileFieldAndValue) {
   no_method.replace(no_method.find("method = \"crude\"\n"), 17, "");
   EXPECT_NE(error_of(no_method).find("event"), std::string::npos);
   EXPECT_NE(error_of(no_method).find("needs method"), std::string::npos);
+}
+
+// design_point_start: by variable name, unnamed variables at their mean (NaN), each value
+// inside its variable's support, for the methods with a design-point search only.
+TEST(RareEventStudyFile, DesignPointStartIsReadByNameAndChecked) {
+  const std::string event = "region = \"sdh\"\n[method_options]\ndesign_point_start = { \"shake.frequency_hz\" = 2.5 }";
+  const Study s = io::parse_study(rare_study("importance", event), "s.toml");
+  const std::vector<double>& x = s.rare_event->options.design_point_start;
+  ASSERT_EQ(x.size(), 2u);
+  EXPECT_EQ(x[0], 2.5);
+  EXPECT_TRUE(std::isnan(x[1]));
+  EXPECT_TRUE(io::parse_study(rare_study("form", "region = \"sdh\""), "s.toml").rare_event->options.design_point_start.empty());
+  const std::string unknown = error_of(rare_study("form", "region = \"sdh\"\n[method_options]\ndesign_point_start = { head_masss = 1.0 }"));
+  EXPECT_NE(unknown.find("s.toml"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("no [[random]] variable is named 'head_masss'"), std::string::npos) << unknown;
+  const std::string outside = error_of(rare_study("sorm", "region = \"sdh\"\n[method_options]\ndesign_point_start = { \"shake.frequency_hz\" = -1.0 }"));
+  EXPECT_NE(outside.find("-1.0 lies outside the support of 'shake.frequency_hz' (lognormal)"), std::string::npos) << outside;
+  const std::string subset = error_of(rare_study("subset", "region = \"sdh\"\n[method_options]\ndesign_point_start = { head_mass = 1.0 }"));
+  EXPECT_NE(subset.find("design_point_start: is used by form, sorm and importance only"), std::string::npos) << subset;
 }
 
 TEST(RareEventStudy, MarginsFollowTheThresholdsAndTheTorqueLimits) {

@@ -4,6 +4,7 @@
 // lognormal threshold P(X > t) = Φ(−(ln t − μ_ln)/σ_ln) checks the SPEC §8 lognormal convention.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <boost/math/distributions/normal.hpp>
 #include <gtest/gtest.h>
@@ -112,6 +113,39 @@ TEST(RareEvent, FormAndSormGiveTheExactReliabilityIndexAndDesignPoint) {
     EXPECT_EQ(r.importance_factors[1], 0.0);
     EXPECT_NEAR(r.importance_factors[2], 1.0 / 10.0, 1e-3);
   }
+}
+
+// A two-sided event |X0 − 1| / 2 > 3 (X0 ~ N(1, 2)) has two design points, u0 = ±3, and no
+// gradient at the mean: the search goes to the one on the side of its start (β = 3 both).
+TEST(RareEvent, DesignPointSearchStartsWhereTheOptionsSay) {
+  Linear lin;
+  const BatchLimitState g = [](const std::vector<std::vector<double>>& points) {
+    std::vector<double> out;
+    for (const auto& x : points) out.push_back(std::abs(x[0] - 1.0) / 2.0 - 3.0);
+    return out;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const double side : {1.0, -1.0})
+  for (RareEventMethod m : {RareEventMethod::kForm, RareEventMethod::kSorm}) {
+    RareEventOptions o = options(m, 1);
+    o.design_point_start = {1.0 + side * 2.0 * 1.5, 7.0, nan};  // u0 = ±1.5; X2 at its mean
+    const RareEventResult r = estimate_probability(lin.variables, g, o);
+    SCOPED_TRACE(to_string(m) + (side > 0 ? " +" : " -"));
+    ASSERT_TRUE(r.reliability_index);
+    if (m == RareEventMethod::kForm) EXPECT_NEAR(*r.reliability_index, 3.0, 1e-4);
+    ASSERT_EQ(r.design_point.size(), 3u);
+    EXPECT_NEAR(r.design_point[0], 1.0 + side * 6.0, 1e-3);
+    EXPECT_NEAR(r.design_point[2], -0.5, 1e-6);
+  }
+  RareEventOptions o = options(RareEventMethod::kForm, 1);
+  o.design_point_start = {1.0, 7.0};  // one value short
+  EXPECT_THROW(estimate_probability(lin.variables, g, o), Error);
+  Distribution u;
+  u.kind = DistributionKind::kUniform;
+  u.lower = 0.0;
+  u.upper = 1.0;
+  o.design_point_start = {1.0, 2.0};  // 2 lies outside U(0, 1)
+  EXPECT_THROW(estimate_probability({lin.variables[0], u}, g, o), Error);
 }
 
 TEST(RareEvent, ImportanceSamplingAndAdaptiveMethodsReachTheClosedForm) {

@@ -53,8 +53,15 @@ study::RandomVariable random_variable(TomlTable& t) {
   return v;
 }
 
+// One entry of `[method_options] design_point_start`, resolved against [[random]] once it is read.
+struct StartEntry {
+  std::string name;
+  double value;
+  std::string where;
+};
+
 // `method` with `[event]` and optional `[method_options]` (study/rare_event_study.h).
-study::RareEventSetup rare_event_setup(TomlTable& root, const std::string& method) {
+study::RareEventSetup rare_event_setup(TomlTable& root, const std::string& method, std::vector<StartEntry>& start) {
   study::RareEventSetup r;
   r.options.method = study::rare_event_method_from_string(method, root.where("method"));
   auto ev = root.table("event");
@@ -102,6 +109,15 @@ study::RareEventSetup rare_event_setup(TomlTable& root, const std::string& metho
     if (auto d = mo->string("design_point_search")) {
       if (*d != "abdo-rackwitz" && *d != "cobyla") mo->fail("design_point_search", "\"" + *d + "\" is not abdo-rackwitz or cobyla");
       o.design_point_search_cobyla = *d == "cobyla";
+    }
+    // The design-point search's start, by variable name (unnamed variables start at their mean).
+    if (auto st = mo->table("design_point_start")) {
+      if (o.method != study::RareEventMethod::kForm && o.method != study::RareEventMethod::kSorm &&
+          o.method != study::RareEventMethod::kImportance)
+        mo->fail("design_point_start", "is used by form, sorm and importance only, not \"" + method + "\"");
+      for (const std::string& key : st->keys()) start.push_back({key, st->required_number(key), st->where(key)});
+      if (start.empty()) mo->fail("design_point_start", "names no variable");
+      st->reject_unknown_keys();
     }
     mo->reject_unknown_keys();
   }
@@ -259,7 +275,8 @@ study::Study parse_study(const std::string& text, const std::string& origin, con
     if (!(s.extremes_fraction >= 0 && s.extremes_fraction <= 1)) ex->fail("fraction", "must lie in [0, 1]");
     ex->reject_unknown_keys();
   }
-  if (auto m = root.string("method")) s.rare_event = rare_event_setup(root, *m);
+  std::vector<StartEntry> start;
+  if (auto m = root.string("method")) s.rare_event = rare_event_setup(root, *m, start);
   else if (root.has("event")) root.fail("event", "needs method (crude, lhs, sobol-sequence, subset, form, sorm, importance, nais)");
   else if (root.has("method_options")) root.fail("method_options", "needs method");
   if (auto so = root.table("sobol")) {
@@ -282,6 +299,24 @@ study::Study parse_study(const std::string& text, const std::string& origin, con
   for (size_t i = 0; i < s.random.size(); ++i)
     for (size_t j = 0; j < i; ++j)
       if (s.random[i].name == s.random[j].name) throw Error(origin + ": random variable '" + s.random[i].name + "' is declared twice");
+  if (!start.empty()) {
+    std::vector<double>& x = s.rare_event->options.design_point_start;
+    x.assign(s.random.size(), std::numeric_limits<double>::quiet_NaN());  // NaN: the variable's mean
+    for (const StartEntry& e : start) {
+      size_t i = 0;
+      while (i < s.random.size() && s.random[i].name != e.name) ++i;
+      if (i == s.random.size()) throw Error(e.where + ": no [[random]] variable is named '" + e.name + "'");
+      const study::Distribution& d = s.random[i].distribution;
+      const bool inside = std::isfinite(e.value) &&
+                          (d.kind == study::DistributionKind::kUniform ? e.value >= d.lower && e.value <= d.upper
+                           : d.kind == study::DistributionKind::kLogNormal ? e.value > 0
+                                                                           : true);
+      if (!inside)
+        throw Error(e.where + ": " + toml_number(e.value) + " lies outside the support of '" + e.name + "' (" +
+                    study::to_string(d.kind) + ")");
+      x[i] = e.value;
+    }
+  }
   // OpenTURNS's NAIS (1.20) refuses a bounded marginal once it has run its first level; say so
   // before any trial (docs/rare-events.md).
   if (s.rare_event && s.rare_event->options.method == study::RareEventMethod::kNais)

@@ -147,6 +147,20 @@ RareEventResult estimate_probability(const std::vector<Distribution>& variables,
   }
   if (random.empty()) throw Error("rare-event estimate: no variable is random");
   const OT::ComposedDistribution distribution(marginals);
+  OT::Point start = distribution.getMean();
+  if (!o.design_point_start.empty()) {
+    if (o.design_point_start.size() != variables.size())
+      throw Error(fmt::format("rare-event estimate: design_point_start has {} values for {} variables", o.design_point_start.size(),
+                              variables.size()));
+    for (size_t k = 0; k < random.size(); ++k) {
+      const double v = o.design_point_start[random[k]];
+      if (std::isnan(v)) continue;
+      // Inside the marginal's support, else the iso-probabilistic transform is infinite there.
+      if (!std::isfinite(v) || marginals[k].computePDF(v) <= 0)
+        throw Error(fmt::format("rare-event estimate: design_point_start: {} lies outside variable {}'s support", v, random[k]));
+      start[k] = v;
+    }
+  }
 
   auto evaluations = std::make_shared<std::atomic<long>>(0);
   const BatchEvaluation evaluation(full, random, &g, evaluations);
@@ -295,7 +309,7 @@ RareEventResult estimate_probability(const std::vector<Distribution>& variables,
       }
       case RareEventMethod::kForm:
       case RareEventMethod::kImportance: {
-        OT::FORM form(design_point_search(), event, distribution.getMean());
+        OT::FORM form(design_point_search(), event, start);
         form.run();
         const OT::FORMResult a = form.getResult();
         keep_design_point(a);
@@ -316,7 +330,7 @@ RareEventResult estimate_probability(const std::vector<Distribution>& variables,
         break;
       }
       case RareEventMethod::kSorm: {
-        OT::SORM sorm(design_point_search(), event, distribution.getMean());
+        OT::SORM sorm(design_point_search(), event, start);
         sorm.run();
         const OT::SORMResult a = sorm.getResult();
         keep_design_point(a);

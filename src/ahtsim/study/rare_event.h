@@ -60,6 +60,11 @@ struct RareEventOptions {
   /// (derivative-free, one evaluation at a time), and its limit on evaluations.
   bool design_point_search_cobyla = false;
   long max_design_point_evaluations = 2000;
+  /// FORM, SORM, importance: where the design-point search starts, in the physical space, one
+  /// value per variable (NaN: that variable's mean); empty: every variable at its mean
+  /// (OpenTURNS's usual start). A search that stalls from the mean on a non-smooth g can be
+  /// started at a point known to lie in or near the event, such as a crude trial's.
+  std::vector<double> design_point_start;
   /// subset: conditional probability of each level (OpenTURNS's default 0.1); nais: the
   /// quantile level ρ of its adaptive levels (OpenTURNS's default 0.1).
   double level_probability = 0.1;
