@@ -101,15 +101,27 @@ def crude_counts(ahtsim, repo, age, csv_path):
     counts = {event: {str(s): sum(1 for t in trials if over(t, event) and (s == 0 or ratio(t) <= s)) for s in (0, 1, 2)}
               for event in EVENTS}
     within = {str(s): sum(1 for t in trials if t["status"] == "ok" and ratio(t) <= s) for s in (1, 2)}
-    return {"name": f"crude-{age}", "age": age, "trials": len(trials), "failed": sum(1 for t in trials if t["status"] != "ok"),
-            "counts": counts, "within_strength": within}
+    # The design's own N = 3000 (SPEC §8) is the entry crude-AGE; a store grown further is another
+    # entry, crude-AGE-nN, so both stay in the table.
+    n = len(trials)
+    return {"name": f"crude-{age}" + ("" if n == 3000 else f"-n{n}"), "age": age, "trials": n,
+            "failed": sum(1 for t in trials if t["status"] != "ok"), "counts": counts, "within_strength": within,
+            "command": f"ahtsim study run examples/studies/e-filtered-{age}.toml --trials {n} --threads 2"}
 
 
 def parse_row(text):
     parts = text.split(":")
-    if len(parts) != 5:
-        sys.exit(f"rare-event-table: row {text!r}: expected AGE:EVENT:FILTER:METHOD:TRIALS")
-    age, event, strength, method, trials = parts
+    if len(parts) not in (5, 6):
+        sys.exit(f"rare-event-table: row {text!r}: expected AGE:EVENT:FILTER:METHOD:TRIALS[:SEED]")
+    age, event, strength, method, trials = parts[:5]
+    seed = None
+    if len(parts) == 6:
+        try:
+            seed = int(parts[5])
+        except ValueError:
+            sys.exit(f"rare-event-table: row {text!r}: SEED must be a whole number")
+        if seed < 0:
+            sys.exit(f"rare-event-table: row {text!r}: SEED must be >= 0")
     if age not in AGES:
         sys.exit(f"rare-event-table: row {text!r}: age {age!r} is not one of {', '.join(AGES)}")
     if event not in EVENTS:
@@ -121,16 +133,68 @@ def parse_row(text):
         sys.exit(f"rare-event-table: row {text!r}: FILTER must be a number and TRIALS a whole number")
     if strength_value < 0 or trials_value < 1:
         sys.exit(f"rare-event-table: row {text!r}: FILTER must be >= 0 and TRIALS >= 1")
-    return age, event, strength_value, method, trials_value
+    return age, event, strength_value, method, trials_value, seed
 
 
-def row_name(age, event, strength, method):
+def row_name(age, event, strength, method, trials=None, seed=None, start=False):
+    """A row's name (its files' and its entry's in the data file). A repeat of a cell with its
+    own seed (a sixth field SEED) is named by its budget and seed as well; a design-point search
+    started from a crude trial (--start-from) says so."""
     filt = "unfiltered" if strength == 0 else f"x{strength:g}"
-    return f"{method}-{event}-{filt}-{age}"
+    return f"{method}-{event}-{filt}-{age}" + (f"-n{trials}-seed{seed}" if seed is not None else "") + ("-crude-start" if start else "")
 
 
-def study_text(template, age, event, strength, method, trials, max_levels=None):
-    name = row_name(age, event, strength, method)
+def standard_norm(distributions, x):
+    """|u| of a physical point in the standard space of its independent marginals (Normal;
+    LogNormal by its own mean and sd, SPEC §8; Uniform), as OpenTURNS's transform maps it."""
+    from statistics import NormalDist
+    total = 0.0
+    for (kind, mean, sd, lower, upper), v in zip(distributions, x):
+        if kind == "normal" and sd > 0:
+            u = (v - mean) / sd
+        elif kind == "lognormal" and sd > 0:
+            s2 = math.log1p((sd / mean) ** 2)
+            u = (math.log(v) - (math.log(mean) - s2 / 2)) / math.sqrt(s2)
+        elif kind == "uniform" and upper > lower:
+            u = NormalDist().inv_cdf(min(max((v - lower) / (upper - lower), 1e-15), 1 - 1e-15))
+        else:
+            u = 0.0
+        total += u * u
+    return math.sqrt(total)
+
+
+def start_point(ahtsim, store, age, event):
+    """The design-point search's start from a crude store (the age's design (e) study): of its
+    trials inside the row's unfiltered event (SPEC §7 thresholds), the one nearest the mean in
+    the standard space, i.e. the most probable event point crude found, the best guess of the
+    design point it has. Returns its inputs as a TOML inline table, the trial, |u| and margin."""
+    import sqlite3
+    th = json.loads(subprocess.run([ahtsim, "thresholds", "--age", age, "--json"], check=True, capture_output=True, text=True).stdout)
+    sdh = th["thresholds"][0]["sdh"]
+    db = sqlite3.connect(f"file:{store}?mode=ro", uri=True)
+    variables = db.execute("SELECT name, distribution, mean, sd, lower, upper FROM variables ORDER BY position").fetchall()
+    inputs = {}
+    for trial, position, value in db.execute("SELECT trial, position, value FROM trial_inputs"):
+        inputs.setdefault(trial, [0.0] * len(variables))[position] = value
+    best = None
+    for trial, w, a in db.execute("SELECT trial, peak_angular_velocity_rad_per_s, peak_angular_acceleration_rad_per_s2 "
+                                  "FROM trials WHERE status = 'ok'"):
+        mw, ma = w / sdh["omega_rad_per_s"] - 1, a / sdh["alpha_rad_per_s2"] - 1
+        m = {"omega": mw, "alpha": ma, "region": min(mw, ma)}[event]
+        if m > 0:
+            u = standard_norm([v[1:] for v in variables], inputs[trial])
+            if best is None or u < best[1]:
+                best = (trial, u, m)
+    db.close()
+    if best is None:
+        sys.exit(f"rare-event-table: {store}: no trial inside the event {event} to start from")
+    x = inputs[best[0]]
+    table = "{ " + ", ".join(f'"{v[0]}" = {x[i]!r}' for i, v in enumerate(variables)) + " }"
+    return table, best[0], best[1], best[2]
+
+
+def study_text(template, age, event, strength, method, trials, max_levels=None, seed=None, start=None, max_search=None):
+    name = row_name(age, event, strength, method, trials, seed, start is not None)
     text = re.sub(r"^# ahtsim study: .*$", f"# ahtsim study: row {name} of scripts/rare-event-table.py", template, count=1, flags=re.M)
     text = re.sub(r'(?m)^name = "[^"]*"', f'name = "rare-event table: {name}"', text, count=1)
     text = re.sub(r'(?m)^model = "[^"]*"', f'model = "{AGES[age]}"', text, count=1)
@@ -141,8 +205,19 @@ def study_text(template, age, event, strength, method, trials, max_levels=None):
     if strength:
         event_block += f"[kinetic_filter]\nstrength_factor = {strength!r}\n"
     text = re.sub(r"(?ms)^\[event\]\n.*?(?=^\[\[random\]\])", event_block + "\n", text)
+    if seed is not None:
+        text = re.sub(r"(?m)^seed = .*$", f"seed = {seed}", text, count=1)
+    options = []
     if max_levels and method == "subset":
-        text += f"\n[method_options]\nmax_levels = {max_levels}   # stop after this many levels: a bound if none reached g = 0\n"
+        options.append(f"max_levels = {max_levels}   # stop after this many levels: a bound if none reached g = 0")
+    if max_search and method in ("form", "sorm", "importance"):
+        options.append(f"max_design_point_evaluations = {max_search}   # the design-point search's own calls of g")
+    if start is not None:
+        table, trial, u, margin, source = start
+        options.append(f"# the crude trial {trial} of {source} (margin {margin:.4g}, |u| {u:.4g}): of its trials in the event, the nearest the mean")
+        options.append(f"design_point_start = {table}")
+    if options:
+        text += "\n[method_options]\n" + "\n".join(options) + "\n"
     return name, text
 
 
@@ -176,7 +251,16 @@ def record_row(j):
     head = event_text.split(" and within")[0]
     event = "region" if head.startswith("inside") or "region" in head else \
         "omega" if "angular_velocity" in head else "alpha" if "angular_acceleration" in head else head
-    row = {"name": row_name(prov["age"], event, strength, j["method"]), "age": prov["age"], "event": event,
+    text = prov["study"].get("text", "")
+    trials = re.search(r"(?m)^trials = (\d+)", text)
+    levels = re.search(r"(?m)^max_levels = (\d+)", text)
+    search = re.search(r"(?m)^max_design_point_evaluations = (\d+)", text)
+    seed = re.search(r"(?m)^seed = (\d+)", text)
+    started = re.search(r"(?m)^# the crude trial (\d+) of (\S+) \(margin ([-0-9.e+]+), \|u\| ([0-9.e+-]+)\)", text)
+    # The row's name is its study's (scripts/rare-event-table.py names each study after its row).
+    name = prov["study"]["name"].removeprefix("rare-event table: ")
+    repeat = name.endswith(f"-seed{seed.group(1)}") if seed else False
+    row = {"name": name, "age": prov["age"], "event": event,
            "strength_factor": strength, "method": j["method"], "event_text": event_text,
            "probability": j["probability"], "interval_95": j["interval_95"],
            "coefficient_of_variation": j["coefficient_of_variation"], "simulations": j["simulations"],
@@ -189,14 +273,21 @@ def record_row(j):
         row["levels"] = j["levels"]
     if j.get("upper_bound") is not None:
         row["upper_bound"] = j["upper_bound"]
-    # The command that makes this row (the study text says the budget and the level limit).
-    text = prov["study"].get("text", "")
-    trials = re.search(r"(?m)^trials = (\d+)", text)
-    levels = re.search(r"(?m)^max_levels = (\d+)", text)
-    spec = f"{prov['age']}:{event}:{strength:g}:{j['method']}:{trials.group(1) if trials else '?'}"
+    if repeat:
+        row["repeat"] = {"trials": int(trials.group(1)), "seed": int(seed.group(1))}
+    if started:
+        row["design_point_start"] = {"trial": int(started.group(1)), "store": started.group(2), "margin": float(started.group(3)),
+                                     "standard_norm": float(started.group(4))}
+    if j.get("design_point_search"):
+        row["design_point_search"] = j["design_point_search"]
+        row["design_point"] = j.get("design_point")
+    # The command that makes this row (the study text says the budget, the level limit, the seed and the start).
+    spec = f"{prov['age']}:{event}:{strength:g}:{j['method']}:{trials.group(1) if trials else '?'}" + (f":{seed.group(1)}" if repeat else "")
     row["command"] = ("python3 scripts/rare-event-table.py --ahtsim ahtsim --out out/rare-table --threads 2"
                       + (f" --max-levels {levels.group(1)}" if levels else "")
-                      + (f" --reuse out/rare-table/importance-{event}-{'unfiltered' if not strength else f'x{strength:g}'}-{prov['age']}.sqlite"
+                      + (f" --max-search {search.group(1)}" if search else "")
+                      + (f" --start-from {prov['age']}=ahtsim-out/studies/{started.group(2)}" if started else "")
+                      + (f" --reuse out/rare-table/{name.replace('sorm-', 'importance-', 1)}.sqlite"
                          if j["method"] == "sorm" and j.get("reused_evaluations") else "")
                       + f" --rows {spec}")
     return row
@@ -259,6 +350,23 @@ def verdict(r, crude):
     return "yes"
 
 
+def search_note(r):
+    """|g| at the design point where the row has it: 0 on the surface g = 0, so a search that
+    ended off it (a non-smooth g) shows."""
+    d = r.get("design_point_search")
+    return f", |g| {d['constraint_error']:.2g} at its end" if d else ""
+
+
+def method_label(r):
+    """The method cell: a repeat says its budget per level and seed, a search its start."""
+    label = r["method"]
+    if r.get("repeat"):
+        label += f" (N {r['repeat']['trials']}, seed {r['repeat']['seed']})"
+    if r.get("design_point_start"):
+        label += f" (search from crude trial {r['design_point_start']['trial']})"
+    return label
+
+
 def rare_table(data):
     out = ["| age | event | filter | method | estimate | interval or CoV | simulations (failed) | β | agrees with crude? |",
            "|---|---|---|---|---|---|---|---|---|"]
@@ -271,9 +379,15 @@ def rare_table(data):
                 k = c["counts"][event][s]
                 lo, hi = clopper_pearson(k, n)
                 filt = "unfiltered" if s == "0" else f"× {s}"
+                agree = ""
+                smaller = [(k0, n0) for k0, n0, _, _ in cells.get((c["age"], event, int(s)), []) if n0 < n]
+                if smaller:  # a grown store against the design's N = 3000 of the same trials' start
+                    k0, n0 = max(smaller, key=lambda x: x[1])
+                    lo0, hi0 = clopper_pearson(k0, n0)
+                    agree = f"yes (with N = {n0})" if lo <= hi0 and lo0 <= hi else f"no (with N = {n0})"
                 lines.append(((AGE_ORDER.get(c["age"], 9), list(EVENTS).index(event), int(s), 0, n),
                               f"| {c['age']} | {EVENT_WORDS[event]} | {filt} | crude | {g3(k / n)} ({k} of {n}) | "
-                              f"[{g3(lo)}, {g3(hi)}] | {n} ({c['failed']}) | | |"))
+                              f"[{g3(lo)}, {g3(hi)}] | {n} ({c['failed']}) | |" + (f" {agree} |" if agree else " |")))
     for r in data.get("rows", []):
         cell = (r["age"], r["event"], int(r["strength_factor"]))
         filt = "unfiltered" if not r["strength_factor"] else f"× {r['strength_factor']:g}"
@@ -307,15 +421,15 @@ def rare_table(data):
                 err = "none"
         beta = "" if r["reliability_index"] is None else f"{r['reliability_index']:.3f}"
         lines.append((order + (1 + METHOD_ORDER.get(r["method"], 99), 0),
-                      f"| {r['age']} | {event} | {filt} | {r['method']} | {estimate} | {err} | "
+                      f"| {r['age']} | {event} | {filt} | {method_label(r)} | {estimate} | {err} | "
                       f"{r['simulations']} ({r['failed_evaluations']}) | {beta} | {verdict(r, cells.get(cell))} |"))
         if r["method"] == "importance" and r.get("form_probability") is not None:  # FORM at the same design point
             form = dict(r, probability=r["form_probability"], interval_95=None, coefficient_of_variation=None)
             lines.append((order + (1 + METHOD_ORDER["form"], 0),
-                          f"| {r['age']} | {event} | {filt} | form (importance's design point) | {g3(r['form_probability'])} | none | "
-                          f"{r['design_point_evaluations']} (search) | {beta} | {verdict(form, cells.get(cell))} |"))
+                          f"| {r['age']} | {event} | {filt} | form (importance's design point{', search from crude trial %d' % r['design_point_start']['trial'] if r.get('design_point_start') else ''}) | {g3(r['form_probability'])} | none | "
+                          f"{r['design_point_evaluations']} (search{search_note(r)}) | {beta} | {verdict(form, cells.get(cell))} |"))
     out += [text for _, text in sorted(lines, key=lambda x: x[0])]
-    commands = sorted({r["command"] for r in data.get("rows", []) if r.get("command")})
+    commands = sorted({r["command"] for r in data.get("crude", []) + data.get("rows", []) if r.get("command")})
     if commands:
         out += ["", "Each row of a method other than the N = 3000 crude one is made by (the script writes the row's "
                 "study file and runs `ahtsim study run` on it; every store resumes):", "",
@@ -407,9 +521,14 @@ def main():
     ap.add_argument("--rows", nargs="*", default=[], help="AGE:EVENT:FILTER:METHOD:TRIALS rows to run")
     ap.add_argument("--max-levels", type=int, default=None,
                     help="subset rows: stop after this many levels (method_options.max_levels); with p0 = 0.1, 6 reach 1e-6")
+    ap.add_argument("--max-search", type=int, default=None,
+                    help="form, sorm and importance rows: method_options.max_design_point_evaluations (the search's calls of g)")
     ap.add_argument("--reuse", default=None,
                     help="a store of the same age, event and filter whose evaluations each new row's store starts with")
     ap.add_argument("--crude", nargs="*", default=[], help="AGE=CSV: crude rows from `study export` of that age's design (e) store")
+    ap.add_argument("--start-from", nargs="*", default=[], metavar="AGE=STORE",
+                    help="form, sorm and importance rows of AGE: start the design-point search at the trial of STORE (the age's "
+                         "design (e) store) inside the row's event nearest the mean in the standard space")
     ap.add_argument("--sobol", nargs="*", default=[], help="summary.json files of Sobol' studies to record")
     ap.add_argument("--sobol-estimator", nargs=2, metavar=("STORE", "ESTIMATOR"),
                     help="the Sobol' study of STORE again with another estimator, on the same points (none simulated "
@@ -431,9 +550,13 @@ def main():
         with open(template_path, encoding="utf-8") as f:
             template = f.read()
         os.makedirs(a.out, exist_ok=True)
+    starts = dict(item.partition("=")[::2] for item in a.start_from)
     for row in a.rows:
-        age, event, strength, method, trials = parse_row(row)
-        name, text = study_text(template, age, event, strength, method, trials, a.max_levels)
+        age, event, strength, method, trials, seed = parse_row(row)
+        start = None
+        if age in starts and method in ("form", "sorm", "importance"):
+            start = start_point(a.ahtsim, starts[age], age, event) + (os.path.basename(starts[age]),)
+        name, text = study_text(template, age, event, strength, method, trials, a.max_levels, seed, start, a.max_search)
         path = os.path.join(a.out, name + ".toml")
         with open(path + ".tmp", "w", encoding="utf-8") as f:
             f.write(text)
