@@ -163,14 +163,18 @@ def standard_norm(distributions, x):
     return math.sqrt(total)
 
 
-def start_point(ahtsim, store, age, event):
+def sdh_thresholds(ahtsim, age):
+    """The age's SDH pair (SPEC §7) as `ahtsim thresholds` gives it: omega_rad_per_s, alpha_rad_per_s2."""
+    th = json.loads(subprocess.run([ahtsim, "thresholds", "--age", age, "--json"], check=True, capture_output=True, text=True).stdout)
+    return th["thresholds"][0]["sdh"]
+
+
+def start_point(sdh, store, event):
     """The design-point search's start from a crude store (the age's design (e) study): of its
     trials inside the row's unfiltered event (SPEC §7 thresholds), the one nearest the mean in
     the standard space, i.e. the most probable event point crude found, the best guess of the
     design point it has. Returns its inputs as a TOML inline table, the trial, |u| and margin."""
     import sqlite3
-    th = json.loads(subprocess.run([ahtsim, "thresholds", "--age", age, "--json"], check=True, capture_output=True, text=True).stdout)
-    sdh = th["thresholds"][0]["sdh"]
     db = sqlite3.connect(f"file:{store}?mode=ro", uri=True)
     variables = db.execute("SELECT name, distribution, mean, sd, lower, upper FROM variables ORDER BY position").fetchall()
     inputs = {}
@@ -354,7 +358,7 @@ def search_note(r):
     """|g| at the design point where the row has it: 0 on the surface g = 0, so a search that
     ended off it (a non-smooth g) shows."""
     d = r.get("design_point_search")
-    return f", |g| {d['constraint_error']:.2g} at its end" if d else ""
+    return f", \\|g\\| {d['constraint_error']:.2g} at its end" if d else ""
 
 
 def method_label(r):
@@ -499,6 +503,47 @@ def inspect_levels(ahtsim, store):
               f"{sum(damping) / len(damping):12.3f}  {sum(d < 0.1 for d in damping):11d}  {w:9.2f}  {a:9.0f}")
 
 
+def self_test():
+    """Checks standard_norm against the marginals' closed forms and start_point on a small
+    store (CTest Scripts.RareEventTableSelfTest); exits 1 on a failure."""
+    import sqlite3
+    import tempfile
+    from statistics import NormalDist
+    failures = []
+
+    def near(what, got, want, tol=1e-9):
+        if not abs(got - want) <= tol * max(1.0, abs(want)):
+            failures.append(f"{what}: {got!r}, expected {want!r}")
+
+    near("normal", standard_norm([("normal", 2.0, 0.5, 0, 0)], [3.0]), 2.0)
+    s2 = math.log1p(0.5 ** 2)  # lognormal of mean 2, sd 1: ln X ~ N(ln 2 − s2/2, s2)
+    near("lognormal", standard_norm([("lognormal", 2.0, 1.0, 0, 0)], [math.exp(math.log(2.0) - s2 / 2 + 1.5 * math.sqrt(s2))]), 1.5)
+    near("uniform", standard_norm([("uniform", 0, 0, 1.0, 3.0)], [1.0 + 2.0 * NormalDist().cdf(-0.7)]), 0.7)
+    near("joint", standard_norm([("normal", 0.0, 1.0, 0, 0), ("normal", 0.0, 2.0, 0, 0)], [3.0, 8.0]), 5.0)
+    with tempfile.TemporaryDirectory() as tmp:
+        store = os.path.join(tmp, "s.sqlite")
+        db = sqlite3.connect(store)
+        db.executescript("CREATE TABLE variables(position INTEGER, name TEXT, distribution TEXT, mean REAL, sd REAL, lower REAL, upper REAL);"
+                         "CREATE TABLE trials(trial INTEGER, status TEXT, peak_angular_velocity_rad_per_s REAL, peak_angular_acceleration_rad_per_s2 REAL);"
+                         "CREATE TABLE trial_inputs(trial INTEGER, position INTEGER, value REAL);")
+        db.execute("INSERT INTO variables VALUES (0, 'x', 'normal', 0, 1, 0, 0)")
+        # Trial 0 is outside the event, 1 the most extreme event point, 2 the event point nearest
+        # the mean, 3 nearer still but failed.
+        for trial, status, w, u in ((0, "ok", 40.0, 0.1), (1, "ok", 90.0, 4.0), (2, "ok", 51.0, 2.5), (3, "failed", 60.0, 2.0)):
+            db.execute("INSERT INTO trials VALUES (?, ?, ?, 1.0)", (trial, status, w))
+            db.execute("INSERT INTO trial_inputs VALUES (?, 0, ?)", (trial, u))
+        db.commit()
+        db.close()
+        table, trial, u, margin = start_point({"omega_rad_per_s": 50.0, "alpha_rad_per_s2": 1e4}, store, "omega")
+        if trial != 2 or table != '{ "x" = 2.5 }':
+            failures.append(f"start_point: trial {trial}, {table}; expected trial 2, {{ \"x\" = 2.5 }}")
+        near("start_point |u|", u, 2.5)
+        near("start_point margin", margin, 51.0 / 50.0 - 1)
+    if failures:
+        sys.exit("rare-event-table: self-test failed:\n  " + "\n  ".join(failures))
+    print("rare-event-table: self-test passed")
+
+
 BLOCKS = {"rare-event-table": rare_table, "sobol-table": sobol_table}
 
 
@@ -540,7 +585,11 @@ def main():
     g.add_argument("--print", action="store_true", help="print the tables of the data file")
     g.add_argument("--write", action="store_true", help="write the tables into docs/rare-events.md")
     g.add_argument("--check", action="store_true", help="exit 1 when docs/rare-events.md is not what --write makes")
+    g.add_argument("--self-test", action="store_true", help="check the start-point selection on closed forms and exit")
     a = ap.parse_args()
+    if a.self_test:
+        self_test()
+        return
     if (a.rows or a.sobol_estimator) and not a.out:
         sys.exit("rare-event-table: --rows and --sobol-estimator need --out")
     data_file = os.path.join(a.repo, "docs", "rare-events-data.json")
@@ -555,7 +604,7 @@ def main():
         age, event, strength, method, trials, seed = parse_row(row)
         start = None
         if age in starts and method in ("form", "sorm", "importance"):
-            start = start_point(a.ahtsim, starts[age], age, event) + (os.path.basename(starts[age]),)
+            start = start_point(sdh_thresholds(a.ahtsim, age), starts[age], event) + (os.path.basename(starts[age]),)
         name, text = study_text(template, age, event, strength, method, trials, a.max_levels, seed, start, a.max_search)
         path = os.path.join(a.out, name + ".toml")
         with open(path + ".tmp", "w", encoding="utf-8") as f:

@@ -56,3 +56,7 @@ set_tests_properties(Models.CalibratedModelsCurrent PROPERTIES LABELS docs TIMEO
 add_test(NAME Docs.RareEventTableCurrent
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/rare-event-table.py --repo ${CMAKE_SOURCE_DIR} --check)
 set_tests_properties(Docs.RareEventTableCurrent PROPERTIES LABELS docs TIMEOUT 60)
+# Its design-point start from a crude store (--start-from) on closed forms and a small store.
+add_test(NAME Scripts.RareEventTableSelfTest
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/rare-event-table.py --self-test)
+set_tests_properties(Scripts.RareEventTableSelfTest PROPERTIES LABELS docs TIMEOUT 60)

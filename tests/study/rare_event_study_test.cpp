@@ -45,6 +45,13 @@ TEST(RareEventStudyFile, ParsesMethodEventAndOptions) {
   EXPECT_EQ(s.rare_event->options.batch_size, 8);
   EXPECT_EQ(s.rare_event->options.level_probability, 0.2);
   EXPECT_EQ(s.rare_event->options.max_levels, 6);
+  EXPECT_FALSE(s.rare_event->options.proposal_range);
+  const Study w = io::parse_study(rare_study("subset", "region = \"sdh\"\n[method_options]\nproposal_range = 1.0"), "s.toml");
+  EXPECT_EQ(*w.rare_event->options.proposal_range, 1.0);
+  EXPECT_NE(error_of(rare_study("subset", "region = \"sdh\"\n[method_options]\nproposal_range = 0.0")).find("proposal_range: must lie in (0, 10], not 0.0"),
+            std::string::npos);
+  EXPECT_NE(error_of(rare_study("form", "region = \"sdh\"\n[method_options]\nproposal_range = 1.0")).find("proposal_range: is used by subset only"),
+            std::string::npos);
   EXPECT_EQ(s.rare_event->event.threshold_name, "sdh");
   EXPECT_TRUE(s.rare_event->event.filter);
   const Study n = io::parse_study(rare_study("form", "output = \"peak_linear_acceleration_mps2\"\nthreshold = 400.0"), "s.toml");

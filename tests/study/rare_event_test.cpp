@@ -4,7 +4,9 @@
 // lognormal threshold P(X > t) = Φ(−(ln t − μ_ln)/σ_ln) checks the SPEC §8 lognormal convention.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <vector>
 
 #include <boost/math/distributions/normal.hpp>
 #include <gtest/gtest.h>
@@ -168,6 +170,45 @@ TEST(RareEvent, ImportanceSamplingAndAdaptiveMethodsReachTheClosedForm) {
     // Within three coefficients of variation of the estimate.
     EXPECT_NEAR(r.probability, exact, 3.0 * *r.coefficient_of_variation * r.probability);
   }
+  // Subset simulation with wider MCMC proposals (U(−1.5, 1.5) per standard coordinate, not
+  // OpenTURNS's U(−1, 1)): other chains from the same seed, the same closed form.
+  RareEventOptions o = options(RareEventMethod::kSubset, 4000);
+  const RareEventResult usual = estimate_probability(shifted.variables, shifted.g(), o);
+  o.proposal_range = 3.0;
+  const RareEventResult wide = estimate_probability(shifted.variables, shifted.g(), o);
+  EXPECT_NE(wide.probability, usual.probability);
+  EXPECT_NEAR(wide.probability, exact, 3.0 * *wide.coefficient_of_variation * wide.probability);
+}
+
+// Subset simulation's spread over seeds against its own CoV, at β = 4.5 (five levels of 1000
+// points, OpenTURNS's defaults): over 100 seeds the estimates average the closed form (no bias
+// beyond three standard errors of their mean), but they spread about twice as wide as the CoV
+// each run reports (which leaves out the correlation between levels), and skewed: most runs lie
+// below the exact value, a few far above (docs/rare-events.md, the newborn's α).
+TEST(RareEvent, SubsetIsUnbiasedButSpreadsWiderThanItsCov) {
+  const double exact = normal_tail(4.5);
+  Linear shifted;
+  shifted.c -= 1.5 * shifted.sd();
+  std::vector<double> ratios;
+  double cov = 0;
+  for (uint64_t seed = 1; seed <= 100; ++seed) {
+    RareEventOptions o = options(RareEventMethod::kSubset, 1000);
+    o.seed = seed;
+    const RareEventResult r = estimate_probability(shifted.variables, shifted.g(), o);
+    ratios.push_back(r.probability / exact);
+    cov += *r.coefficient_of_variation / 100;
+  }
+  double mean = 0, var = 0;
+  for (double x : ratios) mean += x / 100;
+  for (double x : ratios) var += (x - mean) * (x - mean) / 99;
+  const double sd = std::sqrt(var);
+  std::sort(ratios.begin(), ratios.end());
+  const double median = (ratios[49] + ratios[50]) / 2;
+  std::printf("subset at beta 4.5, 100 seeds of 1000 points per level: mean/exact %.3f (se %.3f), median %.3f, sd %.3f, mean CoV %.3f\n",
+              mean, sd / 10, median, sd, cov);
+  EXPECT_NEAR(mean, 1.0, 3.0 * sd / 10);
+  EXPECT_GT(sd, 1.5 * cov);
+  EXPECT_LT(median, mean);
 }
 
 // The level limit of subset simulation: at β = 4.5 (P = 3.4e-6) three levels of p0 = 0.1 cannot

@@ -102,6 +102,11 @@ study::RareEventSetup rare_event_setup(TomlTable& root, const std::string& metho
       if (!(*n >= 2) || *n != std::floor(*n) || *n > 100) mo->fail("max_levels", "must be a whole number in [2, 100], not " + toml_number(*n));
       o.max_levels = static_cast<long>(*n);
     }
+    if (auto w = mo->number("proposal_range")) {
+      if (o.method != study::RareEventMethod::kSubset) mo->fail("proposal_range", "is used by subset only, not \"" + method + "\"");
+      if (!(*w > 0 && *w <= 10)) mo->fail("proposal_range", "must lie in (0, 10], not " + toml_number(*w));
+      o.proposal_range = *w;
+    }
     if (auto n = mo->number("max_design_point_evaluations")) {
       if (!(*n >= 1) || *n != std::floor(*n) || *n > 1e7) mo->fail("max_design_point_evaluations", "must be a whole number in [1, 1e7], not " + toml_number(*n));
       o.max_design_point_evaluations = static_cast<long>(*n);

@@ -248,6 +248,7 @@ RareEventResult estimate_probability(const std::vector<Distribution>& variables,
       case RareEventMethod::kSubset: {
         OT::SubsetSampling algorithm(event);
         algorithm.setConditionalProbability(o.level_probability);
+        if (o.proposal_range) algorithm.setProposalRange(*o.proposal_range);
         configure(algorithm);
         // The level limit: after its k-th level OpenTURNS's estimate is ≈ p0^k while the
         // thresholds stay below 0, and it stops with NotDefinedException once the estimate falls

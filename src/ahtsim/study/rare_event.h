@@ -73,6 +73,10 @@ struct RareEventOptions {
   /// a level reaches g = 0 (OpenTURNS's own limit only). Reaching the limit with every level's
   /// threshold below 0 gives a bound, not an estimate (RareEventResult::upper_bound).
   long max_levels = 0;
+  /// subset: the width of the uniform proposal of each standard coordinate in OpenTURNS's
+  /// modified Metropolis chains (a move of U(−w/2, w/2)); unset: OpenTURNS's default
+  /// (ResourceMap SubsetSampling-DefaultProposalRange, 2 in 1.20).
+  std::optional<double> proposal_range;
   double confidence = 0.95;
 };
 
