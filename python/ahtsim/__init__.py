@@ -226,7 +226,8 @@ def simulate(model: Union[str, os.PathLike, Model] = "infant-4.5mo", shake: str 
     duration: shaking time after settling (s; default 5). accuracy: relative tolerance.
     integrator: "cpodes" or "rkm". output_step (s). base_csv / base_motion: a measured base
     motion (files), base_columns (x, y, pitch columns of a .mot/.sto), base_cutoff (Hz),
-    base_extend "none" or "hold". still: no base motion. engine: "auto", "chain" or "simbody".
+    base_extend "none" or "hold". still: no base motion. engine: "auto", "chain",
+    "spatial" or "simbody" (as `ahtsim simulate --engine`).
     max_steps, max_wall_time (s): limits of the run. strength: shaker strength factor.
     out: also write the outputs there (timeseries.csv, .sto, summary.json); with html, also
     OUT/animation.html (``--html``; :meth:`SimulationResult.write_animation`).

@@ -98,7 +98,8 @@ void run(SimulateCommandOptions& o) {
   for (const auto& s : o.sets) o.settings.sets.push_back(parse_set(s));
   const std::string protocol = base_description(o);
   std::cerr << "simulating " << o.settings.model << " (" << protocol << ") ...\n";
-  if (o.settings.solver.integrator == IntegratorKind::kRungeKuttaMerson && o.settings.engine != "chain")
+  if (o.settings.solver.integrator == IntegratorKind::kRungeKuttaMerson && o.settings.engine != "chain" &&
+      o.settings.engine != "spatial")
     std::cerr << "note: --integrator rkm runs on the Simbody engine (the chain engine integrates with CVODE BDF only); "
                  "this takes seconds rather than milliseconds\n";
   // A run longer than a second shows how far it has got, on either engine.
@@ -179,8 +180,10 @@ void add_simulate_command(CLI::App& app) {
   c->add_option("--max-wall-time", o->settings.solver.max_wall_time_s, "Wall time allowed for the run (s)")
       ->check(CLI::PositiveNumber)->capture_default_str();
   c->add_option("--engine", o->settings.engine,
-                 "auto (the chain engine where the model qualifies, else Simbody), chain, or simbody")
-      ->check(CLI::IsMember({"auto", "chain", "simbody"}))->capture_default_str();
+                 "auto (a chain engine where the model and base qualify, else Simbody), chain (the planar chain engine, "
+                 "or the spatial one for a 3-D model or an off-axis base), spatial (the spatial chain engine, for a 3-D "
+                 "or a planar model), or simbody")
+      ->check(CLI::IsMember({"auto", "chain", "spatial", "simbody"}))->capture_default_str();
   c->add_option("--strength", o->settings.strength_factor, "Shaker strength factor for the torque verdict (thesis Appendix E)")
       ->check(CLI::PositiveNumber)->capture_default_str();
   c->add_flag("--neck-load-kinetics", o->settings.kinetics_with_neck_load,

@@ -83,14 +83,20 @@ Protocol Protocol::for_model(const Model& model, double duration_s) {
   return p;
 }
 
+const char* const kEngineNames = "auto, chain, spatial or simbody";
+
+bool is_engine_name(const std::string& name) {
+  return name == "auto" || name == "chain" || name == "spatial" || name == "simbody";
+}
+
 std::unique_ptr<Engine> make_engine(const std::string& name) {
   if (name == "simbody") return std::make_unique<SimbodyEngine>();
   if (name == "chain") return std::make_unique<ChainEngine>();
   if (name == "spatial") return std::make_unique<SpatialChainEngine>();
-  throw Error("engine \"" + name + "\" is unknown (engines: auto, chain, spatial, simbody)");
+  throw Error("engine \"" + name + "\" is unknown (engines: " + kEngineNames + ")");
 }
 
-EngineChoice choose_engine(const std::string& name, const Model& model, IntegratorKind integrator) {
+EngineChoice choose_engine(const std::string& name, const Model& model, IntegratorKind integrator, const std::string& option) {
   if (name != "auto") {
     auto engine = make_engine(name);
     if (name == "chain")
@@ -99,11 +105,11 @@ EngineChoice choose_engine(const std::string& name, const Model& model, Integrat
         if (!chain::spatial_disqualification(model))
           return {make_engine("spatial"), "chain (requested): the spatial chain engine, because the planar one cannot take "
                                           "this model: " + *why};
-        throw Error("--engine chain: model '" + model.name + "' does not qualify: " + *why + " (use --engine simbody or auto)");
+        throw Error(option + " chain: model '" + model.name + "' does not qualify: " + *why + " (simbody or auto take it)");
       }
     if (name == "spatial")
       if (auto why = chain::spatial_disqualification(model))
-        throw Error("--engine spatial: model '" + model.name + "' does not qualify: " + *why + " (use --engine simbody or auto)");
+        throw Error(option + " spatial: model '" + model.name + "' does not qualify: " + *why + " (simbody or auto take it)");
     return {std::move(engine), name + " (requested)"};
   }
   const auto planar_why = chain::chain_disqualification(model);
@@ -119,8 +125,9 @@ EngineChoice choose_engine(const std::string& name, const Model& model, Integrat
   return {make_engine("chain"), "auto: chain (the model is a planar chain on a prescribed base)"};
 }
 
-EngineChoice choose_engine(const std::string& name, const Model& model, IntegratorKind integrator, bool spatial_base) {
-  if (!spatial_base || name == "simbody") return choose_engine(name, model, integrator);
+EngineChoice choose_engine(const std::string& name, const Model& model, IntegratorKind integrator, bool spatial_base,
+                           const std::string& option) {
+  if (!spatial_base || name == "simbody") return choose_engine(name, model, integrator, option);
   // The planar chain engine moves its base in the sagittal plane only; the spatial chain
   // engine prescribes the full spatial pose (chain/spatial_dynamics.h spatial_base_state).
   const std::string leaves = "the base motion leaves the sagittal plane (an off-axis shake or a spatial torso pose)";
@@ -133,10 +140,10 @@ EngineChoice choose_engine(const std::string& name, const Model& model, Integrat
       return {make_engine("simbody"), "auto: simbody, because " + to_string(integrator) + " is one of Simbody's integrators"};
     return {make_engine("spatial"), "auto: spatial, because " + leaves + ", which the planar chain engine does not take"};
   }
-  if (name != "chain" && name != "spatial") return choose_engine(name, model, integrator);  // unknown: its error
+  if (name != "chain" && name != "spatial") return choose_engine(name, model, integrator, option);  // unknown: its error
   if (why)
-    throw Error("--engine " + name + ": " + leaves + ", which of the chain engines only the spatial one takes, and model '" +
-                model.name + "' does not qualify for it: " + *why + " (use --engine simbody or auto)");
+    throw Error(option + " " + name + ": " + leaves + ", which of the chain engines only the spatial one takes, and model '" +
+                model.name + "' does not qualify for it: " + *why + " (simbody or auto take it)");
   if (name == "chain")
     return {make_engine("spatial"), "chain (requested): the spatial chain engine, because " + leaves +
                                         ", which the planar one does not take"};

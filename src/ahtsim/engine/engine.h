@@ -99,23 +99,34 @@ class Engine {
 /// ahtsim::Error for unknown names.
 std::unique_ptr<Engine> make_engine(const std::string& name);
 
+/// The names an engine option takes (`--engine`, `[solver] engine`): "auto", "chain",
+/// "spatial" or "simbody" (choose_engine says what each selects).
+bool is_engine_name(const std::string& name);
+/// The same list as text, for error messages and help: "auto, chain, spatial or simbody".
+extern const char* const kEngineNames;
+
 /// An engine chosen for a model and integrator: "auto" takes the chain engine where the
 /// model qualifies and the integrator is the implicit one (the chain engine's is CVODE
 /// BDF), the spatial chain engine where only that one qualifies (3-D joints of constant
 /// axes, engine/chain/spatial_model.h), and Simbody otherwise, saying why in `note`;
-/// "chain" takes the spatial chain engine for a model only it qualifies for and throws for
-/// a model neither does; "spatial" throws for a model it does not qualify; "simbody" takes
-/// any model.
+/// "chain" names the two chain engines together: the planar one where it takes the model,
+/// else the spatial one, and it throws for a model neither does; "spatial" takes the
+/// spatial chain engine for any model it qualifies (planar models included: a planar
+/// chain is its special case) and throws for one it does not; "simbody" takes any model.
 struct EngineChoice {
   std::unique_ptr<Engine> engine;
   std::string note;
 };
-EngineChoice choose_engine(const std::string& name, const Model& model, IntegratorKind integrator);
+/// `option` names where the name came from in its errors ("--engine", or a file's
+/// "<file>: [solver] engine ="), followed by the name.
+EngineChoice choose_engine(const std::string& name, const Model& model, IntegratorKind integrator,
+                           const std::string& option = "--engine");
 /// The same for a base motion that may leave the sagittal plane (`spatial_base`,
 /// BaseMotion::is_spatial): the planar chain engine moves its base in the plane only, so
 /// "auto" and "chain" then take the spatial chain engine where the model qualifies for it
 /// ("auto": and the integrator is CVODE's), "auto" Simbody otherwise, and "chain" and
 /// "spatial" throw for a model the spatial engine does not take.
-EngineChoice choose_engine(const std::string& name, const Model& model, IntegratorKind integrator, bool spatial_base);
+EngineChoice choose_engine(const std::string& name, const Model& model, IntegratorKind integrator, bool spatial_base,
+                           const std::string& option = "--engine");
 
 }  // namespace ahtsim

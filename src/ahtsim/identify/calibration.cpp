@@ -133,7 +133,7 @@ CalibrationObjective prepare_calibration(const Calibration& c, const Model& mode
     }
     o.arm_field_.push_back(0);
   }
-  EngineChoice choice = choose_engine(c.engine, o.model_, IntegratorKind::kCpodes);
+  EngineChoice choice = choose_engine(c.engine, o.model_, IntegratorKind::kCpodes, c.origin + ": [solver] engine =");
   o.engine_ = std::move(choice.engine);
   o.engine_note_ = choice.note;
   o.solver_.accuracy = c.accuracy;

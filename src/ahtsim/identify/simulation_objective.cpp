@@ -222,7 +222,7 @@ SimulationObjective prepare_objective(const Identification& id, const Identifica
   if (id.window_start_s < t0)
     throw Error(id.origin + ": window.start_s = " + std::to_string(id.window_start_s) +
                 " lies before the simulation's start (" + std::to_string(t0) + " s: the base motion's or the load's first sample)");
-  EngineChoice choice = choose_engine(id.engine, o.model_, IntegratorKind::kCpodes);
+  EngineChoice choice = choose_engine(id.engine, o.model_, IntegratorKind::kCpodes, id.origin + ": [solver] engine =");
   o.engine_ = std::move(choice.engine);
   o.engine_note_ = choice.note;
   o.solver_.accuracy = id.accuracy;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "ahtsim/engine/engine.h"
 #include "ahtsim/error.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/identification_file.h"
@@ -21,8 +22,8 @@ std::string resolve_shaker_reference(const std::string& ref, const std::string& 
 
 void read_solver(TomlTable& t, Calibration& c) {
   c.engine = t.string("engine").value_or(c.engine);
-  if (c.engine != "auto" && c.engine != "chain" && c.engine != "simbody")
-    t.fail("engine", "\"" + c.engine + "\" is not auto, chain or simbody");
+  if (!is_engine_name(c.engine))
+    t.fail("engine", "\"" + c.engine + "\" is not " + kEngineNames);
   c.accuracy = t.number("accuracy").value_or(c.accuracy);
   if (!(c.accuracy > 0 && c.accuracy < 0.1)) t.fail("accuracy", "must lie in (0, 0.1), not " + toml_number(c.accuracy));
   c.duration_s = t.number("duration_s").value_or(c.duration_s);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "ahtsim/engine/engine.h"
 #include "ahtsim/error.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/base_motion_storage.h"
@@ -32,8 +33,8 @@ std::vector<std::pair<std::string, double>> assignments(TomlTable& t, const std:
 
 void read_solver(TomlTable& t, Identification& id) {
   id.engine = t.string("engine").value_or(id.engine);
-  if (id.engine != "auto" && id.engine != "chain" && id.engine != "simbody")
-    t.fail("engine", "\"" + id.engine + "\" is not auto, chain or simbody");
+  if (!is_engine_name(id.engine))
+    t.fail("engine", "\"" + id.engine + "\" is not " + kEngineNames);
   id.accuracy = t.number("accuracy").value_or(id.accuracy);
   if (!(id.accuracy > 0 && id.accuracy < 0.1)) t.fail("accuracy", "must lie in (0, 0.1)");
   id.output_step_s = positive(t, "output_step_s", id.output_step_s);

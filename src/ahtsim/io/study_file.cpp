@@ -241,8 +241,8 @@ study::Study parse_study(const std::string& text, const std::string& origin, con
   }
   if (auto sv = root.table("solver")) {
     s.engine = sv->string("engine").value_or(s.engine);
-    if (s.engine != "auto" && s.engine != "chain" && s.engine != "simbody")
-      sv->fail("engine", "\"" + s.engine + "\" is not auto, chain or simbody");
+    if (!is_engine_name(s.engine))
+      sv->fail("engine", "\"" + s.engine + "\" is not " + kEngineNames);
     s.solver.accuracy = sv->number("accuracy").value_or(s.solver.accuracy);
     if (!(s.solver.accuracy > 0 && s.solver.accuracy < 0.1)) sv->fail("accuracy", "must lie in (0, 0.1)");
     if (auto integ = sv->string("integrator")) {

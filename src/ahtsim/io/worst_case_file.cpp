@@ -88,8 +88,8 @@ study::WorstCase parse_worst_case(const std::string& text, const std::string& or
   }
   if (auto sv = root.table("solver")) {
     w.engine = sv->string("engine").value_or(w.engine);
-    if (w.engine != "auto" && w.engine != "chain" && w.engine != "simbody")
-      sv->fail("engine", "\"" + w.engine + "\" is not auto, chain or simbody");
+    if (!is_engine_name(w.engine))
+      sv->fail("engine", "\"" + w.engine + "\" is not " + kEngineNames);
     w.solver.accuracy = sv->number("accuracy").value_or(w.solver.accuracy);
     if (!(w.solver.accuracy > 0 && w.solver.accuracy < 0.1)) sv->fail("accuracy", "must lie in (0, 0.1), not " + toml_number(w.solver.accuracy));
     w.duration_s = sv->number("duration_s").value_or(w.duration_s);

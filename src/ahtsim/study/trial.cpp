@@ -89,6 +89,9 @@ PreparedStudy prepare_study(const Study& st, Model model, shaker::ShakerArm arm)
   p.model = std::move(model);
   p.arm = std::move(arm);
   p.base_shake = st.shake.value_or(p.arm.arc_shake);
+  if (p.arm.torque_drive && st.engine == "spatial")
+    throw Error(st.origin + ": [solver] engine = \"spatial\": shaker '" + p.arm.name + "' is torque-driven ([torque_drive], SPEC §14.1), "
+                "and the coupled arm and infant run on the planar chain engine or Simbody only (use chain, simbody or auto)");
   if (p.arm.torque_drive) p.arm_drive = prepare_arm_drive(st, p.arm);
   else if (st.torque_strength_factor)
     throw Error(st.origin + ": [torque_drive] applies to a torque-driven shaker, but shaker '" + p.arm.name +
@@ -130,7 +133,7 @@ PreparedStudy prepare_study(const Study& st, Model model, shaker::ShakerArm arm)
   bool off_axis = p.base_shake.is_off_axis();
   for (const auto& v : p.study.random) off_axis = off_axis || is_off_axis_variable(v.name);
   p.off_axis = off_axis;
-  EngineChoice e = choose_engine(st.engine, p.model, st.solver.integrator, off_axis);
+  EngineChoice e = choose_engine(st.engine, p.model, st.solver.integrator, off_axis, st.origin + ": [solver] engine =");
   p.engine = std::move(e.engine);
   p.engine_note = e.note;
   p.protocol = Protocol::for_model(p.model, st.duration_s);

@@ -214,6 +214,9 @@ PreparedWorstCase prepare_worst_case(const WorstCase& wc, Model model, shaker::S
     }
   }
   if (torque) {
+    if (wc.engine == "spatial")
+      throw Error(wc.origin + ": [solver] engine = \"spatial\": a torque-driven search (SPEC §14.1) runs the coupled arm and infant, "
+                  "on the planar chain engine or Simbody only (use chain, simbody or auto)");
     bool has_frequency = false;
     for (const auto& n : p.space.names) has_frequency = has_frequency || n == "torque.frequency_hz";
     if (!has_frequency) throw Error(wc.origin + ": a torque-driven search needs the variable torque.frequency_hz");
@@ -230,14 +233,14 @@ PreparedWorstCase prepare_worst_case(const WorstCase& wc, Model model, shaker::S
     // The chain engine takes the coupled arm + infant (3 + 8 coordinates) 26× cheaper than
     // Simbody; auto picks it when the model is a planar chain. Its agreement with Simbody
     // depends on accuracy and duration (the open-loop arm is unstable): docs/worst-case.md.
-    EngineChoice e = choose_engine(wc.engine, p.model, wc.solver.integrator);
+    EngineChoice e = choose_engine(wc.engine, p.model, wc.solver.integrator, wc.origin + ": [solver] engine =");
     p.engine = std::move(e.engine);
     p.engine_note = e.note + "; torque-driven (SPEC §14.1): the coupled arm and infant";
   } else {
     for (size_t i = 0; i < p.space.names.size(); ++i)
       if (p.space.names[i] == "shake.frequency_hz" && !(p.space.lower[i] > 0))
         throw Error(wc.origin + ": variable 'shake.frequency_hz': lower must be positive");
-    EngineChoice e = choose_engine(wc.engine, p.model, wc.solver.integrator);
+    EngineChoice e = choose_engine(wc.engine, p.model, wc.solver.integrator, wc.origin + ": [solver] engine =");
     p.engine = std::move(e.engine);
     p.engine_note = e.note;
   }

@@ -60,6 +60,9 @@ SimulateRun run_torque_driven(const SimulateOptions& st, shaker::ShakerArm arm, 
       throw Error(fmt::format("{}: torque_drive.{}.knots_time_s ends at {:g} s but the run shakes to {:g} s; give --duration {:g} or less",
                               shaker, names[j], t.back(), run.protocol.duration_s, t.back()));
   }
+  if (st.engine == "spatial")
+    throw Error("--engine spatial: " + shaker + " is torque-driven ([torque_drive], SPEC §14.1), and the coupled arm and infant "
+                "run on the planar chain engine or Simbody only (use --engine chain, simbody or auto)");
   run.arm_drive = shaker::make_arm_drive(arm, profile, st.strength_factor);
   run.arm = std::move(arm);
   const EngineChoice engine = choose_engine(st.engine == "auto" ? "simbody" : st.engine, run.model, run.solver.integrator);

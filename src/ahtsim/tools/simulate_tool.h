@@ -50,7 +50,7 @@ struct SimulateOptions {
   std::optional<double> duration_s;       ///< default 5 s
   double output_step_s = 1e-3;
   SolverOptions solver;
-  std::string engine = "auto";  ///< auto | chain | simbody
+  std::string engine = "auto";  ///< auto | chain | spatial | simbody (choose_engine)
   /// Shaker strength (thesis Appendix E): scales the limits of the kinetic verdict and, for a
   /// torque-driven shaker, the limits its torques are clamped to.
   double strength_factor = 1.0;
