@@ -8,8 +8,13 @@ about the head's anatomical axes, and BrIC.
 
     python3 scripts/off-axis-table.py --ahtsim build/ahtsim --out /tmp/off-axis
 
-Writes only below --out; a run whose summary.json exists is read back, so the command can be
-repeated to print the table.
+The default accuracy is 1e-8: the 5-s off-axis shake, with its repeated off-centre impacts, is
+not converged at 1e-6 (peak alpha 9 % from its 1e-8 value on either engine, docs/three-d.md).
+The default engine is the spatial chain engine (`--engine spatial`), which agrees with Simbody
+on these shakes within 0.07 % at 1e-8.
+
+Writes only below --out; a run whose summary.json exists and was made at the same accuracy on
+the same engine is read back, so the command can be repeated to print the table.
 """
 import argparse
 import json
@@ -24,11 +29,15 @@ AXES = ("coronal", "sagittal", "axial")
 def run(args, age, name, shaker):
     out = os.path.join(args.out, f"{age}-{name}")
     summary = os.path.join(out, "summary.json")
-    if not os.path.exists(summary):
-        cmd = [args.ahtsim, "simulate", "--model", AGES[age], "--shaker", shaker, "--shake", args.shake,
-               "--duration", str(args.duration), "--accuracy", str(args.accuracy), "--out", out]
-        print("+", " ".join(cmd), file=sys.stderr)
-        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    if os.path.exists(summary):
+        with open(summary) as f:
+            s = json.load(f)
+        if s.get("accuracy") == args.accuracy and s.get("engine") == args.engine:
+            return s
+    cmd = [args.ahtsim, "simulate", "--model", AGES[age], "--shaker", shaker, "--shake", args.shake,
+           "--duration", str(args.duration), "--accuracy", str(args.accuracy), "--engine", args.engine, "--out", out]
+    print("+", " ".join(cmd), file=sys.stderr)
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     with open(summary) as f:
         return json.load(f)
 
@@ -41,7 +50,9 @@ def main():
     ap.add_argument("--ages", default="newborn,4.5mo,12mo")
     ap.add_argument("--shake", default="arc", choices=["arc", "linear"])
     ap.add_argument("--duration", type=float, default=5.0)
-    ap.add_argument("--accuracy", type=float, default=1e-6)
+    ap.add_argument("--accuracy", type=float, default=1e-8)
+    ap.add_argument("--engine", default="spatial", choices=["spatial", "chain", "simbody"],
+                    help="ahtsim simulate --engine (default spatial: the spatial chain engine)")
     args = ap.parse_args()
     off_axis = os.path.join(args.repo, "examples/shakers/off-axis-adult-male-50th.toml")
     shakes = [("sagittal", "adult-male-50th"), ("off-axis", off_axis)]
