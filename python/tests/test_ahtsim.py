@@ -132,6 +132,10 @@ class Simulate(TempDirTest):
             (dict(set={"no_such_parameter": 1.0}), ["--set", "no_such_parameter=1"]),
             (dict(base_csv=os.path.join(SOURCE, "examples", "base-motion-sway.csv"), duration=100.0),
              ["--base-csv", os.path.join(SOURCE, "examples", "base-motion-sway.csv"), "--duration", "100"]),
+            # QLV laws carry internal states the spatial chain engine does not integrate.
+            (dict(model=os.path.join(SOURCE, "examples", "models", "infant-4.5mo-qlv.toml"), engine="spatial", duration=0.2),
+             ["--model", os.path.join(SOURCE, "examples", "models", "infant-4.5mo-qlv.toml"), "--engine", "spatial",
+              "--duration", "0.2"]),
         ]
         for kwargs, args in cases:
             with self.subTest(args=args):
@@ -141,6 +145,11 @@ class Simulate(TempDirTest):
                 self.assertEqual(r.returncode, 2, r.stderr)
                 self.assertEqual(r.stderr.strip().splitlines()[-1], "ahtsim: error: " + str(e.exception))
                 self.assertFalse(os.path.exists(os.path.join(self.dir, "never")))
+
+    def test_the_spatial_engine_runs_a_planar_model(self):
+        run = ahtsim.simulate(engine="spatial", duration=0.3)
+        self.assertEqual(run.summary["engine"], "spatial")
+        self.assertEqual(run.engine_note, "spatial (requested)")
 
     def test_the_gil_is_released_during_a_run(self):
         # The main thread sleeps in 1 ms naps while another thread runs a simulation: each nap
