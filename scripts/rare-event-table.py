@@ -78,6 +78,12 @@ def clopper_pearson(k, n, confidence=0.95):
     return lower, upper
 
 
+def shaker_limits(repo):
+    """The torque limits of the shaker file the rare-event studies use (thesis Table 6.7)."""
+    with open(os.path.join(repo, "shakers/adult-male-50th.toml"), "rb") as f:
+        return tomllib.load(f)["torque_limits"]
+
+
 def crude_counts(ahtsim, repo, age, csv_path):
     """Crude counts of every event x filter from one design (e) store's export."""
     th = json.loads(subprocess.run([ahtsim, "thresholds", "--age", age, "--json"], check=True, capture_output=True, text=True).stdout)
@@ -169,32 +175,54 @@ def sdh_thresholds(ahtsim, age):
     return th["thresholds"][0]["sdh"]
 
 
-def start_point(sdh, store, event):
+def torque_ratio(limits, torques):
+    """r = max_j max(τ⁺_j / L⁺_j, τ⁻_j / L⁻_j) of one trial's peak shaker torques (`torques` maps
+    the store's column names to N·m) against the shaker file's limits (SPEC §5.3): within
+    strength × s iff r ≤ s."""
+    return max(max(torques[f"peak_positive_torque_{j}_Nm"] / limits[j]["positive_Nm"],
+                   torques[f"peak_negative_torque_{j}_Nm"] / limits[j]["negative_Nm"]) for j in ("shoulder", "elbow", "wrist"))
+
+
+TORQUE_COLUMNS = [f"peak_{sign}_torque_{j}_Nm" for j in ("shoulder", "elbow", "wrist") for sign in ("positive", "negative")]
+
+
+def start_point(sdh, store, event, strength=0.0, limits=None):
     """The design-point search's start from a crude store (the age's design (e) study): of its
-    trials inside the row's unfiltered event (SPEC §7 thresholds), the one nearest the mean in
-    the standard space, i.e. the most probable event point crude found, the best guess of the
-    design point it has. Returns its inputs as a TOML inline table, the trial, |u| and margin."""
+    trials inside the row's event (SPEC §7 thresholds; with strength s > 0 also within strength
+    × s, SPEC §5.3), the one nearest the mean in the standard space, i.e. the most probable event
+    point crude found, the best guess of the design point it has. When no trial is inside (the
+    filtered events crude never saw), the trial with the largest limit-state value g (the
+    margins of study/rare_event_study.h), the one closest to the event. Returns its inputs as a
+    TOML inline table, the trial, |u|, g and whether it is inside the event."""
     import sqlite3
     db = sqlite3.connect(f"file:{store}?mode=ro", uri=True)
     variables = db.execute("SELECT name, distribution, mean, sd, lower, upper FROM variables ORDER BY position").fetchall()
     inputs = {}
     for trial, position, value in db.execute("SELECT trial, position, value FROM trial_inputs"):
         inputs.setdefault(trial, [0.0] * len(variables))[position] = value
-    best = None
-    for trial, w, a in db.execute("SELECT trial, peak_angular_velocity_rad_per_s, peak_angular_acceleration_rad_per_s2 "
-                                  "FROM trials WHERE status = 'ok'"):
+    columns = ["trial", "peak_angular_velocity_rad_per_s", "peak_angular_acceleration_rad_per_s2"] + (TORQUE_COLUMNS if strength else [])
+    best, closest = None, None
+    for row in db.execute(f"SELECT {', '.join(columns)} FROM trials WHERE status = 'ok'"):
+        trial, w, a = row[:3]
         mw, ma = w / sdh["omega_rad_per_s"] - 1, a / sdh["alpha_rad_per_s2"] - 1
         m = {"omega": mw, "alpha": ma, "region": min(mw, ma)}[event]
+        if strength:
+            m = min(m, 1 - torque_ratio(limits, dict(zip(columns[3:], row[3:]))) / strength)
         if m > 0:
             u = standard_norm([v[1:] for v in variables], inputs[trial])
             if best is None or u < best[1]:
                 best = (trial, u, m)
+        elif closest is None or m > closest[2]:
+            closest = (trial, None, m)
     db.close()
-    if best is None:
-        sys.exit(f"rare-event-table: {store}: no trial inside the event {event} to start from")
+    inside = best is not None
+    if not inside:
+        if closest is None:
+            sys.exit(f"rare-event-table: {store}: no successful trial to start the search for the event {event} from")
+        best = (closest[0], standard_norm([v[1:] for v in variables], inputs[closest[0]]), closest[2])
     x = inputs[best[0]]
     table = "{ " + ", ".join(f'"{v[0]}" = {x[i]!r}' for i, v in enumerate(variables)) + " }"
-    return table, best[0], best[1], best[2]
+    return table, best[0], best[1], best[2], inside
 
 
 def study_text(template, age, event, strength, method, trials, max_levels=None, seed=None, start=None, max_search=None):
@@ -217,8 +245,10 @@ def study_text(template, age, event, strength, method, trials, max_levels=None, 
     if max_search and method in ("form", "sorm", "importance"):
         options.append(f"max_design_point_evaluations = {max_search}   # the design-point search's own calls of g")
     if start is not None:
-        table, trial, u, margin, source = start
-        options.append(f"# the crude trial {trial} of {source} (margin {margin:.4g}, |u| {u:.4g}): of its trials in the event, the nearest the mean")
+        table, trial, u, margin, inside, source = start
+        options.append(f"# the crude trial {trial} of {source} (margin {margin:.4g}, |u| {u:.4g}): "
+                       + ("of its trials in the event, the nearest the mean" if inside else
+                          "none of its trials is in the event; the one of largest g, the nearest the event"))
         options.append(f"design_point_start = {table}")
     if options:
         text += "\n[method_options]\n" + "\n".join(options) + "\n"
@@ -247,6 +277,16 @@ AGE_ORDER = {"4.5mo": 0, "newborn": 1, "12mo": 2}
 METHOD_ORDER = {m: i for i, m in enumerate(["crude", "subset", "nais", "importance", "form", "sorm", "lhs", "sobol-sequence"])}
 
 
+def start_note(r):
+    """The FORM row's words on where its design-point search started."""
+    start = r.get("design_point_start")
+    if not start:
+        return ""
+    if start.get("in_event", True):
+        return ", search from crude trial %d" % start["trial"]
+    return ", search from crude trial %d: none in the event, the largest g, %.3g" % (start["trial"], start["margin"])
+
+
 def record_row(j):
     """The table's fields of one rare-event summary.json."""
     prov = j["provenance"]
@@ -261,6 +301,7 @@ def record_row(j):
     search = re.search(r"(?m)^max_design_point_evaluations = (\d+)", text)
     seed = re.search(r"(?m)^seed = (\d+)", text)
     started = re.search(r"(?m)^# the crude trial (\d+) of (\S+) \(margin ([-0-9.e+]+), \|u\| ([0-9.e+-]+)\)", text)
+    outside_start = bool(started) and "none of its trials is in the event" in text
     # The row's name is its study's (scripts/rare-event-table.py names each study after its row).
     name = prov["study"]["name"].removeprefix("rare-event table: ")
     repeat = name.endswith(f"-seed{seed.group(1)}") if seed else False
@@ -282,6 +323,8 @@ def record_row(j):
     if started:
         row["design_point_start"] = {"trial": int(started.group(1)), "store": started.group(2), "margin": float(started.group(3)),
                                      "standard_norm": float(started.group(4))}
+        if outside_start:
+            row["design_point_start"]["in_event"] = False
     if j.get("design_point_search"):
         row["design_point_search"] = j["design_point_search"]
         row["design_point"] = j.get("design_point")
@@ -367,7 +410,7 @@ def method_label(r):
     if r.get("repeat"):
         label += f" (N {r['repeat']['trials']}, seed {r['repeat']['seed']})"
     if r.get("design_point_start"):
-        label += f" (search from crude trial {r['design_point_start']['trial']})"
+        label += f" ({start_note(r).removeprefix(', ')})"
     return label
 
 
@@ -430,7 +473,7 @@ def rare_table(data):
         if r["method"] == "importance" and r.get("form_probability") is not None:  # FORM at the same design point
             form = dict(r, probability=r["form_probability"], interval_95=None, coefficient_of_variation=None)
             lines.append((order + (1 + METHOD_ORDER["form"], 0),
-                          f"| {r['age']} | {event} | {filt} | form (importance's design point{', search from crude trial %d' % r['design_point_start']['trial'] if r.get('design_point_start') else ''}) | {g3(r['form_probability'])} | none | "
+                          f"| {r['age']} | {event} | {filt} | form (importance's design point{start_note(r)}) | {g3(r['form_probability'])} | none | "
                           f"{r['design_point_evaluations']} (search{search_note(r)}) | {beta} | {verdict(form, cells.get(cell))} |"))
     out += [text for _, text in sorted(lines, key=lambda x: x[0])]
     commands = sorted({r["command"] for r in data.get("crude", []) + data.get("rows", []) if r.get("command")})
@@ -534,11 +577,38 @@ def self_test():
             db.execute("INSERT INTO trial_inputs VALUES (?, 0, ?)", (trial, u))
         db.commit()
         db.close()
-        table, trial, u, margin = start_point({"omega_rad_per_s": 50.0, "alpha_rad_per_s2": 1e4}, store, "omega")
-        if trial != 2 or table != '{ "x" = 2.5 }':
-            failures.append(f"start_point: trial {trial}, {table}; expected trial 2, {{ \"x\" = 2.5 }}")
+        table, trial, u, margin, inside = start_point({"omega_rad_per_s": 50.0, "alpha_rad_per_s2": 1e4}, store, "omega")
+        if trial != 2 or table != '{ "x" = 2.5 }' or not inside:
+            failures.append(f"start_point: trial {trial}, {table}, inside {inside}; expected trial 2, {{ \"x\" = 2.5 }}, inside")
         near("start_point |u|", u, 2.5)
         near("start_point margin", margin, 51.0 / 50.0 - 1)
+        # Filtered: each trial's one nonzero torque is the shoulder's positive one, limit 10 N·m.
+        # g = min(ω / 50 − 1, 1 − τ / (10 s)).  At s = 1 no trial is inside (trial 1: min(0.8,
+        # −0.5); 2: min(0.02, −0.2); 4: min(−0.1, 0.9)); the largest g is trial 4's −0.1, at
+        # s = 2 trials 1 (g 0.25) and 2 (g 0.02) are inside and 2 is the nearer the mean.
+        limits = {j: {"positive_Nm": 10.0, "negative_Nm": 10.0} for j in ("shoulder", "elbow", "wrist")}
+        filtered = os.path.join(tmp, "f.sqlite")
+        db = sqlite3.connect(filtered)
+        db.executescript("CREATE TABLE variables(position INTEGER, name TEXT, distribution TEXT, mean REAL, sd REAL, lower REAL, upper REAL);"
+                         "CREATE TABLE trials(trial INTEGER, status TEXT, peak_angular_velocity_rad_per_s REAL, peak_angular_acceleration_rad_per_s2 REAL, "
+                         + ", ".join(f"{c} REAL" for c in TORQUE_COLUMNS) + ");"
+                         "CREATE TABLE trial_inputs(trial INTEGER, position INTEGER, value REAL);")
+        db.execute("INSERT INTO variables VALUES (0, 'x', 'normal', 0, 1, 0, 0)")
+        for trial, status, w, tau, u in ((1, "ok", 90.0, 15.0, 4.0), (2, "ok", 51.0, 12.0, 2.5), (3, "failed", 60.0, 0.0, 0.5), (4, "ok", 45.0, 1.0, 0.3)):
+            db.execute("INSERT INTO trials VALUES (?, ?, ?, 1.0, ?, 0, 0, 0, 0, 0)", (trial, status, w, tau))
+            db.execute("INSERT INTO trial_inputs VALUES (?, 0, ?)", (trial, u))
+        db.commit()
+        db.close()
+        sdh = {"omega_rad_per_s": 50.0, "alpha_rad_per_s2": 1e4}
+        table, trial, u, margin, inside = start_point(sdh, filtered, "omega", 1.0, limits)
+        if trial != 4 or table != '{ "x" = 0.3 }' or inside:
+            failures.append(f"start_point x 1: trial {trial}, {table}, inside {inside}; expected trial 4, {{ \"x\" = 0.3 }}, outside")
+        near("start_point x 1 |u|", u, 0.3)
+        near("start_point x 1 g", margin, -0.1)
+        table, trial, u, margin, inside = start_point(sdh, filtered, "omega", 2.0, limits)
+        if trial != 2 or not inside:
+            failures.append(f"start_point x 2: trial {trial}, inside {inside}; expected trial 2, inside")
+        near("start_point x 2 g", margin, 0.02)
     if failures:
         sys.exit("rare-event-table: self-test failed:\n  " + "\n  ".join(failures))
     print("rare-event-table: self-test passed")
@@ -604,7 +674,8 @@ def main():
         age, event, strength, method, trials, seed = parse_row(row)
         start = None
         if age in starts and method in ("form", "sorm", "importance"):
-            start = start_point(sdh_thresholds(a.ahtsim, age), starts[age], event) + (os.path.basename(starts[age]),)
+            start = start_point(sdh_thresholds(a.ahtsim, age), starts[age], event, strength, shaker_limits(a.repo) if strength else None) \
+                + (os.path.basename(starts[age]),)
         name, text = study_text(template, age, event, strength, method, trials, a.max_levels, seed, start, a.max_search)
         path = os.path.join(a.out, name + ".toml")
         with open(path + ".tmp", "w", encoding="utf-8") as f:
