@@ -382,6 +382,10 @@ def verdict(r, crude):
     if r.get("upper_bound") is not None:
         return f"bound only; crude ≤ {g3(hi)}"
     p = r["probability"]
+    if p == 0 and r["method"] not in ("form", "sorm"):
+        # None of its samples fell in the event (importance sampling around a point off the
+        # surface): 0 [0, 0] is no estimate and bounds nothing, so it cannot agree or disagree.
+        return "no estimate: none of its samples in the event"
     if r["interval_95"] is not None:
         a, b = r["interval_95"]
     elif r["coefficient_of_variation"] is not None:
