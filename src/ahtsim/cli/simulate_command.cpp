@@ -8,6 +8,7 @@
 #include "ahtsim/cli/commands.h"
 #include "ahtsim/cli/numeric_options.h"
 #include "ahtsim/cli/print.h"
+#include "ahtsim/engine/engine.h"
 #include "ahtsim/error.h"
 #include "ahtsim/io/atomic_file.h"
 #include "ahtsim/io/shaker_file.h"
@@ -183,7 +184,7 @@ void add_simulate_command(CLI::App& app) {
                  "auto (a chain engine where the model and base qualify, else Simbody), chain (the planar chain engine, "
                  "or the spatial one for a 3-D model or an off-axis base), spatial (the spatial chain engine, for a 3-D "
                  "or a planar model), or simbody")
-      ->check(CLI::IsMember({"auto", "chain", "spatial", "simbody"}))->capture_default_str();
+      ->check(CLI::IsMember(engine_names()))->capture_default_str();
   c->add_option("--strength", o->settings.strength_factor, "Shaker strength factor for the torque verdict (thesis Appendix E)")
       ->check(CLI::PositiveNumber)->capture_default_str();
   c->add_flag("--neck-load-kinetics", o->settings.kinetics_with_neck_load,

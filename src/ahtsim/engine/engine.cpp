@@ -1,5 +1,6 @@
 #include "ahtsim/engine/engine.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -83,10 +84,16 @@ Protocol Protocol::for_model(const Model& model, double duration_s) {
   return p;
 }
 
-const char* const kEngineNames = "auto, chain, spatial or simbody";
+const std::vector<std::string>& engine_names() {
+  static const std::vector<std::string> names = {"auto", "chain", "spatial", "simbody"};
+  return names;
+}
+
+const char* const kEngineNames = "auto, chain, spatial or simbody";  // engine_names() as text
 
 bool is_engine_name(const std::string& name) {
-  return name == "auto" || name == "chain" || name == "spatial" || name == "simbody";
+  const std::vector<std::string>& names = engine_names();
+  return std::find(names.begin(), names.end(), name) != names.end();
 }
 
 std::unique_ptr<Engine> make_engine(const std::string& name) {

@@ -101,6 +101,7 @@ std::unique_ptr<Engine> make_engine(const std::string& name);
 
 /// The names an engine option takes (`--engine`, `[solver] engine`): "auto", "chain",
 /// "spatial" or "simbody" (choose_engine says what each selects).
+const std::vector<std::string>& engine_names();
 bool is_engine_name(const std::string& name);
 /// The same list as text, for error messages and help: "auto, chain, spatial or simbody".
 extern const char* const kEngineNames;
