@@ -136,7 +136,7 @@ target_include_directories(ahtsim_engine PRIVATE ${SUNDIALS_INCLUDE_DIR})
 # has no NDEBUG, SPEC §13) cost about a third of each evaluation there. EIGEN_NO_DEBUG
 # switches off only Eigen's assertions (no layout change); everywhere else they stay on.
 file(GLOB AHTSIM_CHAIN_SOURCES CONFIGURE_DEPENDS src/ahtsim/engine/chain/*.cpp)
-set_source_files_properties(${AHTSIM_CHAIN_SOURCES} PROPERTIES COMPILE_DEFINITIONS EIGEN_NO_DEBUG)
+set_source_files_properties(${AHTSIM_CHAIN_SOURCES} PROPERTIES COMPILE_DEFINITIONS EIGEN_NO_DEBUG COMPILE_OPTIONS "-O3")
 target_link_libraries(ahtsim_inverse PRIVATE fmt::fmt)
 target_link_libraries(ahtsim_analysis PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 target_link_libraries(ahtsim_shaker PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)

@@ -77,7 +77,7 @@ void BM_ChainForwardDynamics(benchmark::State& state) {
   const Model model = io::load_model("infant-4.5mo");
   const chain::ChainModel c = chain::compile_chain(model);
   chain::ChainWorkspace w(c.dof);
-  const BaseKinematics base{{0.1, 0.2, 0.1}, {0.5, 0.3, 2.0}, {10, 5, 30}};
+  const BaseKinematics base{{0.1, 0.2, 0.1}, {0.5, 0.3, 2.0}, {10, 5, 30}, {}, {}, {}};
   double q[8], qd[8];
   for (int k = 0; k < 8; ++k) q[k] = -0.118, qd[k] = 0.5;  // −6.76° per joint: head on the chest
   for (auto _ : state) {

@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
-# Instruction counts of the two 5-s arc shakes the 3-D speed target compares (docs/performance.md,
+# Instruction counts of the 5-s arc shakes the 3-D speed target compares (docs/performance.md,
 # "The 3-D shake against the planar one"): the planar 4.5-month model on the planar chain engine
-# and the 3-D test neck on the spatial chain engine, as bench_spatial.cpp runs them. Each is one
+# against, on the spatial chain engine, the 3-D test neck (asymmetric, so that the sagittal shake
+# moves it in 3-D), the shipped infant-4.5mo-3d under the same sagittal shake, and
+# infant-4.5mo-3d under the shipped off-axis shaker, as bench_spatial.cpp runs them. Each is one
 # engine run under callgrind (only the engine's run() counted), split into the recorder (the
-# injury criteria's sliding windows, common to both engines) and the rest, with the ratio
+# injury criteria's sliding windows, common to all engines) and the rest, with the ratio
 # 3-D / planar of the whole runs and of the runs without the recorder.
 #
 #   bench/profile-arc-shakes.sh [BENCH_BINARY [OUT_DIR]]     (default build/bench/ahtsim_bench, /tmp/ahtsim-profile)
 #
-# Needs Debian's valgrind (callgrind_annotate). Under a minute; instruction counts do not
+# Needs Debian's valgrind (callgrind_annotate). About a minute; instruction counts do not
 # drift with the machine's load, CPU times do (use the benchmark's medians for those).
 set -euo pipefail
 bench=${1:-build/bench/ahtsim_bench}
@@ -22,7 +24,8 @@ inclusive() {  # inclusive instructions of the first function matching $2 in cal
 }
 
 declare -A total recorder
-for run in PlanarArcShakeOnChain ThreeDArcShakeOnSpatial; do
+runs="PlanarArcShakeOnChain ThreeDArcShakeOnSpatial ThreeDModelArcShakeOnSpatial ThreeDModelOffAxisShakeOnSpatial"
+for run in $runs; do
   file="$out/$run.callgrind"
   nice -n 10 valgrind --tool=callgrind --toggle-collect='ahtsim::*Engine::run(*' --callgrind-out-file="$file" \
     "$bench" --benchmark_filter="BM_$run/" > "$out/$run.log" 2>&1
@@ -30,9 +33,11 @@ for run in PlanarArcShakeOnChain ThreeDArcShakeOnSpatial; do
   recorder[$run]=$(inclusive "$file" 'Recorder::observe\(')
   counters=$(grep -o 'jacobians=[0-9.k]*\|realizations=[0-9.k]*\|steps=[0-9.k]*' "$out/$run.log" | tr '\n' ' ')
   awk -v r="$run" -v t="${total[$run]}" -v c="${recorder[$run]}" -v k="$counters" \
-    'BEGIN { printf "%-26s %8.1f M instructions, recorder %6.1f M; %s\n", r, t / 1e6, c / 1e6, k }'
+    'BEGIN { printf "%-36s %8.1f M instructions, recorder %6.1f M; %s\n", r, t / 1e6, c / 1e6, k }'
 done
-p=PlanarArcShakeOnChain s=ThreeDArcShakeOnSpatial
-awk -v ts="${total[$s]}" -v rs="${recorder[$s]}" -v tp="${total[$p]}" -v rp="${recorder[$p]}" \
-  'BEGIN { printf "ratio 3-D / planar: %.2f whole runs, %.2f without the recorder\n", ts / tp, (ts - rs) / (tp - rp) }'
+p=PlanarArcShakeOnChain
+for s in ThreeDArcShakeOnSpatial ThreeDModelArcShakeOnSpatial ThreeDModelOffAxisShakeOnSpatial; do
+  awk -v n="$s" -v ts="${total[$s]}" -v rs="${recorder[$s]}" -v tp="${total[$p]}" -v rp="${recorder[$p]}" \
+    'BEGIN { printf "ratio %s / planar: %.2f whole runs, %.2f without the recorder\n", n, ts / tp, (ts - rs) / (tp - rp) }'
+done
 echo "callgrind files: $out (callgrind_annotate --inclusive=yes FILE | head -60)"

@@ -83,7 +83,7 @@ class ChainOde final : public OdeSystem {
   /// one t (Newton iterations, Jacobian columns).
   const BaseKinematics& base_at(double t) {
     if (t != cached_time_ || shaking != cached_shaking_) {
-      cached_base_ = shaking ? base_.at(t) : BaseKinematics{base_.at(0.0).position, {}, {}};
+      cached_base_ = shaking ? base_.at(t) : BaseKinematics{base_.at(0.0).position, {}, {}, {}, {}, {}};
       cached_time_ = t, cached_shaking_ = shaking;
     }
     return cached_base_;

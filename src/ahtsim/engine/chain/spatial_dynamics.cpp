@@ -177,10 +177,14 @@ void apply_loads(const SpatialModel& c, const double* q, const double* qd, Spati
 // (Featherstone 2008, §5.3) in the same one frame: a_b = a_p + c_k + s_k q̈_k, each body's
 // force f_b = I_b a_b + p_b, summed from children to parents, r_k = s_kᵀ f − τ_k. With
 // I_b a = (I_c α + m x × a_x; m a_x), a_x = a_O + α × x the COM's, no 6 × 6 matrix is
-// formed. Leaves the accelerations in w.a and the subtree forces in w.art_bias.
-void inverse_dynamics_residual(const SpatialModel& c, const double* qdd, SpatialWorkspace& w, double* r) {
-  for (int k = 0; k < c.dof; ++k) w.a[k + 1] = w.a[c.axis[k].parent] + w.c[k] + w.s[k] * qdd[k];
-  for (int b = 1; b < c.bodies; ++b) {
+// formed. Leaves the accelerations in w.a and the subtree forces in w.art_bias. A Jacobian
+// column passes the first axis whose body moved (the accelerations before it are w's) and
+// the first body whose force must be formed (those before it hold their forces f_b already);
+// own_force, when given, receives every f_b before the children-to-parents sums.
+void inverse_dynamics_residual(const SpatialModel& c, const double* qdd, SpatialWorkspace& w, double* r,
+                               int first_axis = 0, int first_body = 1, SpatialVector* own_force = nullptr) {
+  for (int k = first_axis; k < c.dof; ++k) w.a[k + 1] = w.a[c.axis[k].parent] + w.c[k] + w.s[k] * qdd[k];
+  for (int b = first_body; b < c.bodies; ++b) {
     const SpatialBody& body = c.body[b];
     if (massless_frame(body)) continue;
     const Vec3d& x = w.com[b];
@@ -189,11 +193,33 @@ void inverse_dynamics_residual(const SpatialModel& c, const double* qdd, Spatial
     w.art_bias[b].head<3>() += w.inertia_com[b] * alpha + x.cross(ax);
     w.art_bias[b].tail<3>() += ax;
   }
+  if (own_force) std::copy(w.art_bias.begin(), w.art_bias.begin() + c.bodies, own_force);
   for (int k = c.dof - 1; k >= 0; --k) {
     const int b = k + 1, p = c.axis[k].parent;
     r[k] = w.s[k].dot(w.art_bias[b]) - w.joint_torque[k];
     if (p > 0) w.art_bias[p] += w.art_bias[b];
   }
+}
+
+// What of w a Jacobian column reads: the bodies' positions, velocities, accelerations and
+// central inertias, the motion axes, the angles' sines and cosines and the head load; not
+// the recursion's factors (M⁻¹ is applied with w's own) nor w's forces (recomputed).
+void copy_kinematics(const SpatialModel& c, const SpatialWorkspace& w, SpatialWorkspace& to) {
+  const int nb = c.bodies, n = c.dof;
+  to.head_load = w.head_load;
+  to.base_origin_m = w.base_origin_m;
+  std::copy_n(w.R.begin(), nb, to.R.begin());
+  std::copy_n(w.origin.begin(), nb, to.origin.begin());
+  std::copy_n(w.com.begin(), nb, to.com.begin());
+  std::copy_n(w.v_com.begin(), nb, to.v_com.begin());
+  std::copy_n(w.inertia_com.begin(), nb, to.inertia_com.begin());
+  std::copy_n(w.v.begin(), nb, to.v.begin());
+  std::copy_n(w.a.begin(), nb, to.a.begin());
+  std::copy_n(w.s.begin(), n, to.s.begin());
+  std::copy_n(w.c.begin(), n, to.c.begin());
+  std::copy_n(w.sin_q.begin(), n, to.sin_q.begin());
+  std::copy_n(w.cos_q.begin(), n, to.cos_q.begin());
+  std::copy_n(w.joint_torque.begin(), n, to.joint_torque.begin());
 }
 
 // x = M(q)⁻¹ τ by the articulated-body factors of w (after compute_spatial_forward_dynamics
@@ -369,24 +395,38 @@ void compute_spatial_acceleration_jacobian(const SpatialModel& c, [[maybe_unused
   std::copy(q, q + n, x.begin());
   std::copy(qd, qd + n, v.begin());
   // Perturbing q_j or q̇_j moves only the bodies after axis j (parents first): the others'
-  // positions, velocities and biases are those at (q, q̇), kept in `bias` and w.
-  scratch = w;
+  // positions, velocities, accelerations and biases are those at (q, q̇), kept in `bias`,
+  // `accel` and w; so are their forces f_b, kept in `force`, for the bodies before the first
+  // that any load acts on (a contact's partner may move).
+  copy_kinematics(c, w, scratch);
   body_bias(c, scratch, c.bodies);
-  std::array<SpatialVector, kMaxSpatialBodies> bias;
+  std::array<SpatialVector, kMaxSpatialBodies> bias, accel, force;
   std::copy(scratch.art_bias.begin(), scratch.art_bias.begin() + c.bodies, bias.begin());
+  int first_loaded = c.bodies;
+  if (w.head_load.active && c.head > 0) first_loaded = c.head;
+  for (int i = 0; i < c.pairs; ++i)
+    for (const int b : {c.pair[i].surface1.body, c.pair[i].surface2.body})
+      if (b > 0) first_loaded = std::min(first_loaded, b);
   // The joint torques at (q, q̇): a column changes axis j's alone.
   std::array<double, kMaxSpatialDof> tau0;
   auto residual = [&](int j, double* out) {  // r at (x, v), bodies from j + 1 moved, axis j's law
-    std::copy(bias.begin() + 1, bias.begin() + j + 1, scratch.art_bias.begin() + 1);
+    const int formed = std::min(j + 1, first_loaded);  // the first body whose force is formed
+    std::copy(force.begin() + 1, force.begin() + formed, scratch.art_bias.begin() + 1);
+    std::copy(bias.begin() + formed, bias.begin() + j + 1, scratch.art_bias.begin() + formed);
+    std::copy(accel.begin() + 1, accel.begin() + j + 1, scratch.a.begin() + 1);
     apply_loads(c, x.data(), v.data(), scratch, j < n ? j : -1);
-    inverse_dynamics_residual(c, qdd, scratch, out);
+    inverse_dynamics_residual(c, qdd, scratch, out, j, formed);
   };
   // The axis-j body's velocity terms and axis j's torque back at (q, q̇), for the next column.
   auto restore_velocities = [&](int j) {
     scratch.v[j + 1] = w.v[j + 1], scratch.c[j] = w.c[j], scratch.v_com[j + 1] = w.v_com[j + 1];
     scratch.joint_torque[j] = tau0[j];
   };
-  residual(n, r0.data());  // zero up to rounding; subtracted so that the rounding cancels
+  // Zero up to rounding; subtracted so that the rounding cancels.
+  std::copy(bias.begin() + 1, bias.begin() + c.bodies, scratch.art_bias.begin() + 1);
+  apply_loads(c, x.data(), v.data(), scratch);
+  inverse_dynamics_residual(c, qdd, scratch, r0.data(), 0, 1, force.data());
+  std::copy(scratch.a.begin(), scratch.a.begin() + c.bodies, accel.begin());
   std::copy(scratch.joint_torque.begin(), scratch.joint_torque.begin() + n, tau0.begin());
   // A_v: M(q) and every position-dependent quantity are w's; only the velocities change.
   for (int j = 0; j < n; ++j) {
