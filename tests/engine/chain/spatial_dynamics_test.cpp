@@ -413,6 +413,7 @@ TEST(SpatialDynamics, ComparisonDetectsSmallModelErrors) {
   const Model m = testing::spatial_neck(io::load_model("infant-4.5mo"), o);
   SpatialModel shifted = chain::compile_spatial(m), heavier = shifted;
   shifted.axis[10].p_PF_m.z() += 1e-4;
+  shifted.axis[10].p_PF_zero = false;  // compile_spatial's flag for the offset, kept true to the edit
   heavier.body[shifted.head].inertia_com_kgm2(0, 0) *= 1.01;
   ConstantBaseKinematics base({});
   SimbodySystem sys(m, base);

@@ -151,11 +151,18 @@ struct NewtonSystem {
   // x = (I − γJ)⁻¹ b for the 2n-vector b = (b_q, b_v); x and b may alias.
   void solve(const double* b, double* x) const {
     double r[kMaxHalf];
-    Segment rv(r, n);
-    rv = ConstSegment(b + n, n);  // r = b_v + γ A_q b_q
-    for (int j = 0; j < n; ++j) rv += b[j] * ConstSegment(G[j], n);
+    for (int i = 0; i < n; ++i) r[i] = b[n + i];  // r = b_v + γ A_q b_q
+    for (int j = 0; j < n; ++j) {
+      const double bj = b[j];
+      const double* g = G[j];
+      for (int i = 0; i < n; ++i) r[i] += bj * g[i];
+    }
     for (int k = 0; k < n; ++k) std::swap(r[k], r[pivot[k]]);
-    for (int j = 0; j + 1 < n; ++j) Segment(r + j + 1, n - j - 1) -= r[j] * ConstSegment(&L[j][j + 1], n - j - 1);
+    for (int j = 0; j + 1 < n; ++j) {
+      const double rj = r[j];
+      const double* l = L[j];
+      for (int i = j + 1; i < n; ++i) r[i] -= rj * l[i];
+    }
     for (int i = n - 1; i >= 0; --i) {
       for (int j = i + 1; j < n; ++j) r[i] -= S[i][j] * r[j];
       r[i] /= S[i][i];

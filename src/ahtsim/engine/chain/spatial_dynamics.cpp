@@ -35,9 +35,13 @@ inline SpatialVector cross_motion(const SpatialVector& v, const SpatialVector& m
   return spatial(w.cross(mw), w.cross(mv) + vo.cross(mw));
 }
 
+// The columns a rotation about principal axis a turns: column kTurned[a][0] toward kTurned[a][1]
+// (a table: the integer divisions of (a + 1) % 3 cost as much as the turn).
+constexpr int kTurned[3][2] = {{1, 2}, {2, 0}, {0, 1}};
+
 // R_F · R(axis, q) for a principal axis, changing only the two columns it turns.
 inline void turn_about_principal(Mat3d& R, int axis, double c, double s) {
-  const int i = (axis + 1) % 3, j = (axis + 2) % 3;  // R(axis) turns column i toward column j
+  const int i = kTurned[axis][0], j = kTurned[axis][1];
   const Vec3d ci = R.col(i), cj = R.col(j);
   R.col(i) = c * ci + s * cj;
   R.col(j) = c * cj - s * ci;
@@ -79,7 +83,7 @@ void compute_positions_from(const SpatialModel& c, const double* q, int first_ax
 // first_axis, ... (the base's velocity and acceleration and the bodies before are w's).
 void compute_velocities_from(const SpatialModel& c, const double* qd, int first_axis, SpatialWorkspace& w);
 
-inline bool massless_frame(const SpatialBody& body) { return body.mass_kg == 0.0 && body.model_index < 0; }
+inline bool massless_frame(const SpatialBody& body) { return body.massless_frame; }
 
 // Each body's central inertia in ground (w.inertia_com, for bodies from `first_moved` on: those
 // before it are left from the last call, their positions unchanged) and its bias force
@@ -111,7 +115,7 @@ void body_inertias(const SpatialModel& c, SpatialWorkspace& w) {
     const SpatialBody& body = c.body[b];
     SpatialMatrix& I = w.art_inertia[b];
     if (massless_frame(body)) {
-      I.setZero();
+      if (!body.inertia_in_child_slot) I.setZero();  // else the recursion never reads it
       continue;
     }
     const double m = body.mass_kg;
@@ -296,19 +300,32 @@ void compute_positions_from(const SpatialModel& c, const double* q, int first_ax
   for (int k = first_axis; k < c.dof; ++k) {
     const SpatialAxis& ax = c.axis[k];
     const int p = ax.parent, b = k + 1;
+    const Mat3d& R_p = w.R[p];
     Mat3d& R = w.R[b];
-    R = ax.R_PF_identity ? w.R[p] : Mat3d(w.R[p] * ax.R_PF);
-    const Vec3d xF = w.origin[p] + w.R[p] * ax.p_PF_m;
-    const Vec3d u = ax.principal >= 0 ? Vec3d(R.col(ax.principal)) : Vec3d(R * ax.axis);
+    const Vec3d xF = ax.p_PF_zero ? w.origin[p] : Vec3d(w.origin[p] + R_p * ax.p_PF_m);
     SpatialVector& s = w.s[k];
     if (ax.rotation) {
       if (!only_first_angle_changed || k == first_axis) ::sincos(q[k], &w.sin_q[k], &w.cos_q[k]);
       const double sn = w.sin_q[k], cs = w.cos_q[k];
-      if (ax.principal >= 0) turn_about_principal(R, ax.principal, cs, sn);
-      else R = R * Eigen::AngleAxisd(q[k], ax.axis).toRotationMatrix();
+      if (ax.R_PF_identity && ax.principal >= 0) {
+        // R = R_p · R(axis, q): the axis's own column is R_p's, the other two turn.
+        const int a = ax.principal, i = kTurned[a][0], j = kTurned[a][1];
+        R.col(a) = R_p.col(a);
+        R.col(i) = cs * R_p.col(i) + sn * R_p.col(j);
+        R.col(j) = cs * R_p.col(j) - sn * R_p.col(i);
+      } else {
+        R = ax.R_PF_identity ? R_p : Mat3d(R_p * ax.R_PF);
+        if (ax.principal >= 0) turn_about_principal(R, ax.principal, cs, sn);
+        else R = R * Eigen::AngleAxisd(q[k], ax.axis).toRotationMatrix();
+      }
+      // The axis is fixed in F and so unturned: R's column, or R_p R_PF times it.
+      const Vec3d u = ax.principal >= 0 ? Vec3d(R.col(ax.principal))
+                                        : Vec3d((ax.R_PF_identity ? R_p : Mat3d(R_p * ax.R_PF)) * ax.axis);
       w.origin[b] = xF;
       set_spatial(s, u, xF.cross(u));
     } else {
+      R = ax.R_PF_identity ? R_p : Mat3d(R_p * ax.R_PF);
+      const Vec3d u = ax.principal >= 0 ? Vec3d(R.col(ax.principal)) : Vec3d(R * ax.axis);
       w.origin[b] = xF + u * q[k];
       set_spatial(s, Vec3d::Zero(), u);
     }
@@ -356,8 +373,7 @@ void compute_spatial_forward_dynamics(const SpatialModel& c, const SpatialBaseSt
   // needs it no more). A massless frame with one child (the frames between a joint's
   // rotations) has I^A = 0 + I^a of that child: it takes the child's slot instead of a copy,
   // the same numbers with two 6 × 6 passes fewer.
-  std::array<int, kMaxSpatialBodies> children{}, slot;
-  for (int k = 0; k < c.dof; ++k) ++children[c.axis[k].parent];
+  std::array<int, kMaxSpatialBodies> slot;
   for (int b = 0; b < c.bodies; ++b) slot[b] = b;
   for (int k = c.dof - 1; k >= 0; --k) {
     const int b = k + 1, p = c.axis[k].parent;
@@ -373,7 +389,7 @@ void compute_spatial_forward_dynamics(const SpatialModel& c, const SpatialBaseSt
     SpatialMatrix& Ia = IA;
     Ia.noalias() -= (U * inv_D) * U.transpose();
     w.art_bias[p] += w.art_bias[b] + Ia * w.c[k] + U * (u * inv_D);
-    if (children[p] == 1 && massless_frame(c.body[p])) slot[p] = slot[b];
+    if (c.axis[k].parent_takes_inertia_in_place) slot[p] = slot[b];
     else w.art_inertia[p] += Ia;
   }
   for (int k = 0; k < c.dof; ++k) {  // parents before children

@@ -213,6 +213,7 @@ SpatialModel compile_spatial(const Model& m) {
         a.parent = parent;
         a.R_PF = R;
         a.p_PF_m = p;
+        a.p_PF_zero = p == Vec3d::Zero();
         a.R_PF_identity = identity || R == Mat3d::Identity();
         a.axis = e.axis;
         a.principal = -1;
@@ -237,6 +238,14 @@ SpatialModel compile_spatial(const Model& m) {
     if (done == before) throw Error("model '" + m.name + "': joints do not form a tree rooted at the base");
   }
   c.bodies = c.dof + 1;
+  std::array<int, kMaxSpatialBodies> children{};
+  for (int k = 0; k < c.dof; ++k) ++children[c.axis[k].parent];
+  for (int b = 0; b < c.bodies; ++b) c.body[b].massless_frame = c.body[b].mass_kg == 0.0 && c.body[b].model_index < 0;
+  for (int k = 0; k < c.dof; ++k) {
+    const int p = c.axis[k].parent;
+    c.axis[k].parent_takes_inertia_in_place = p > 0 && children[p] == 1 && c.body[p].massless_frame;
+    if (c.axis[k].parent_takes_inertia_in_place) c.body[p].inertia_in_child_slot = true;
+  }
   for (const auto& l : m.laws) c.law[c.laws++] = {axis_of[l.joint_index][l.coordinate_index], l.law};
   auto surface = [&](int si) {
     const ContactSurface& s = m.surfaces[si];

@@ -45,6 +45,10 @@ struct SpatialBody {
   /// the base uses as both engines do (engine/outputs.h); 0 for a massless frame.
   double model_inertia_zz_kgm2 = 0.0;
   int model_index = -1;  ///< model body, or -1 for a massless frame between axes
+  bool massless_frame = true;  ///< a frame between axes (model_index < 0, no mass): set by compile_spatial
+  /// A massless frame whose one child's I^a the recursion uses in place (SpatialAxis::
+  /// parent_takes_inertia_in_place): its own inertia storage is never read.
+  bool inertia_in_child_slot = false;
 };
 
 /// Axis k moves spatial body k + 1 relative to its parent body: the axis frame F sits at a
@@ -54,10 +58,14 @@ struct SpatialAxis {
   int parent = 0;                      ///< spatial body index
   Mat3d R_PF = Mat3d::Identity();      ///< F's orientation in the parent's frame
   Vec3d p_PF_m = Vec3d::Zero();        ///< F's origin in the parent's frame
+  bool p_PF_zero = true;               ///< p_PF_m is exactly zero (F at the parent's origin: skips a product)
   bool R_PF_identity = true;           ///< R_PF is exactly the identity (skips a product)
   Vec3d axis = Vec3d::UnitZ();         ///< unit, in F
   int principal = 2;                   ///< 0, 1, 2 when axis is that unit vector exactly, else −1
   bool rotation = true;                ///< rotation about axis (rad), else translation along it (m)
+  /// The parent is a massless frame whose only child is this axis's body (the frames between
+  /// a joint's axes): the articulated-body recursion hands it this body's I^a in place.
+  bool parent_takes_inertia_in_place = false;
 };
 
 struct SpatialLaw {
