@@ -23,7 +23,9 @@ inline Model hanging_chain(int links, double mass_kg, double length_m, double in
     j.parent = i == 1 ? "base" : "link" + std::to_string(i - 1);
     j.child = n;
     j.frame_in_parent.position_m = {0, i == 1 ? 0.0 : -length_m, 0};
-    j.coordinates.push_back({"q" + std::to_string(i), Axis::kRotationZ, 0, 0, -1e30, 1e30});
+    Coordinate q;  // rotation about z from 0 at rest, unbounded
+    q.name = "q" + std::to_string(i);
+    j.coordinates.push_back(q);
     m.joints.push_back(j);
   }
   m.initial_state.settle_duration_s = 0.0;
