@@ -82,7 +82,8 @@ struct SpatialWorkspace {
   std::array<double, kMaxSpatialPairs> contact_depth_m;  ///< signed penetration per pair
   // Articulated-body recursion: inertia and bias force per body, and per axis U = I^A s,
   // 1 / D and u = τ − sᵀ p^A. art_inertia is the recursion's storage: after it, an entry
-  // holds the I^a last passed through it (compute_spatial_forward_dynamics).
+  // holds the I^a last passed through it (compute_spatial_forward_dynamics); the entry of a
+  // frame that takes its child's I^a in place (SpatialBody::inertia_in_child_slot) is unused.
   std::array<SpatialMatrix, kMaxSpatialBodies> art_inertia;
   std::array<SpatialVector, kMaxSpatialBodies> art_bias;
   std::array<SpatialVector, kMaxSpatialDof> art_U;
