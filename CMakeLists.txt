@@ -135,8 +135,12 @@ target_include_directories(ahtsim_engine PRIVATE ${SUNDIALS_INCLUDE_DIR})
 # compile_chain() checks once; Eigen's per-coefficient debug assertions (on, since the build
 # has no NDEBUG, SPEC §13) cost about a third of each evaluation there. EIGEN_NO_DEBUG
 # switches off only Eigen's assertions (no layout change); everywhere else they stay on.
+# The optimised builds compile these sources at -O3: without -ffast-math and without FMA
+# (the x86-64 baseline) it keeps IEEE semantics, the same operations in the same order, so
+# the same numbers as -O2 (docs/performance.md); the sanitizer build keeps its own -O1.
 file(GLOB AHTSIM_CHAIN_SOURCES CONFIGURE_DEPENDS src/ahtsim/engine/chain/*.cpp)
-set_source_files_properties(${AHTSIM_CHAIN_SOURCES} PROPERTIES COMPILE_DEFINITIONS EIGEN_NO_DEBUG COMPILE_OPTIONS "-O3")
+set_source_files_properties(${AHTSIM_CHAIN_SOURCES} PROPERTIES COMPILE_DEFINITIONS EIGEN_NO_DEBUG
+                            COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo>:-O3>")
 target_link_libraries(ahtsim_inverse PRIVATE fmt::fmt)
 target_link_libraries(ahtsim_analysis PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 target_link_libraries(ahtsim_shaker PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
