@@ -307,20 +307,21 @@ void compute_positions_from(const SpatialModel& c, const double* q, int first_ax
     if (ax.rotation) {
       if (!only_first_angle_changed || k == first_axis) ::sincos(q[k], &w.sin_q[k], &w.cos_q[k]);
       const double sn = w.sin_q[k], cs = w.cos_q[k];
+      Vec3d u;  // the axis in ground: fixed in F, so unturned by its own rotation
       if (ax.R_PF_identity && ax.principal >= 0) {
         // R = R_p · R(axis, q): the axis's own column is R_p's, the other two turn.
         const int a = ax.principal, i = kTurned[a][0], j = kTurned[a][1];
         R.col(a) = R_p.col(a);
         R.col(i) = cs * R_p.col(i) + sn * R_p.col(j);
         R.col(j) = cs * R_p.col(j) - sn * R_p.col(i);
+        u = R.col(a);
       } else {
-        R = ax.R_PF_identity ? R_p : Mat3d(R_p * ax.R_PF);
+        const Mat3d R_GF = ax.R_PF_identity ? R_p : Mat3d(R_p * ax.R_PF);
+        u = ax.principal >= 0 ? Vec3d(R_GF.col(ax.principal)) : Vec3d(R_GF * ax.axis);
+        R = R_GF;
         if (ax.principal >= 0) turn_about_principal(R, ax.principal, cs, sn);
         else R = R * Eigen::AngleAxisd(q[k], ax.axis).toRotationMatrix();
       }
-      // The axis is fixed in F and so unturned: R's column, or R_p R_PF times it.
-      const Vec3d u = ax.principal >= 0 ? Vec3d(R.col(ax.principal))
-                                        : Vec3d((ax.R_PF_identity ? R_p : Mat3d(R_p * ax.R_PF)) * ax.axis);
       w.origin[b] = xF;
       set_spatial(s, u, xF.cross(u));
     } else {
