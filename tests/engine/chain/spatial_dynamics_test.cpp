@@ -415,6 +415,7 @@ TEST(SpatialDynamics, ComparisonDetectsSmallModelErrors) {
   shifted.axis[10].p_PF_m.z() += 1e-4;
   shifted.axis[10].p_PF_zero = false;  // compile_spatial's flag for the offset, kept true to the edit
   heavier.body[shifted.head].inertia_com_kgm2(0, 0) *= 1.01;
+  heavier.body[shifted.head].isotropic_inertia = false;  // likewise
   ConstantBaseKinematics base({});
   SimbodySystem sys(m, base);
   std::mt19937_64 rng(3);

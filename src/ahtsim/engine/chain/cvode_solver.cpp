@@ -103,11 +103,10 @@ constexpr int kMaxHalf = 48;
 // dynamic-size solve path costs more than the factorization itself, and CVODE solves once
 // per Newton iteration (docs/performance.md). Their inner loops are axpys on contiguous
 // storage (the elimination on rows of S, γA_q b_q and the forward substitution on columns
-// of γA_q and L), which Eigen vectorizes; each element sees the same operations in the same
-// order as in the textbook's scalar loops, so the results are those loops' to the bit.
+// of γA_q and L), plain loops that GCC vectorizes at -O3 without the per-call set-up of
+// Eigen's dynamic-size maps; each element sees the same operations in the same order as in
+// the textbook's scalar loops, so the results are those loops' to the bit.
 struct NewtonSystem {
-  using Segment = Eigen::Map<Eigen::VectorXd>;
-  using ConstSegment = Eigen::Map<const Eigen::VectorXd>;
   int n = 0;
   double gamma = 0.0;
   double A_q[kMaxHalf * kMaxHalf], A_v[kMaxHalf * kMaxHalf];  // column-major, leading dim. kMaxHalf
@@ -136,12 +135,12 @@ struct NewtonSystem {
       if (p != k)
         for (int j = 0; j < n; ++j) std::swap(S[k][j], S[p][j]);
       const double inv = 1.0 / S[k][k];
-      const int m = n - k - 1;
-      const ConstSegment row_k(&S[k][k + 1], m);
+      const double* row_k = S[k];
       for (int i = k + 1; i < n; ++i) {
         const double l = S[i][k] * inv;
         S[i][k] = l;
-        Segment(&S[i][k + 1], m) -= l * row_k;
+        double* row_i = S[i];
+        for (int j = k + 1; j < n; ++j) row_i[j] -= l * row_k[j];
       }
     }
     for (int j = 0; j < n; ++j)

@@ -29,6 +29,22 @@ inline SpatialVector spatial(const Vec3d& top, const Vec3d& bottom) {
   return r;
 }
 
+// I^a = I^A − Ũ Uᵀ (Ũ = U / D) in place and I^a c, in one pass over the columns, adding I^a to
+// `parent` when given. Each entry sees the operations of `I^A −= Ũ * Uᵀ`, `y = I^a * c` and
+// `parent += I^a` in Eigen's order (y's products summed over columns 0 to 5), so the same
+// numbers, without storing I^a and reading it back twice.
+inline void articulate(SpatialMatrix& IA, const SpatialVector& Ut, const SpatialVector& U, const SpatialVector& c,
+                       SpatialVector& Iac, SpatialMatrix* parent) {
+  IA.col(0) -= Ut * U(0);
+  Iac = IA.col(0) * c(0);
+  if (parent) parent->col(0) += IA.col(0);
+  for (int j = 1; j < 6; ++j) {
+    IA.col(j) -= Ut * U(j);
+    Iac += IA.col(j) * c(j);
+    if (parent) parent->col(j) += IA.col(j);
+  }
+}
+
 // Featherstone's motion cross product v ×ₘ m = (ω × m_ω; ω × m_v + v_O × m_ω).
 inline SpatialVector cross_motion(const SpatialVector& v, const SpatialVector& m) {
   const Vec3d w = angular(v), vo = linear(v), mw = angular(m), mv = linear(m);
@@ -98,7 +114,8 @@ void body_bias(const SpatialModel& c, SpatialWorkspace& w, int first_moved = 1, 
     }
     const double m = body.mass_kg;
     const Vec3d& x = w.com[b];
-    if (b >= first_moved) w.inertia_com[b] = w.R[b] * body.inertia_com_kgm2 * w.R[b].transpose();
+    if (b >= first_moved)
+      w.inertia_com[b] = body.isotropic_inertia ? body.inertia_com_kgm2 : Mat3d(w.R[b] * body.inertia_com_kgm2 * w.R[b].transpose());
     const Mat3d& Ic = w.inertia_com[b];
     // Momentum h = I v = (I_c ω + x × m v_c; m v_c); v ×* h = (ω × h_ω + v_O × h_v; ω × h_v).
     const Vec3d omega = angular(w.v[b]), vo = linear(w.v[b]);
@@ -387,11 +404,14 @@ void compute_spatial_forward_dynamics(const SpatialModel& c, const SpatialBaseSt
     const double u = w.joint_torque[k] - s.dot(w.art_bias[b]);
     w.art_u[k] = u;
     if (p == 0) continue;  // the base is prescribed
-    SpatialMatrix& Ia = IA;
-    Ia.noalias() -= (U * inv_D) * U.transpose();
-    w.art_bias[p] += w.art_bias[b] + Ia * w.c[k] + U * (u * inv_D);
-    if (c.axis[k].parent_takes_inertia_in_place) slot[p] = slot[b];
-    else w.art_inertia[p] += Ia;
+    SpatialVector Iac;  // I^a c_k
+    if (c.axis[k].parent_takes_inertia_in_place) {
+      articulate(IA, U * inv_D, U, w.c[k], Iac, nullptr);
+      slot[p] = slot[b];
+    } else {
+      articulate(IA, U * inv_D, U, w.c[k], Iac, &w.art_inertia[p]);
+    }
+    w.art_bias[p] += w.art_bias[b] + Iac + U * (u * inv_D);
   }
   for (int k = 0; k < c.dof; ++k) {  // parents before children
     const int b = k + 1, p = c.axis[k].parent;
@@ -495,7 +515,7 @@ SpatialEnergy compute_spatial_energy(const SpatialModel& c, const double* q, con
     const SpatialBody& body = c.body[b];
     if (body.model_index < 0) continue;
     const Vec3d omega = angular(w.v[b]);
-    const Mat3d Ic = w.R[b] * body.inertia_com_kgm2 * w.R[b].transpose();
+    const Mat3d Ic = body.isotropic_inertia ? body.inertia_com_kgm2 : Mat3d(w.R[b] * body.inertia_com_kgm2 * w.R[b].transpose());
     e.kinetic_J += 0.5 * body.mass_kg * w.v_com[b].squaredNorm() + 0.5 * omega.dot(Ic * omega);
     e.gravity_J -= body.mass_kg * c.gravity_mps2.dot(w.base_origin_m + w.com[b]);
   }

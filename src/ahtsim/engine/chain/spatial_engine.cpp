@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <cmath>
 
 #include "ahtsim/engine/chain/cvode_solver.h"
@@ -33,6 +34,8 @@ class SpatialOde final : public OdeSystem {
   int rhs(double t, const double* y, double* ydot) override {
     evaluate(t, y);
     last_rhs_time_ = t;
+    last_rhs_shaking_ = shaking;
+    std::copy(y, y + 2 * c_.dof, last_rhs_y_.begin());
     for (int k = 0; k < c_.dof; ++k) ydot[k] = y[c_.dof + k], ydot[c_.dof + k] = w_.qdd[k];
     return std::isfinite(w_.qdd.sum()) ? 0 : 1;  // > 0: CVODE retries with a smaller step
   }
@@ -43,7 +46,9 @@ class SpatialOde final : public OdeSystem {
   int acceleration_jacobian(double t, const double* y, const double* f, double* A_q, double* A_v, int ld, double* y_work,
                             double* f_work) override {
     if (!three_d_) return OdeSystem::acceleration_jacobian(t, y, f, A_q, A_v, ld, y_work, f_work);
-    evaluate(t, y);  // the articulated-body factors and q̈ at y
+    // The articulated-body factors and q̈ at y: CVODE sets the Jacobian up at the state of
+    // its last f evaluation (the predictor's), which the workspace then still holds.
+    if (!holds_rhs_at(t, y)) evaluate(t, y);
     compute_spatial_acceleration_jacobian(c_, base_at(t), y, y + c_.dof, w_, scratch_, A_q, A_v, ld);
     for (int j = 0; j < c_.dof; ++j)
       for (int i = 0; i < c_.dof; ++i)
@@ -72,6 +77,11 @@ class SpatialOde final : public OdeSystem {
   }
   /// The time of the last rhs() call when workspace() still holds its results, else NaN.
   double last_rhs_time() const { return last_rhs_time_; }
+  /// The workspace holds rhs() at exactly (t, y), bit for bit, in the current phase.
+  bool holds_rhs_at(double t, const double* y) const {
+    return last_rhs_time_ == t && last_rhs_shaking_ == shaking &&
+           std::memcmp(y, last_rhs_y_.data(), sizeof(double) * 2 * c_.dof) == 0;
+  }
   /// The base's motion, cached for the last time asked: CVODE evaluates f many times at one
   /// t (Newton iterations, Jacobian columns). While settling, the pose at t = 0 (in and out
   /// of the plane), held still, as the Simbody engine holds it.
@@ -95,7 +105,8 @@ class SpatialOde final : public OdeSystem {
   bool three_d_;  ///< some axis is not a z pin
   SpatialBaseState cached_base_;
   double cached_time_ = std::nan(""), last_rhs_time_ = std::nan("");
-  bool cached_shaking_ = false;
+  bool cached_shaking_ = false, last_rhs_shaking_ = false;
+  std::array<double, 2 * kMaxSpatialDof> last_rhs_y_{};  ///< the state of the last rhs() call
 };
 
 std::array<double, 3> arr(const Vec3d& v) { return {v.x(), v.y(), v.z()}; }

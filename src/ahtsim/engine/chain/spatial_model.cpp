@@ -175,7 +175,10 @@ SpatialModel compile_spatial(const Model& m) {
     SpatialBody& s = c.body[spatial_of[mi]];
     s.mass_kg = b.mass_kg;
     s.com_m = R_SB[mi] * v3(b.com_m) + p_SB[mi];
-    s.inertia_com_kgm2 = R_SB[mi] * I_B * R_SB[mi].transpose();
+    // An isotropic inertia (equal moments, no products) is the same in every frame: kept
+    // exactly, it needs no rotation into ground on each evaluation (spatial_dynamics.cpp).
+    s.isotropic_inertia = I[0] == I[1] && I[1] == I[2] && I[3] == 0.0 && I[4] == 0.0 && I[5] == 0.0;
+    s.inertia_com_kgm2 = s.isotropic_inertia ? Mat3d(I[0] * Mat3d::Identity()) : Mat3d(R_SB[mi] * I_B * R_SB[mi].transpose());
     s.model_inertia_zz_kgm2 = I[2];
     s.model_index = mi;
   };

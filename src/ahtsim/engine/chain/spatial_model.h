@@ -41,6 +41,8 @@ struct SpatialBody {
   double mass_kg = 0.0;
   Vec3d com_m = Vec3d::Zero();
   Mat3d inertia_com_kgm2 = Mat3d::Zero();  ///< about the COM, in the spatial body's axes
+  /// inertia_com_kgm2 is a multiple of the identity, exactly (the same in ground's axes).
+  bool isotropic_inertia = false;
   /// The model body's central I_zz in its own axes (Body::inertia_kgm2[2]), which the load on
   /// the base uses as both engines do (engine/outputs.h); 0 for a massless frame.
   double model_inertia_zz_kgm2 = 0.0;
