@@ -114,5 +114,28 @@ TEST(ExponentialJoint, ContinuesLinearlyPastOverflowGuard) {
   EXPECT_NEAR(far.torque_Nm, at.torque_Nm + at.slope_Nm_per_rad, 1e-6 * far.torque_Nm);
 }
 
+TEST(ExponentialJoint, PrecomputedBlendEndsGiveTheSameTorquesBitForBit) {
+  // The engines' form (blend ends computed once) against the law's own evaluation, across
+  // both blend segments, their ends, the branches and the linear continuation, with an
+  // offset and damping; and the ends themselves against their closed forms.
+  ExponentialLaw law = make_law(0.0277, 12.73, 0.0032, 23.87);
+  law.zero_angle_rad = 0.05;
+  law.damping_Nms_per_rad = 0.2;
+  const ExponentialBlendEnds ends = exponential_blend_ends(law);
+  const double d = law.blend_half_width_rad;
+  EXPECT_NEAR(ends.extension_end.torque_Nm, 0.0277 * (std::exp(12.73 * d) - 1), 1e-16);
+  EXPECT_NEAR(ends.flexion_end.slope_Nm_per_rad, 0.0032 * 23.87 * std::exp(23.87 * d), 1e-15);
+  int in_blend = 0;
+  for (double phi : {-4.0, -0.3, -d, -0.5 * d, -1e-12, 0.0, 1e-12, 0.25 * d, d, 0.3, 4.0}) {
+    const TorqueAndSlope a = exponential_elastic_torque(law, phi), b = exponential_elastic_torque(law, ends, phi);
+    EXPECT_EQ(a.torque_Nm, b.torque_Nm) << "phi = " << phi;
+    EXPECT_EQ(a.slope_Nm_per_rad, b.slope_Nm_per_rad) << "phi = " << phi;
+    const double angle = phi + law.zero_angle_rad;
+    EXPECT_EQ(exponential_joint_torque(law, angle, 1.5), exponential_joint_torque(law, ends, angle, 1.5));
+    in_blend += std::abs(phi) < d;
+  }
+  EXPECT_EQ(in_blend, 5);  // ±δ themselves are on the branches
+}
+
 }  // namespace
 }  // namespace ahtsim::laws

@@ -35,9 +35,8 @@ TorqueAndSlope hermite(double a, double b, double pa, double ma, double pb, doub
   return {value, slope};
 }
 
-}  // namespace
-
-TorqueAndSlope exponential_elastic_torque(const ExponentialLaw& law, double phi) {
+// T(φ), with the blend's ends from `ends` when given, else computed here.
+TorqueAndSlope elastic_torque(const ExponentialLaw& law, const ExponentialBlendEnds* ends, double phi) {
   const double delta = law.blend_half_width_rad;
   const double ke = law.k_extension_Nm, Be = law.B_extension_per_rad;
   const double kf = law.k_flexion_Nm, Bf = law.B_flexion_per_rad;
@@ -47,18 +46,37 @@ TorqueAndSlope exponential_elastic_torque(const ExponentialLaw& law, double phi)
     TorqueAndSlope g = branch(kf, Bf, -phi);
     return {-g.torque_Nm, g.slope_Nm_per_rad};
   }
-  const double m0 = 0.5 * (kf * Bf + ke * Be);
+  const double m0 = ends ? ends->slope_at_zero_Nm_per_rad : 0.5 * (kf * Bf + ke * Be);
   if (phi >= 0) {
-    TorqueAndSlope end = branch(ke, Be, delta);
+    TorqueAndSlope end = ends ? ends->extension_end : branch(ke, Be, delta);
     return hermite(0.0, delta, 0.0, m0, end.torque_Nm, end.slope_Nm_per_rad, phi);
   }
-  TorqueAndSlope g = branch(kf, Bf, delta);
+  TorqueAndSlope g = ends ? ends->flexion_end : branch(kf, Bf, delta);
   return hermite(-delta, 0.0, -g.torque_Nm, g.slope_Nm_per_rad, 0.0, m0, phi);
+}
+
+}  // namespace
+
+TorqueAndSlope exponential_elastic_torque(const ExponentialLaw& law, double phi) { return elastic_torque(law, nullptr, phi); }
+
+TorqueAndSlope exponential_elastic_torque(const ExponentialLaw& law, const ExponentialBlendEnds& ends, double phi) {
+  return elastic_torque(law, &ends, phi);
+}
+
+ExponentialBlendEnds exponential_blend_ends(const ExponentialLaw& law) {
+  const double delta = law.blend_half_width_rad;
+  const double ke = law.k_extension_Nm, Be = law.B_extension_per_rad;
+  const double kf = law.k_flexion_Nm, Bf = law.B_flexion_per_rad;
+  return {branch(ke, Be, delta), branch(kf, Bf, delta), 0.5 * (kf * Bf + ke * Be)};
 }
 
 double exponential_joint_torque(const ExponentialLaw& law, double angle, double rate) {
   return -exponential_elastic_torque(law, angle - law.zero_angle_rad).torque_Nm -
          law.damping_Nms_per_rad * rate;
+}
+
+double exponential_joint_torque(const ExponentialLaw& law, const ExponentialBlendEnds& ends, double angle, double rate) {
+  return -elastic_torque(law, &ends, angle - law.zero_angle_rad).torque_Nm - law.damping_Nms_per_rad * rate;
 }
 
 TorquePartials exponential_joint_torque_partials(const ExponentialLaw& law, double angle) {

@@ -25,6 +25,22 @@ TorqueAndSlope exponential_elastic_torque(const ExponentialLaw& law, double phi_
 /// Generalized torque on the child coordinate: −T(θ − θ₀) − c θ̇ (N·m).
 double exponential_joint_torque(const ExponentialLaw& law, double angle_rad, double rate_rad_per_s);
 
+/// What the blend of SPEC §3.2 takes from the law alone: the branches' values and slopes at
+/// ±δ and the slope m₀ at zero. An engine computes them once per law (exponential_blend_ends)
+/// and spares every evaluation inside the blend the exp() of its end.
+struct ExponentialBlendEnds {
+  TorqueAndSlope extension_end{0.0, 0.0};  ///< T(+δ), T′(+δ)
+  TorqueAndSlope flexion_end{0.0, 0.0};    ///< g_f(δ), g_f′(δ) of the flexion branch: T(−δ) = −g_f(δ)
+  double slope_at_zero_Nm_per_rad = 0.0;   ///< m₀
+};
+ExponentialBlendEnds exponential_blend_ends(const ExponentialLaw& law);
+
+/// exponential_elastic_torque and exponential_joint_torque with the law's blend ends
+/// (exponential_blend_ends of the same law): the same numbers, bit for bit.
+TorqueAndSlope exponential_elastic_torque(const ExponentialLaw& law, const ExponentialBlendEnds& ends, double phi_rad);
+double exponential_joint_torque(const ExponentialLaw& law, const ExponentialBlendEnds& ends, double angle_rad,
+                                double rate_rad_per_s);
+
 /// Elastic energy ∫₀^φ T(s) ds at φ = θ − θ₀ (J).
 double exponential_elastic_energy(const ExponentialLaw& law, double phi_rad);
 

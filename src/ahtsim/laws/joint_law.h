@@ -83,6 +83,24 @@ inline double joint_torque(const JointLaw& law, double angle_rad, double rate_ra
   return joint_torque(law.law, angle_rad, rate_rad_per_s);
 }
 
+/// An exponential law's blend ends (exponential_blend_ends), zero for any other law: what
+/// the joint_torque below takes to spare an exponential law's evaluations their exp() inside
+/// the blend. Engines compute it once per law when they compile a model.
+inline ExponentialBlendEnds blend_ends(const PassiveLaw& law) {
+  const auto* e = std::get_if<ExponentialLaw>(&law);
+  return e ? exponential_blend_ends(*e) : ExponentialBlendEnds{};
+}
+/// joint_torque of `law` with its blend_ends: the same numbers, bit for bit.
+inline double joint_torque(const PassiveLaw& law, const ExponentialBlendEnds& ends, double angle_rad, double rate_rad_per_s,
+                           const double* h) {
+  if (const auto* e = std::get_if<ExponentialLaw>(&law)) return exponential_joint_torque(*e, ends, angle_rad, rate_rad_per_s);
+  return joint_torque(law, angle_rad, rate_rad_per_s, h);
+}
+inline double joint_torque(const PassiveLaw& law, const ExponentialBlendEnds& ends, double angle_rad, double rate_rad_per_s) {
+  if (const auto* e = std::get_if<ExponentialLaw>(&law)) return exponential_joint_torque(*e, ends, angle_rad, rate_rad_per_s);
+  return joint_torque(law, angle_rad, rate_rad_per_s);
+}
+
 /// ḣ of any passive law's internal states into hdot (nothing for the elastic laws).
 inline void joint_state_derivative(const PassiveLaw& law, double angle_rad, double rate_rad_per_s, const double* h, double* hdot) {
   std::visit([&](const auto& l) { law_state_derivative(l, angle_rad, rate_rad_per_s, h, hdot); }, law);

@@ -180,7 +180,7 @@ void compute_body_forces(const ChainModel& c, const double* q, const double* qd,
     const ChainLaw& l = c.law[i];
     const int k = l.joint;
     w.joint_torque[k] += l.states && w.law_states ? laws::joint_torque(l.law, q[k], qd[k], w.law_states + l.first_state)
-                                                  : laws::joint_torque(l.law, q[k], qd[k]);
+                                                  : laws::joint_torque(l.law, l.ends, q[k], qd[k]);
   }
 }
 

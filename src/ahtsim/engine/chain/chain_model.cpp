@@ -146,7 +146,7 @@ ChainModel compile(const Model& m, const ArmDrive* arm) {
     int k = first;
     while (c.model_coordinate[k] != model_coordinate_of_joint[l.joint_index]) ++k;
     const int states = laws::joint_state_count(l.law);
-    c.law[c.laws++] = {k, l.law, c.law_states, states};
+    c.law[c.laws++] = {k, l.law, c.law_states, states, laws::blend_ends(l.law)};
     c.law_states += states;
   }
   auto surface = [&](int si) {

@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 
 #include "ahtsim/engine/contact_pair.h"
+#include "ahtsim/laws/exponential_joint.h"
 #include "ahtsim/model/model.h"
 #include "ahtsim/model/schema.h"
 #include "ahtsim/motion/arm_drive.h"
@@ -65,6 +66,7 @@ struct ChainLaw {
   /// the chain's law states.
   int first_state = 0;
   int states = 0;
+  laws::ExponentialBlendEnds ends;  ///< laws::blend_ends(law), computed once
 };
 
 /// A sphere (radius > 0) or half-space (radius = 0; outward normal in the body frame).

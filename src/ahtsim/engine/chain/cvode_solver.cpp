@@ -150,14 +150,34 @@ struct NewtonSystem {
   // x = (I − γJ)⁻¹ b for the 2n-vector b = (b_q, b_v); x and b may alias.
   void solve(const double* b, double* x) const {
     double r[kMaxHalf];
+    // Both column sweeps take four columns per pass over r (one load and store of r[i] for
+    // four updates); r[i] still sees the columns' updates one at a time in column order.
     for (int i = 0; i < n; ++i) r[i] = b[n + i];  // r = b_v + γ A_q b_q
-    for (int j = 0; j < n; ++j) {
+    int j = 0;
+    for (; j + 4 <= n; j += 4) {
+      const double b0 = b[j], b1 = b[j + 1], b2 = b[j + 2], b3 = b[j + 3];
+      const double *g0 = G[j], *g1 = G[j + 1], *g2 = G[j + 2], *g3 = G[j + 3];
+      for (int i = 0; i < n; ++i) r[i] = r[i] + b0 * g0[i] + b1 * g1[i] + b2 * g2[i] + b3 * g3[i];
+    }
+    for (; j < n; ++j) {
       const double bj = b[j];
       const double* g = G[j];
       for (int i = 0; i < n; ++i) r[i] += bj * g[i];
     }
     for (int k = 0; k < n; ++k) std::swap(r[k], r[pivot[k]]);
-    for (int j = 0; j + 1 < n; ++j) {
+    j = 0;  // r = L⁻¹ r, L unit lower triangular
+    for (; j + 4 < n; j += 4) {
+      const double *l0 = L[j], *l1 = L[j + 1], *l2 = L[j + 2], *l3 = L[j + 3];
+      const double r0 = r[j];
+      r[j + 1] -= r0 * l0[j + 1];
+      const double r1 = r[j + 1];
+      r[j + 2] = r[j + 2] - r0 * l0[j + 2] - r1 * l1[j + 2];
+      const double r2 = r[j + 2];
+      r[j + 3] = r[j + 3] - r0 * l0[j + 3] - r1 * l1[j + 3] - r2 * l2[j + 3];
+      const double r3 = r[j + 3];
+      for (int i = j + 4; i < n; ++i) r[i] = r[i] - r0 * l0[i] - r1 * l1[i] - r2 * l2[i] - r3 * l3[i];
+    }
+    for (; j + 1 < n; ++j) {
       const double rj = r[j];
       const double* l = L[j];
       for (int i = j + 1; i < n; ++i) r[i] -= rj * l[i];

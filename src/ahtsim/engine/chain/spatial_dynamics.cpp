@@ -183,13 +183,14 @@ void apply_loads(const SpatialModel& c, const double* q, const double* qd, Spati
   if (law_axis >= 0) {
     w.joint_torque[law_axis] = 0.0;
     for (int i = 0; i < c.laws; ++i)
-      if (c.law[i].axis == law_axis) w.joint_torque[law_axis] += laws::joint_torque(c.law[i].law, q[law_axis], qd[law_axis]);
+      if (c.law[i].axis == law_axis)
+        w.joint_torque[law_axis] += laws::joint_torque(c.law[i].law, c.law[i].ends, q[law_axis], qd[law_axis]);
     return;
   }
   for (int k = 0; k < c.dof; ++k) w.joint_torque[k] = 0.0;
   for (int i = 0; i < c.laws; ++i) {
     const SpatialLaw& l = c.law[i];
-    w.joint_torque[l.axis] += laws::joint_torque(l.law, q[l.axis], qd[l.axis]);
+    w.joint_torque[l.axis] += laws::joint_torque(l.law, l.ends, q[l.axis], qd[l.axis]);
   }
 }
 

@@ -249,7 +249,7 @@ SpatialModel compile_spatial(const Model& m) {
     c.axis[k].parent_takes_inertia_in_place = p > 0 && children[p] == 1 && c.body[p].massless_frame;
     if (c.axis[k].parent_takes_inertia_in_place) c.body[p].inertia_in_child_slot = true;
   }
-  for (const auto& l : m.laws) c.law[c.laws++] = {axis_of[l.joint_index][l.coordinate_index], l.law};
+  for (const auto& l : m.laws) c.law[c.laws++] = {axis_of[l.joint_index][l.coordinate_index], l.law, laws::blend_ends(l.law)};
   auto surface = [&](int si) {
     const ContactSurface& s = m.surfaces[si];
     const int mb = s.body_index;

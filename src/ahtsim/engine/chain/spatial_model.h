@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 
 #include "ahtsim/engine/contact_pair.h"
+#include "ahtsim/laws/exponential_joint.h"
 #include "ahtsim/model/model.h"
 #include "ahtsim/model/schema.h"
 
@@ -73,6 +74,7 @@ struct SpatialAxis {
 struct SpatialLaw {
   int axis = 0;    ///< chain coordinate
   PassiveLaw law;  ///< the model's law variant (model/schema.h)
+  laws::ExponentialBlendEnds ends;  ///< laws::blend_ends(law), computed once
 };
 
 /// A sphere (radius > 0) or half-space (outward normal in the body frame) on a spatial body.
