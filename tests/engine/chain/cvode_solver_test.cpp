@@ -148,5 +148,69 @@ TEST(CvodeSolverIntegration, DecoupledDampedOscillatorsFollowTheirClosedForms) {
   }
 }
 
+// M ẍ + C ẋ + K x = 0 given to the solver in mass-matrix form (M, R_q = −K, R_v = −C):
+// the decoupled oscillators z of the test above seen through x = P z with a non-orthogonal
+// P, so M = P⁻ᵀP⁻¹, K = P⁻ᵀ diag(ω₀²) P⁻¹, C = P⁻ᵀ diag(2ζω₀) P⁻¹ (all symmetric, M positive
+// definite) and x(t) = P z(t) in closed form.
+class MassMatrixSecondOrder final : public OdeSystem {
+ public:
+  MassMatrixSecondOrder(Eigen::MatrixXd M, Eigen::MatrixXd K, Eigen::MatrixXd C)
+      : M_(std::move(M)), K_(std::move(K)), C_(std::move(C)), M_lu_(M_) {}
+  int dimension() const override { return 2 * static_cast<int>(K_.rows()); }
+  bool is_second_order() const override { return true; }
+  int rhs(double, const double* y, double* ydot) override {
+    const int n = static_cast<int>(K_.rows());
+    const Eigen::Map<const Eigen::VectorXd> q(y, n), v(y + n, n);
+    Eigen::Map<Eigen::VectorXd>(ydot, n) = v;
+    Eigen::Map<Eigen::VectorXd>(ydot + n, n) = M_lu_.solve(-K_ * q - C_ * v);
+    return 0;
+  }
+  bool jacobian_in_mass_matrix_form() const override { return true; }
+  int mass_matrix_jacobian(double, const double*, const double*, double* M, double* R_q, double* R_v, int ld) override {
+    ++jacobians;
+    for (int j = 0; j < K_.cols(); ++j)
+      for (int i = 0; i < K_.rows(); ++i) M[i + ld * j] = M_(i, j), R_q[i + ld * j] = -K_(i, j), R_v[i + ld * j] = -C_(i, j);
+    return 0;
+  }
+  int jacobians = 0;
+
+ private:
+  Eigen::MatrixXd M_, K_, C_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> M_lu_;
+};
+
+TEST(CvodeSolverIntegration, CoupledOscillatorsInMassMatrixFormFollowTheirClosedForms) {
+  const Eigen::Vector3d w0(2.0, 50.0, 2000.0), zeta(0.05, 0.2, 0.9);
+  Eigen::Matrix3d P;
+  P << 1.0, 0.5, 0.2, 0.0, 1.0, 0.3, 0.1, 0.0, 1.0;
+  const Eigen::Matrix3d Pi = P.inverse();
+  const Eigen::Matrix3d M = Pi.transpose() * Pi;
+  const Eigen::Matrix3d K = Pi.transpose() * w0.cwiseProduct(w0).asDiagonal() * Pi;
+  const Eigen::Matrix3d C = Pi.transpose() * (2 * zeta.cwiseProduct(w0)).asDiagonal() * Pi;
+  MassMatrixSecondOrder s(M, K, C);
+  for (double accuracy : {1e-4, 1e-6, 1e-8}) {
+    CvodeSolver solver(s, accuracy, 100000);
+    const Eigen::Vector3d x0 = P * Eigen::Vector3d::Ones();  // z(0) = 1, ż(0) = 0
+    const std::vector<double> y0{x0[0], x0[1], x0[2], 0, 0, 0};
+    s.jacobians = 0;
+    solver.start(0.0, y0.data(), 2.0);
+    double worst = 0, scale = x0.cwiseAbs().maxCoeff();
+    // At most 20 000 steps (measured 274 to 1041): a wrong Newton matrix stalls the steps.
+    for (int k = 0; solver.time() < 2.0 && k < 20000; ++k) {
+      const double t = solver.step();
+      Eigen::Vector3d z;
+      for (int i = 0; i < 3; ++i) z[i] = damped_oscillator(w0[i], zeta[i], t);
+      const Eigen::Vector3d x = P * z;
+      for (int i = 0; i < 3; ++i) worst = std::max(worst, std::abs(solver.state()[i] - x[i]) / scale);
+    }
+    EXPECT_GE(solver.time(), 2.0) << "accuracy " << accuracy;
+    EXPECT_LT(worst, 20 * accuracy) << "accuracy " << accuracy;
+    EXPECT_GT(s.jacobians, 0);  // the mass-matrix form was used
+    EXPECT_EQ(solver.stats().jacobian_evaluations, s.jacobians);
+    RecordProperty("steps_" + std::to_string(accuracy), std::to_string(solver.stats().steps));
+    RecordProperty("max_error_over_accuracy_" + std::to_string(accuracy), std::to_string(worst / accuracy));
+  }
+}
+
 }  // namespace
 }  // namespace ahtsim::chain

@@ -311,6 +311,50 @@ TEST(SpatialDynamics, AccelerationJacobianMatchesCentralDifferencesOfTheForwardD
   EXPECT_GE(contacts, 3);
 }
 
+// The mass matrix of the composite-rigid-body algorithm (compute_spatial_mass_matrix) against
+// two independent truths at random states of the 3-D neck with stretch: twice the kinetic
+// energy of the bodies' own motion, q̇ᵀ M q̇ (the base at rest, compute_spatial_energy), and
+// the articulated-body recursion's M⁻¹ (a different algorithm): M A = R for the Newton
+// matrix's blocks, A from compute_spatial_acceleration_jacobian, R from
+// compute_spatial_residual_jacobian. A wrong or missing term (an inertia not shifted to O, a
+// composite summed past a branch, one coupling left out) gives ≥ 1e-3.
+TEST(SpatialDynamics, MassMatrixGivesTheKineticEnergyAndInvertsTheArticulatedBodyRecursion) {
+  testing::SpatialNeckOptions o;
+  o.stretch = true, o.asymmetric = true;
+  const Model m = testing::spatial_neck(io::load_model("infant-4.5mo"), o);
+  const SpatialModel c = chain::compile_spatial(m);
+  const int n = c.dof;
+  SpatialWorkspace w(n), scratch(n);
+  std::mt19937_64 rng(2718);
+  double worst_energy = 0, worst_product = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    std::vector<double> q, qd;
+    random_state(m, c, rng, q, qd);
+    const chain::SpatialBaseState at_rest = chain::spatial_base_state(BaseKinematics{});
+    compute_spatial_forward_dynamics(c, at_rest, q.data(), qd.data(), w);
+    Eigen::MatrixXd M(n, n), A_q(n, n), A_v(n, n), R_q(n, n), R_v(n, n);
+    compute_spatial_mass_matrix(c, w, M.data(), n);
+    EXPECT_LT((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-15 * M.cwiseAbs().maxCoeff());
+    const Eigen::Map<const Eigen::VectorXd> v(qd.data(), n);
+    const double kinetic = compute_spatial_energy(c, q.data(), w).kinetic_J;
+    const double rel_energy = std::abs(0.5 * v.dot(M * v) - kinetic) / kinetic;
+    EXPECT_LT(rel_energy, 1e-12) << "trial " << trial;
+    worst_energy = std::max(worst_energy, rel_energy);
+    const chain::SpatialBaseState base = chain::spatial_base_state(random_base(rng));
+    compute_spatial_forward_dynamics(c, base, q.data(), qd.data(), w);
+    compute_spatial_mass_matrix(c, w, M.data(), n);
+    compute_spatial_acceleration_jacobian(c, base, q.data(), qd.data(), w, scratch, A_q.data(), A_v.data(), n);
+    compute_spatial_residual_jacobian(c, base, q.data(), qd.data(), w, scratch, R_q.data(), R_v.data(), n);
+    for (const auto& [A, R] : {std::pair{&A_q, &R_q}, std::pair{&A_v, &R_v}}) {
+      const double rel = (M * *A - *R).cwiseAbs().maxCoeff() / R->cwiseAbs().maxCoeff();
+      EXPECT_LT(rel, 1e-10) << "trial " << trial;
+      worst_product = std::max(worst_product, rel);
+    }
+  }
+  std::printf("[ 4.5mo 3-D neck with stretch ] mass matrix: worst rel. error of the kinetic energy %.2e, of M A = R %.2e\n",
+              worst_energy, worst_product);
+}
+
 TEST(SpatialDynamics, PlanarModelsMatchThePlanarChainEngineAndSimbody) {
   uint64_t seed = 99;
   for (const char* name : kShippedModels) {

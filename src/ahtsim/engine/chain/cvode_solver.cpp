@@ -102,16 +102,20 @@ constexpr int kMaxHalf = 48;
 // fixed-capacity storage) rather than Eigen::PartialPivLU because at n ≈ 8 Eigen's
 // dynamic-size solve path costs more than the factorization itself, and CVODE solves once
 // per Newton iteration (docs/performance.md). Their inner loops are axpys on contiguous
-// storage (the elimination on rows of S, γA_q b_q and the forward substitution on columns
-// of γA_q and L), plain loops that GCC vectorizes at -O3 without the per-call set-up of
-// Eigen's dynamic-size maps; each element sees the same operations in the same order as in
-// the textbook's scalar loops, so the results are those loops' to the bit.
+// storage (the elimination on rows of S; γA_q b_q and both substitutions on columns of γA_q,
+// L and U, Golub & Van Loan Alg. 3.1.3 and 3.1.4), plain loops that GCC vectorizes at -O3
+// without the per-call set-up of Eigen's dynamic-size maps.
 struct NewtonSystem {
   int n = 0;
   double gamma = 0.0;
+  /// Mass-matrix form (cvode_solver.h): A_q, A_v hold R_q = M A_q, R_v = M A_v, and S is
+  /// the factored M S = M − γR_v − γ²R_q.
+  bool mass_form = false;
   double A_q[kMaxHalf * kMaxHalf], A_v[kMaxHalf * kMaxHalf];  // column-major, leading dim. kMaxHalf
+  double M[kMaxHalf * kMaxHalf];  // the mass matrix in mass-matrix form, column-major
   double S[kMaxHalf][kMaxHalf];  // LU factors, row-major (unit lower L below the diagonal, U on and above)
   double L[kMaxHalf][kMaxHalf];  // L's columns: L[j][i] = S[i][j] for i > j
+  double U[kMaxHalf][kMaxHalf];  // U's columns above the diagonal: U[j][i] = S[i][j] for i < j
   double G[kMaxHalf][kMaxHalf];  // γ A_q by columns: G[j][i] = γ A_q(i, j)
   int pivot[kMaxHalf];
   double aq(int i, int j) const { return A_q[i + kMaxHalf * j]; }
@@ -124,7 +128,7 @@ struct NewtonSystem {
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         G[j][i] = g * aq(i, j);
-        S[i][j] = (i == j ? 1.0 : 0.0) - g * av(i, j) - g * G[j][i];
+        S[i][j] = (mass_form ? M[i + kMaxHalf * j] : i == j ? 1.0 : 0.0) - g * av(i, j) - g * G[j][i];
       }
     for (int k = 0; k < n; ++k) {
       int p = k;
@@ -144,7 +148,7 @@ struct NewtonSystem {
       }
     }
     for (int j = 0; j < n; ++j)
-      for (int i = j + 1; i < n; ++i) L[j][i] = S[i][j];
+      for (int i = 0; i < n; ++i) (i < j ? U : L)[j][i] = S[i][j];
     return 0;
   }
   // x = (I − γJ)⁻¹ b for the 2n-vector b = (b_q, b_v); x and b may alias.
@@ -152,8 +156,23 @@ struct NewtonSystem {
     double r[kMaxHalf];
     // Both column sweeps take four columns per pass over r (one load and store of r[i] for
     // four updates); r[i] still sees the columns' updates one at a time in column order.
-    for (int i = 0; i < n; ++i) r[i] = b[n + i];  // r = b_v + γ A_q b_q
     int j = 0;
+    if (mass_form) {  // r = M b_v + γ R_q b_q
+      for (int i = 0; i < n; ++i) r[i] = 0.0;
+      for (; j + 4 <= n; j += 4) {
+        const double b0 = b[n + j], b1 = b[n + j + 1], b2 = b[n + j + 2], b3 = b[n + j + 3];
+        const double *m0 = M + kMaxHalf * j, *m1 = m0 + kMaxHalf, *m2 = m1 + kMaxHalf, *m3 = m2 + kMaxHalf;
+        for (int i = 0; i < n; ++i) r[i] = r[i] + b0 * m0[i] + b1 * m1[i] + b2 * m2[i] + b3 * m3[i];
+      }
+      for (; j < n; ++j) {
+        const double bj = b[n + j];
+        const double* mj = M + kMaxHalf * j;
+        for (int i = 0; i < n; ++i) r[i] += bj * mj[i];
+      }
+      j = 0;
+    } else {  // r = b_v + γ A_q b_q
+      for (int i = 0; i < n; ++i) r[i] = b[n + i];
+    }
     for (; j + 4 <= n; j += 4) {
       const double b0 = b[j], b1 = b[j + 1], b2 = b[j + 2], b3 = b[j + 3];
       const double *g0 = G[j], *g1 = G[j + 1], *g2 = G[j + 2], *g3 = G[j + 3];
@@ -182,9 +201,22 @@ struct NewtonSystem {
       const double* l = L[j];
       for (int i = j + 1; i < n; ++i) r[i] -= rj * l[i];
     }
-    for (int i = n - 1; i >= 0; --i) {
-      for (int j = i + 1; j < n; ++j) r[i] -= S[i][j] * r[j];
-      r[i] /= S[i][i];
+    j = n - 1;  // r = U⁻¹ r, by columns from the last
+    for (; j >= 3; j -= 4) {
+      const double *u0 = U[j], *u1 = U[j - 1], *u2 = U[j - 2], *u3 = U[j - 3];
+      const double r0 = r[j] /= S[j][j];
+      r[j - 1] -= r0 * u0[j - 1];
+      const double r1 = r[j - 1] /= S[j - 1][j - 1];
+      r[j - 2] = r[j - 2] - r0 * u0[j - 2] - r1 * u1[j - 2];
+      const double r2 = r[j - 2] /= S[j - 2][j - 2];
+      r[j - 3] = r[j - 3] - r0 * u0[j - 3] - r1 * u1[j - 3] - r2 * u2[j - 3];
+      const double r3 = r[j - 3] /= S[j - 3][j - 3];
+      for (int i = 0; i < j - 3; ++i) r[i] = r[i] - r0 * u0[i] - r1 * u1[i] - r2 * u2[i] - r3 * u3[i];
+    }
+    for (; j >= 0; --j) {
+      const double rj = r[j] /= S[j][j];
+      const double* u = U[j];
+      for (int i = 0; i < j; ++i) r[i] -= rj * u[i];
     }
     for (int i = 0; i < n; ++i) x[i] = b[i] + gamma * r[i], x[n + i] = r[i];
   }
@@ -271,7 +303,9 @@ struct CvodeSolver::Impl {
     *jcur = SUNFALSE;
     if (!jok) {
       self->structured_jacobian_rhs += self->system.dimension();
-      const int flag = self->system.acceleration_jacobian(t, data(yv), data(fy), ns.A_q, ns.A_v, kMaxHalf, data(tmp1), data(tmp2));
+      const int flag = ns.mass_form ? self->system.mass_matrix_jacobian(t, data(yv), data(fy), ns.M, ns.A_q, ns.A_v, kMaxHalf)
+                                    : self->system.acceleration_jacobian(t, data(yv), data(fy), ns.A_q, ns.A_v, kMaxHalf,
+                                                                         data(tmp1), data(tmp2));
       if (flag != 0) return flag;
       *jcur = SUNTRUE;
     }
@@ -310,6 +344,7 @@ CvodeSolver::CvodeSolver(OdeSystem& system, double accuracy, long max_steps)
   const bool structured = system.is_second_order() && n % 2 == 0 && n / 2 <= kMaxHalf;
   impl_->structured = structured;
   impl_->newton.n = n / 2;
+  impl_->newton.mass_form = structured && system.jacobian_in_mass_matrix_form();
   // The structured solver never reads CVODE's matrix: give it a 1 × 1 placeholder.
   impl_->A = structured ? cvode().SUNDenseMatrix(1, 1, impl_->ctx) : cvode().SUNDenseMatrix(n, n, impl_->ctx);
   impl_->LS = structured ? SchurSolver::create(impl_->newton, impl_->ctx) : cvode().SUNLinSol_Dense(impl_->y, impl_->A, impl_->ctx);

@@ -13,6 +13,11 @@
 // would spend), and the Newton matrix I − γJ is solved by its Schur complement
 // S = I − γA_v − γ²A_q (an n × n LU instead of a 2n × 2n one):
 //     S x_v = b_v + γ A_q b_q,   x_q = b_q + γ x_v.
+// A system may give the blocks in mass-matrix form instead (mass_matrix_jacobian()): M(q)
+// and R_q = M A_q, R_v = M A_v, when it has M and the residual's derivatives at hand but
+// M⁻¹ only by a solve per column. The Schur complement is then factored as
+// M S = M − γR_v − γ²R_q, and (M S) x_v = M b_v + γ R_q b_q: the same Newton step, with
+// one n × n product more per solve and no M⁻¹ at all.
 // The Newton system is formed by a CVODE linear-system function (CVodeSetLinSysFn), so
 // CVODE never copies or scales a 2n × 2n matrix; it still decides when A_q and A_v are
 // re-evaluated and when only γ changed.
@@ -41,6 +46,16 @@ class OdeSystem {
   /// with CVODE's increments; a system may override it with something cheaper.
   virtual int acceleration_jacobian(double t, const double* y, const double* f, double* A_q, double* A_v, int ld,
                                     double* y_work, double* f_work);
+  /// True when the system gives its Jacobian blocks in mass-matrix form
+  /// (mass_matrix_jacobian) rather than acceleration_jacobian.
+  virtual bool jacobian_in_mass_matrix_form() const { return false; }
+  /// Second-order systems in mass-matrix form: M(q) (symmetric positive definite) and
+  /// R_q = M ∂a/∂q, R_v = M ∂a/∂v at (t, y), column-major n × n with leading dimension `ld`;
+  /// f = f(t, y). Return codes as rhs().
+  virtual int mass_matrix_jacobian(double /*t*/, const double* /*y*/, const double* /*f*/, double* /*M*/, double* /*R_q*/,
+                                   double* /*R_v*/, int /*ld*/) {
+    return -1;
+  }
   /// The most steps CVODE may take with one Jacobian (CVodeSetJacEvalFrequency); 0 for
   /// CVODE's default (51). A system whose Jacobian is cheap may ask for fresher ones.
   virtual long jacobian_reuse_steps() const { return 0; }

@@ -127,22 +127,30 @@ void body_bias(const SpatialModel& c, SpatialWorkspace& w, int first_moved = 1, 
 }
 
 // Each body's spatial inertia at O into w.art_inertia (after body_bias).
-void body_inertias(const SpatialModel& c, SpatialWorkspace& w) {
+// A body's spatial inertia at O, I = [I_c + m [x]×[x]×ᵀ, m [x]×; m [x]×ᵀ, m 1] (Featherstone
+// 2008 Eq. 2.63) with x its COM (O-relative) and I_c its central inertia in ground, written
+// column by column: Eigen's block assignments store the 3 × 3 blocks one entry at a time.
+void spatial_inertia(double m, const Vec3d& x, const Mat3d& Ic, SpatialMatrix& I) {
+  const double sq = x.squaredNorm(), mx = m * x.x(), my = m * x.y(), mz = m * x.z();
+  double* col = I.data();  // column-major
+  for (int j = 0; j < 3; ++j, col += 6)
+    for (int i = 0; i < 3; ++i) col[i] = Ic(i, j) + m * ((i == j ? sq : 0.0) - x(i) * x(j));
+  col = I.data();
+  col[3] = 0.0, col[4] = -mz, col[5] = my;     // −m [x]× = m [x]×ᵀ, column 0
+  col[9] = mz, col[10] = 0.0, col[11] = -mx;   // column 1
+  col[15] = -my, col[16] = mx, col[17] = 0.0;  // column 2
+  col[18] = 0.0, col[19] = mz, col[20] = -my, col[21] = m, col[22] = 0.0, col[23] = 0.0;
+  col[24] = -mz, col[25] = 0.0, col[26] = mx, col[27] = 0.0, col[28] = m, col[29] = 0.0;
+  col[30] = my, col[31] = -mx, col[32] = 0.0, col[33] = 0.0, col[34] = 0.0, col[35] = m;
+}
+
+// Each body's spatial inertia at O into I[b] (after body_bias); a massless frame's is zero,
+// or left alone when it takes its child's in place (SpatialBody::inertia_in_child_slot).
+void body_inertias(const SpatialModel& c, const SpatialWorkspace& w, std::array<SpatialMatrix, kMaxSpatialBodies>& I) {
   for (int b = 1; b < c.bodies; ++b) {
     const SpatialBody& body = c.body[b];
-    SpatialMatrix& I = w.art_inertia[b];
-    if (massless_frame(body)) {
-      if (!body.inertia_in_child_slot) I.setZero();  // else the recursion never reads it
-      continue;
-    }
-    const double m = body.mass_kg;
-    const Vec3d& x = w.com[b];
-    Mat3d X;  // [x]×
-    X << 0, -x.z(), x.y(), x.z(), 0, -x.x(), -x.y(), x.x(), 0;
-    I.topLeftCorner<3, 3>() = w.inertia_com[b] + m * (x.squaredNorm() * Mat3d::Identity() - x * x.transpose());
-    I.topRightCorner<3, 3>() = m * X;
-    I.bottomLeftCorner<3, 3>() = -m * X;
-    I.bottomRightCorner<3, 3>() = m * Mat3d::Identity();
+    if (!massless_frame(body)) spatial_inertia(body.mass_kg, w.com[b], w.inertia_com[b], I[b]);
+    else if (!body.inertia_in_child_slot) I[b].setZero();
   }
 }
 
@@ -385,7 +393,7 @@ void compute_spatial_forward_dynamics(const SpatialModel& c, const SpatialBaseSt
                                       const double* qd, SpatialWorkspace& w) {
   compute_spatial_kinematics(c, base, q, qd, w);
   body_bias(c, w);
-  body_inertias(c, w);
+  body_inertias(c, w, w.art_inertia);
   apply_loads(c, q, qd, w);
   // Articulated-body recursion (Featherstone 2008, Table 7.1), children before parents. Each
   // body's I^A lives in w.art_inertia[slot[b]]; I^a = I^A − U Uᵀ/D overwrites it in place (b
@@ -423,10 +431,14 @@ void compute_spatial_forward_dynamics(const SpatialModel& c, const SpatialBaseSt
   }
 }
 
-// The base's motion enters through w (its velocity and acceleration in w.v[0], w.a[0]).
-void compute_spatial_acceleration_jacobian(const SpatialModel& c, [[maybe_unused]] const SpatialBaseState& base,
-                                           const double* q, const double* qd, const SpatialWorkspace& w,
-                                           SpatialWorkspace& scratch, double* A_q, double* A_v, int ld) {
+namespace {
+
+// The residual's columns −∂r/∂q̇_j into X_v and −∂r/∂q_j into X_q (forward differences, as
+// compute_spatial_acceleration_jacobian describes), each multiplied by M⁻¹ when `times_inverse_mass`
+// (A_q, A_v), else left as they are (R_q = M A_q, R_v = M A_v). The base's motion enters
+// through w (its velocity and acceleration in w.v[0], w.a[0]).
+void residual_jacobian(const SpatialModel& c, const double* q, const double* qd, const SpatialWorkspace& w,
+                       SpatialWorkspace& scratch, double* X_q, double* X_v, int ld, bool times_inverse_mass) {
   const int n = c.dof;
   const double* qdd = w.qdd.data();
   std::array<double, kMaxSpatialDof> x, v, r0, r;
@@ -475,8 +487,9 @@ void compute_spatial_acceleration_jacobian(const SpatialModel& c, [[maybe_unused
     body_bias(c, scratch, c.bodies, j + 1);
     residual(j, r.data());
     v[j] = vj;
-    for (int i = 0; i < n; ++i) r[i] = (r0[i] - r[i]) / h;  // −∂r/∂q̇_j
-    apply_inverse_mass_matrix(c, w, r.data(), A_v + ld * j);
+    double* column = X_v + ld * j;
+    for (int i = 0; i < n; ++i) column[i] = (r0[i] - r[i]) / h;  // −∂r/∂q̇_j
+    if (times_inverse_mass) apply_inverse_mass_matrix(c, w, column, column);
     restore_velocities(j);
   }
   // A_q from the same residual at fixed q̈₀ (SPEC §14.3 engine; Featherstone 2008 §5.3):
@@ -494,13 +507,54 @@ void compute_spatial_acceleration_jacobian(const SpatialModel& c, [[maybe_unused
     body_bias(c, scratch, j + 1, j + 1);
     residual(j, r.data());
     x[j] = xj;
-    for (int i = 0; i < n; ++i) r[i] = (r0[i] - r[i]) / h;  // −∂r/∂q_j
-    apply_inverse_mass_matrix(c, w, r.data(), A_q + ld * j);
+    double* column = X_q + ld * j;
+    for (int i = 0; i < n; ++i) column[i] = (r0[i] - r[i]) / h;  // −∂r/∂q_j
+    if (times_inverse_mass) apply_inverse_mass_matrix(c, w, column, column);
     const int b = j + 1;  // axis j's body back at q
     scratch.R[b] = w.R[b], scratch.origin[b] = w.origin[b], scratch.com[b] = w.com[b];
     scratch.inertia_com[b] = w.inertia_com[b], scratch.s[j] = w.s[j];
     scratch.sin_q[j] = w.sin_q[j], scratch.cos_q[j] = w.cos_q[j];
     restore_velocities(j);
+  }
+}
+
+}  // namespace
+
+void compute_spatial_acceleration_jacobian(const SpatialModel& c, const SpatialBaseState&, const double* q, const double* qd,
+                                           const SpatialWorkspace& w, SpatialWorkspace& scratch, double* A_q, double* A_v,
+                                           int ld) {
+  residual_jacobian(c, q, qd, w, scratch, A_q, A_v, ld, true);
+}
+
+void compute_spatial_residual_jacobian(const SpatialModel& c, const SpatialBaseState&, const double* q, const double* qd,
+                                       const SpatialWorkspace& w, SpatialWorkspace& scratch, double* R_q, double* R_v,
+                                       int ld) {
+  residual_jacobian(c, q, qd, w, scratch, R_q, R_v, ld, false);
+}
+
+void compute_spatial_mass_matrix(const SpatialModel& c, const SpatialWorkspace& w, double* M, int ld) {
+  // Composite inertias, children before parents; a massless frame with one child shares its
+  // child's (its own is zero), as in the articulated-body recursion.
+  std::array<SpatialMatrix, kMaxSpatialBodies> composite;
+  body_inertias(c, w, composite);
+  std::array<int, kMaxSpatialBodies> slot;
+  for (int b = 0; b < c.bodies; ++b) slot[b] = b;
+  for (int k = c.dof - 1; k >= 0; --k) {
+    const int b = k + 1, p = c.axis[k].parent;
+    if (p == 0) continue;
+    if (c.axis[k].parent_takes_inertia_in_place) slot[p] = slot[b];
+    else composite[slot[p]] += composite[slot[b]];
+  }
+  // M_ik = s_iᵀ I^c_{k+1} s_k for each axis i from k to the base: in one frame the force
+  // F = I^c s_k needs no transform on the way. Axes on different branches do not couple.
+  for (int k = 0; k < c.dof; ++k) std::fill(M + ld * k, M + ld * k + c.dof, 0.0);
+  for (int k = 0; k < c.dof; ++k) {
+    const SpatialVector F = composite[slot[k + 1]] * w.s[k];
+    M[k + ld * k] = w.s[k].dot(F);
+    for (int p = c.axis[k].parent; p > 0; p = c.axis[p - 1].parent) {
+      const int i = p - 1;  // the axis that moves body p
+      M[i + ld * k] = M[k + ld * i] = w.s[i].dot(F);
+    }
   }
 }
 

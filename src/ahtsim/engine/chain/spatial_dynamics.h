@@ -120,6 +120,21 @@ void compute_spatial_acceleration_jacobian(const SpatialModel& c, const SpatialB
                                            const double* qd, const SpatialWorkspace& w, SpatialWorkspace& scratch,
                                            double* A_q, double* A_v, int ld);
 
+/// The residual's derivatives R_q = −∂r/∂q = M A_q and R_v = −∂r/∂q̇ = M A_v, the columns
+/// compute_spatial_acceleration_jacobian computes before applying M⁻¹ (same arguments):
+/// with compute_spatial_mass_matrix, the Newton matrix in mass-matrix form
+/// (cvode_solver.h), which needs no M⁻¹.
+void compute_spatial_residual_jacobian(const SpatialModel& c, const SpatialBaseState& base, const double* q,
+                                       const double* qd, const SpatialWorkspace& w, SpatialWorkspace& scratch,
+                                       double* R_q, double* R_v, int ld);
+
+/// The joint-space mass matrix M(q) (column-major n × n, leading dimension ld) by the
+/// composite-rigid-body algorithm (Featherstone 2008 §6.2, Table 6.2) in the one frame:
+/// body b's composite inertia I^c_b (its own and its subtree's spatial inertias at O) and
+/// M_ik = s_iᵀ I^c_{k+1} s_k for each axis i between axis k and the base. `w` holds
+/// compute_spatial_forward_dynamics at q (its COMs, central inertias and motion axes).
+void compute_spatial_mass_matrix(const SpatialModel& c, const SpatialWorkspace& w, double* M, int ld);
+
 /// The classical acceleration (ground) of the point of body b at O-relative position r_m,
 /// from its spatial acceleration (after the forward dynamics).
 Vec3d spatial_point_acceleration(const SpatialWorkspace& w, int b, const Vec3d& r_m);

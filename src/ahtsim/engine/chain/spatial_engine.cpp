@@ -55,6 +55,19 @@ class SpatialOde final : public OdeSystem {
         if (!std::isfinite(A_q[i + ld * j]) || !std::isfinite(A_v[i + ld * j])) return 1;
     return 0;
   }
+  /// A 3-D chain gives the Newton matrix in mass-matrix form (cvode_solver.h): M by the
+  /// composite-rigid-body algorithm and the inverse-dynamics residual's derivatives, without
+  /// the solve by M⁻¹ per column that acceleration_jacobian spends.
+  bool jacobian_in_mass_matrix_form() const override { return three_d_; }
+  int mass_matrix_jacobian(double t, const double* y, const double*, double* M, double* R_q, double* R_v, int ld) override {
+    if (!holds_rhs_at(t, y)) evaluate(t, y);  // as acceleration_jacobian
+    compute_spatial_residual_jacobian(c_, base_at(t), y, y + c_.dof, w_, scratch_, R_q, R_v, ld);
+    compute_spatial_mass_matrix(c_, w_, M, ld);
+    for (int j = 0; j < c_.dof; ++j)
+      for (int i = 0; i < c_.dof; ++i)
+        if (!std::isfinite(R_q[i + ld * j]) || !std::isfinite(R_v[i + ld * j]) || !std::isfinite(M[i + ld * j])) return 1;
+    return 0;
+  }
   /// A 3-D chain's Newton iterations converge poorly on a stale Jacobian, and a fresh one costs
   /// only about 2n Newton–Euler passes: at most 20 steps per Jacobian (CVODE's default is 51)
   /// takes fewer steps and fewer instructions overall (measured in docs/performance.md).
