@@ -121,8 +121,8 @@ struct NewtonSystem {
   double aq(int i, int j) const { return A_q[i + kMaxHalf * j]; }
   double av(int i, int j) const { return A_v[i + kMaxHalf * j]; }
 
-  // S = I − γA_v − γ²A_q, factored in place. Returns > 0 when S is singular (CVODE then
-  // retries with a smaller step).
+  // S = I − γA_v − γ²A_q (in mass-matrix form M − γR_v − γ²R_q), factored in place.
+  // Returns > 0 when S is singular (CVODE then retries with a smaller step).
   int factor(double g) {
     gamma = g;
     for (int j = 0; j < n; ++j)
@@ -154,8 +154,8 @@ struct NewtonSystem {
   // x = (I − γJ)⁻¹ b for the 2n-vector b = (b_q, b_v); x and b may alias.
   void solve(const double* b, double* x) const {
     double r[kMaxHalf];
-    // Both column sweeps take four columns per pass over r (one load and store of r[i] for
-    // four updates); r[i] still sees the columns' updates one at a time in column order.
+    // The products and both substitutions take four columns per pass over r (one load and
+    // store of r[i] for four updates); r[i] still sees the columns' updates one at a time.
     int j = 0;
     if (mass_form) {  // r = M b_v + γ R_q b_q
       for (int i = 0; i < n; ++i) r[i] = 0.0;

@@ -126,7 +126,6 @@ void body_bias(const SpatialModel& c, SpatialWorkspace& w, int first_moved = 1, 
   }
 }
 
-// Each body's spatial inertia at O into w.art_inertia (after body_bias).
 // A body's spatial inertia at O, I = [I_c + m [x]×[x]×ᵀ, m [x]×; m [x]×ᵀ, m 1] (Featherstone
 // 2008 Eq. 2.63) with x its COM (O-relative) and I_c its central inertia in ground, written
 // column by column: Eigen's block assignments store the 3 × 3 blocks one entry at a time.
