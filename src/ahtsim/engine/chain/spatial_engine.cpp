@@ -39,28 +39,18 @@ class SpatialOde final : public OdeSystem {
     for (int k = 0; k < c_.dof; ++k) ydot[k] = y[c_.dof + k], ydot[c_.dof + k] = w_.qdd[k];
     return std::isfinite(w_.qdd.sum()) ? 0 : 1;  // > 0: CVODE retries with a smaller step
   }
-  /// A 3-D chain: A_v from the inverse-dynamics residual (compute_spatial_acceleration_jacobian),
-  /// at a fraction of n forward-dynamics evaluations. A planar chain (every axis a z pin) keeps
-  /// the planar chain engine's forward differences of f, so that the two engines, which are
-  /// compared run against run, take the same Newton iterations (its Jacobian is cheap anyway).
-  int acceleration_jacobian(double t, const double* y, const double* f, double* A_q, double* A_v, int ld, double* y_work,
-                            double* f_work) override {
-    if (!three_d_) return OdeSystem::acceleration_jacobian(t, y, f, A_q, A_v, ld, y_work, f_work);
+  /// A 3-D chain gives the Newton matrix in mass-matrix form (cvode_solver.h): M by the
+  /// composite-rigid-body algorithm and the inverse-dynamics residual's derivatives
+  /// (compute_spatial_residual_jacobian), at a fraction of 2n forward-dynamics evaluations and
+  /// without a solve by M⁻¹ per column. A planar chain (every axis a z pin) keeps the planar
+  /// chain engine's forward differences of f (OdeSystem::acceleration_jacobian), so that the
+  /// two engines, which are compared run against run, take the same Newton iterations (its
+  /// Jacobian is cheap anyway).
+  bool jacobian_in_mass_matrix_form() const override { return three_d_; }
+  int mass_matrix_jacobian(double t, const double* y, const double*, double* M, double* R_q, double* R_v, int ld) override {
     // The articulated-body factors and q̈ at y: CVODE sets the Jacobian up at the state of
     // its last f evaluation (the predictor's), which the workspace then still holds.
     if (!holds_rhs_at(t, y)) evaluate(t, y);
-    compute_spatial_acceleration_jacobian(c_, base_at(t), y, y + c_.dof, w_, scratch_, A_q, A_v, ld);
-    for (int j = 0; j < c_.dof; ++j)
-      for (int i = 0; i < c_.dof; ++i)
-        if (!std::isfinite(A_q[i + ld * j]) || !std::isfinite(A_v[i + ld * j])) return 1;
-    return 0;
-  }
-  /// A 3-D chain gives the Newton matrix in mass-matrix form (cvode_solver.h): M by the
-  /// composite-rigid-body algorithm and the inverse-dynamics residual's derivatives, without
-  /// the solve by M⁻¹ per column that acceleration_jacobian spends.
-  bool jacobian_in_mass_matrix_form() const override { return three_d_; }
-  int mass_matrix_jacobian(double t, const double* y, const double*, double* M, double* R_q, double* R_v, int ld) override {
-    if (!holds_rhs_at(t, y)) evaluate(t, y);  // as acceleration_jacobian
     compute_spatial_residual_jacobian(c_, base_at(t), y, y + c_.dof, w_, scratch_, R_q, R_v, ld);
     compute_spatial_mass_matrix(c_, w_, M, ld);
     for (int j = 0; j < c_.dof; ++j)
