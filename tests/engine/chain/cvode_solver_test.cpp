@@ -16,22 +16,36 @@
 namespace ahtsim::chain {
 namespace {
 
-// q̈ = −K q − C q̇ with dense, non-symmetric K and C: A_q = −K, A_v = −C exactly.
+// M q̈ = −K q − C q̇ with dense K and C. Without M (M = I), the solver gets the A-form by
+// forward differences: A_q = −K, A_v = −C exactly. With M, the mass-matrix form
+// (mass_matrix_jacobian): M, R_q = −K, R_v = −C.
 class LinearSecondOrder final : public OdeSystem {
  public:
   LinearSecondOrder(Eigen::MatrixXd K, Eigen::MatrixXd C) : K_(std::move(K)), C_(std::move(C)) {}
+  LinearSecondOrder(Eigen::MatrixXd M, Eigen::MatrixXd K, Eigen::MatrixXd C)
+      : K_(std::move(K)), C_(std::move(C)), M_(std::move(M)), M_lu_(M_) {}
   int dimension() const override { return 2 * static_cast<int>(K_.rows()); }
   bool is_second_order() const override { return true; }
   int rhs(double, const double* y, double* ydot) override {
     const int n = static_cast<int>(K_.rows());
     const Eigen::Map<const Eigen::VectorXd> q(y, n), v(y + n, n);
     Eigen::Map<Eigen::VectorXd>(ydot, n) = v;
-    Eigen::Map<Eigen::VectorXd>(ydot + n, n) = -K_ * q - C_ * v;
+    const Eigen::VectorXd force = -K_ * q - C_ * v;
+    Eigen::Map<Eigen::VectorXd>(ydot + n, n) = M_.size() ? Eigen::VectorXd(M_lu_.solve(force)) : force;
     return 0;
   }
+  bool jacobian_in_mass_matrix_form() const override { return M_.size() > 0; }
+  int mass_matrix_jacobian(double, const double*, const double*, double* M, double* R_q, double* R_v, int ld) override {
+    ++jacobians;
+    for (int j = 0; j < K_.cols(); ++j)
+      for (int i = 0; i < K_.rows(); ++i) M[i + ld * j] = M_(i, j), R_q[i + ld * j] = -K_(i, j), R_v[i + ld * j] = -C_(i, j);
+    return 0;
+  }
+  int jacobians = 0;  ///< mass_matrix_jacobian calls
 
  private:
-  Eigen::MatrixXd K_, C_;
+  Eigen::MatrixXd K_, C_, M_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> M_lu_;
 };
 
 // The 4.5-month infant's chain dynamics at a fixed base state, as an OdeSystem.
@@ -152,33 +166,6 @@ TEST(CvodeSolverIntegration, DecoupledDampedOscillatorsFollowTheirClosedForms) {
 // the decoupled oscillators z of the test above seen through x = P z with a non-orthogonal
 // P, so M = P⁻ᵀP⁻¹, K = P⁻ᵀ diag(ω₀²) P⁻¹, C = P⁻ᵀ diag(2ζω₀) P⁻¹ (all symmetric, M positive
 // definite) and x(t) = P z(t) in closed form.
-class MassMatrixSecondOrder final : public OdeSystem {
- public:
-  MassMatrixSecondOrder(Eigen::MatrixXd M, Eigen::MatrixXd K, Eigen::MatrixXd C)
-      : M_(std::move(M)), K_(std::move(K)), C_(std::move(C)), M_lu_(M_) {}
-  int dimension() const override { return 2 * static_cast<int>(K_.rows()); }
-  bool is_second_order() const override { return true; }
-  int rhs(double, const double* y, double* ydot) override {
-    const int n = static_cast<int>(K_.rows());
-    const Eigen::Map<const Eigen::VectorXd> q(y, n), v(y + n, n);
-    Eigen::Map<Eigen::VectorXd>(ydot, n) = v;
-    Eigen::Map<Eigen::VectorXd>(ydot + n, n) = M_lu_.solve(-K_ * q - C_ * v);
-    return 0;
-  }
-  bool jacobian_in_mass_matrix_form() const override { return true; }
-  int mass_matrix_jacobian(double, const double*, const double*, double* M, double* R_q, double* R_v, int ld) override {
-    ++jacobians;
-    for (int j = 0; j < K_.cols(); ++j)
-      for (int i = 0; i < K_.rows(); ++i) M[i + ld * j] = M_(i, j), R_q[i + ld * j] = -K_(i, j), R_v[i + ld * j] = -C_(i, j);
-    return 0;
-  }
-  int jacobians = 0;
-
- private:
-  Eigen::MatrixXd M_, K_, C_;
-  Eigen::PartialPivLU<Eigen::MatrixXd> M_lu_;
-};
-
 TEST(CvodeSolverIntegration, CoupledOscillatorsInMassMatrixFormFollowTheirClosedForms) {
   const Eigen::Vector3d w0(2.0, 50.0, 2000.0), zeta(0.05, 0.2, 0.9);
   Eigen::Matrix3d P;
@@ -187,7 +174,7 @@ TEST(CvodeSolverIntegration, CoupledOscillatorsInMassMatrixFormFollowTheirClosed
   const Eigen::Matrix3d M = Pi.transpose() * Pi;
   const Eigen::Matrix3d K = Pi.transpose() * w0.cwiseProduct(w0).asDiagonal() * Pi;
   const Eigen::Matrix3d C = Pi.transpose() * (2 * zeta.cwiseProduct(w0)).asDiagonal() * Pi;
-  MassMatrixSecondOrder s(M, K, C);
+  LinearSecondOrder s(M, K, C);
   for (double accuracy : {1e-4, 1e-6, 1e-8}) {
     CvodeSolver solver(s, accuracy, 100000);
     const Eigen::Vector3d x0 = P * Eigen::Vector3d::Ones();  // z(0) = 1, ż(0) = 0

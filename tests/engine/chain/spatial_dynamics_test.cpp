@@ -100,6 +100,13 @@ Eigen::VectorXd simbody_accelerations(const Model& m, const SpatialModel& c, Sim
 
 double max_abs(const Eigen::Ref<const Eigen::VectorXd>& a) { return a.cwiseAbs().maxCoeff(); }
 
+/// The 4.5-month infant's 3-D test neck with stretch and asymmetric inertias.
+Model stretch_neck() {
+  testing::SpatialNeckOptions o;
+  o.stretch = true, o.asymmetric = true;
+  return testing::spatial_neck(io::load_model("infant-4.5mo"), o);
+}
+
 /// Random (q, q̇): angles within ±0.3 rad and rates within ±5 rad/s; stretches within
 /// ±3 mm and ±0.1 m/s.
 void random_state(const Model& m, const SpatialModel& c, std::mt19937_64& rng, std::vector<double>& q, std::vector<double>& qd) {
@@ -268,9 +275,7 @@ TEST(SpatialDynamics, SpatialBaseAccelerationsMatchSimbodysBushingAtRandomStates
 // also carries M(q)⁻¹ for M(q + h e_j)⁻¹ and the rounding of the position-dependent terms
 // over h ≈ 1.5e-8: measured 4.0e-4 of a column (forward differences of q̈ itself: 1.5e-3).
 TEST(SpatialDynamics, AccelerationJacobianMatchesCentralDifferencesOfTheForwardDynamics) {
-  testing::SpatialNeckOptions o;
-  o.stretch = true, o.asymmetric = true;
-  const Model m = testing::spatial_neck(io::load_model("infant-4.5mo"), o);
+  const Model m = stretch_neck();
   const SpatialModel c = chain::compile_spatial(m);
   const int n = c.dof;
   SpatialWorkspace w(n), scratch(n), probe(n);
@@ -319,9 +324,7 @@ TEST(SpatialDynamics, AccelerationJacobianMatchesCentralDifferencesOfTheForwardD
 // compute_spatial_residual_jacobian. A wrong or missing term (an inertia not shifted to O, a
 // composite summed past a branch, one coupling left out) gives ≥ 1e-3.
 TEST(SpatialDynamics, MassMatrixGivesTheKineticEnergyAndInvertsTheArticulatedBodyRecursion) {
-  testing::SpatialNeckOptions o;
-  o.stretch = true, o.asymmetric = true;
-  const Model m = testing::spatial_neck(io::load_model("infant-4.5mo"), o);
+  const Model m = stretch_neck();
   const SpatialModel c = chain::compile_spatial(m);
   const int n = c.dof;
   SpatialWorkspace w(n), scratch(n);
